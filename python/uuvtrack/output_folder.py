@@ -1,0 +1,123 @@
+"""Read an output folder of the uuvtrack CLI (see docs/output-format.md).
+
+A *run folder* holds ``metrics.json`` and one CSV per controller; a *paper folder* holds
+``condition*/`` run folders plus ``tables.csv``.
+"""
+import json
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+METRICS_FILE = "metrics.json"
+TABLES_FILE = "tables.csv"
+CONDITION_FOLDER = re.compile(r"condition(\d+)$")
+
+
+class OutputFolderError(ValueError):
+    """The folder does not follow docs/output-format.md; the message says what is wrong."""
+
+
+@dataclass(frozen=True)
+class ControllerRun:
+    """One controller of a run: its entry in metrics.json and its CSV columns by name."""
+
+    name: str
+    metrics: dict
+    columns: dict
+
+    @property
+    def diverged(self) -> bool:
+        """True when the CLI reported the run as diverged."""
+        return self.metrics.get("status") == "diverged"
+
+    def column(self, name: str) -> np.ndarray:
+        """The column ``name``; raises OutputFolderError naming the CSV when it is absent."""
+        try:
+            return self.columns[name]
+        except KeyError:
+            raise OutputFolderError(
+                f"{self.metrics.get('csv', self.name)}: no column {name!r}") from None
+
+
+def condition_folders(folder: Path) -> list:
+    """The ``condition<N>/`` subfolders holding a metrics.json, ordered by N."""
+    found = []
+    for sub in Path(folder).iterdir():
+        match = CONDITION_FOLDER.match(sub.name)
+        if match and (sub / METRICS_FILE).is_file():
+            found.append((int(match.group(1)), sub))
+    return [sub for _, sub in sorted(found)]
+
+
+def is_paper_folder(folder: Path) -> bool:
+    """True for the output of ``uuvtrack paper`` (condition*/ subfolders)."""
+    return bool(condition_folders(folder))
+
+
+def run_folders(folder: Path) -> list:
+    """Every run folder in ``folder``: its condition*/ subfolders, or the folder itself."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise OutputFolderError(f"{folder}: not a folder")
+    conditions = condition_folders(folder)
+    if conditions:
+        return conditions
+    if (folder / METRICS_FILE).is_file():
+        return [folder]
+    raise OutputFolderError(
+        f"{folder}: neither {METRICS_FILE} nor condition*/{METRICS_FILE} found; "
+        "is this an output folder of `uuvtrack run` or `uuvtrack paper`?")
+
+
+def load_metrics(folder: Path) -> dict:
+    """The parsed metrics.json of a run folder."""
+    path = Path(folder) / METRICS_FILE
+    try:
+        with open(path, encoding="utf-8") as f:
+            metrics = json.load(f)
+    except json.JSONDecodeError as exc:
+        raise OutputFolderError(f"{path}: not valid JSON: {exc}") from None
+    for key in ("scenario", "controllers"):
+        if not isinstance(metrics.get(key), dict):
+            raise OutputFolderError(f"{path}: no {key!r} object")
+    return metrics
+
+
+def read_csv(path: Path) -> dict:
+    """Columns of a uuvtrack CSV by header name: ``# `` comment lines, one header, numbers.
+
+    ``inf`` values (a diverged run) are read as ``nan`` so that plots leave a gap.
+    """
+    with open(path, encoding="utf-8") as f:
+        line = f.readline()
+        while line.startswith("#"):
+            line = f.readline()
+        if not line.strip():
+            raise OutputFolderError(f"{path}: no header row")
+        names = [name.strip() for name in line.strip().split(",")]
+        values = np.loadtxt(f, delimiter=",", ndmin=2) if _has_data(f) else np.empty((0, len(names)))
+    if values.shape[1] != len(names):
+        raise OutputFolderError(f"{path}: {values.shape[1]} values per row, {len(names)} names")
+    values[~np.isfinite(values)] = np.nan
+    return {name: values[:, i] for i, name in enumerate(names)}
+
+
+def _has_data(f) -> bool:
+    """True when the open file has something left after the current position."""
+    position = f.tell()
+    rest = f.read(1)
+    f.seek(position)
+    return bool(rest.strip())
+
+
+def load_runs(folder: Path, metrics: dict) -> list:
+    """A ControllerRun for every controller in metrics.json, in its order, CSVs read."""
+    runs = []
+    for name, entry in metrics["controllers"].items():
+        csv = entry.get("csv")
+        if not csv:
+            raise OutputFolderError(f"{Path(folder) / METRICS_FILE}: controller {name!r} names no csv")
+        runs.append(ControllerRun(name, entry, read_csv(Path(folder) / csv)))
+    return runs

@@ -1,0 +1,70 @@
+"""Which figure of the paper each uuvtrack figure reproduces.
+
+Every condition of the paper has seven figures in the same order: condition 1 is
+Figs. 2-8, condition 2 Figs. 9-15, condition 3 Figs. 16-22.
+"""
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+FIRST_PAPER_FIGURE = {1: 2, 2: 9, 3: 16}
+CONDITION_NAME = re.compile(r"condition(\d+)$")
+
+
+@dataclass(frozen=True)
+class FigureSpec:
+    """A figure uuvtrack draws: file stem, title, what it shows, and its place in the paper."""
+
+    name: str
+    title: str
+    description: str
+    paper_title: str
+
+    @property
+    def index(self) -> int:
+        """Position within a condition's block of paper figures (0 = trajectory)."""
+        return FIGURES.index(self)
+
+    def paper_figure(self, condition) -> "int | None":
+        """The paper's figure number for ``condition`` (1-3), None outside the paper."""
+        first = FIRST_PAPER_FIGURE.get(condition)
+        return None if first is None else first + self.index
+
+
+FIGURES = [
+    FigureSpec("fig-trajectory-3d", "Tracking trajectory (3D)",
+               "3D path of every controller and the desired trajectory; markers show the "
+               "start points, z (depth) grows downwards.",
+               "Tracking trajectory"),
+    FigureSpec("fig-pose", "Pose tracking",
+               "Pose x, y, z, theta, psi of every controller against the desired pose.",
+               "Pose tracking"),
+    FigureSpec("fig-pose-errors", "Pose tracking errors",
+               "Pose tracking error eta - eta_d of every controller.",
+               "Pose tracking errors"),
+    FigureSpec("fig-control-inputs", "Control inputs",
+               "Control force tau applied to the plant; dashed grey lines are the actuator "
+               "limits when the scenario sets them.",
+               "Control inputs"),
+    FigureSpec("fig-velocities", "Velocity tracking",
+               "Body-frame velocity u, v, w, q, r of every controller against the desired "
+               "velocity.",
+               "Velocity tracking"),
+    FigureSpec("fig-velocity-errors", "Velocity tracking errors",
+               "Body-frame velocity error nu - nu_d of every controller.",
+               "Velocity tracking errors"),
+    FigureSpec("fig-disturbance-observer", "Disturbance and observer estimate",
+               "True disturbance delta against the finite-time disturbance observer's "
+               "estimate z1 (controllers with an FDO); shaded: step disturbance windows.",
+               "Underwater disturbance and observed values"),
+]
+
+
+def condition_of(folder: Path, scenario: dict) -> "int | None":
+    """The paper's condition a run folder reproduces (from ``conditionN`` in its folder or
+    scenario name), None when it is not one of the paper's conditions."""
+    for name in (Path(folder).name, str(scenario.get("name", ""))):
+        match = CONDITION_NAME.match(name)
+        if match and int(match.group(1)) in FIRST_PAPER_FIGURE:
+            return int(match.group(1))
+    return None

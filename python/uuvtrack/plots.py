@@ -1,0 +1,417 @@
+"""Figures of a uuvtrack output folder, one set per run folder, as PNG and SVG.
+
+    python3 -m uuvtrack.plots DIR [--formats png,svg]
+
+DIR is a run folder (metrics.json + CSVs) or a ``paper`` folder (condition*/ subfolders,
+each drawn). Every figure compares all controllers of the run (and the desired trajectory
+where there is one); each folder also gets ``figures.json``, which names the paper's figure
+number of every file. ``make_figures(folder)`` returns the matplotlib Figures for inspection.
+
+No pyplot: Figures are built directly on an Agg canvas, so importing this module changes no
+global matplotlib state and opens no window.
+"""
+import argparse
+import functools
+import io
+import json
+import multiprocessing
+import os
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+from uuvtrack.dependencies import exit_for_missing_dependency
+
+try:
+    import numpy as np
+    from matplotlib import rc_context
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    from matplotlib.lines import Line2D
+    from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the "3d" projection)
+
+    from uuvtrack import atomic, output_folder, paper_figures, style
+except ImportError as missing:
+    if __name__ == "__main__":
+        exit_for_missing_dependency("uuvtrack.plots", missing)
+    raise
+
+FORMATS = ("png", "svg")
+CATALOG_FILE = "figures.json"
+PNG_DPI = 110
+
+# Same bytes for the same data: fixed SVG ids, no dates, DejaVu fonts drawn as paths.
+RC = {
+    "svg.hashsalt": "uuvtrack",
+    "svg.fonttype": "path",
+    "font.size": 9,
+    "axes.grid": True,
+    "grid.color": "#dddddd",
+    "grid.linewidth": 0.6,
+    "axes.titlesize": 10,
+    "legend.fontsize": 9,
+    "path.simplify": True,
+}
+METADATA = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
+
+POSE = ["x", "y", "z", "theta", "psi"]
+VELOCITY = ["u", "v", "w", "q", "r"]
+LENGTH_OR_ANGLE = ["m", "m", "m", "rad", "rad"]
+RATE = ["m/s", "m/s", "m/s", "rad/s", "rad/s"]
+FORCE = ["N", "N", "N", "N m", "N m"]
+ACCELERATION = ["m/s²", "m/s²", "m/s²", "rad/s²", "rad/s²"]
+POSE_SYMBOL = ["x", "y", "z", r"\theta", r"\psi"]
+VELOCITY_SYMBOL = ["u", "v", "w", "q", "r"]
+TIME_LABEL = "t (s)"
+
+
+@dataclass(frozen=True)
+class Run:
+    """What every figure builder needs: the scenario, the controllers and their looks."""
+
+    scenario: dict
+    controllers: list
+    styles: dict
+
+    @property
+    def reference(self):
+        """The controller with the most samples: its desired trajectory and true disturbance
+        (the same for every controller) cover the longest time."""
+        return max(self.controllers, key=lambda run: len(run.column("t")))
+
+    @property
+    def step_windows(self) -> list:
+        """(start, end) of every step disturbance, in s."""
+        return [(w["start_s"], w["end_s"]) for w in self.scenario.get("step_disturbances") or []]
+
+    def label(self, controller) -> str:
+        """Legend label of a controller, saying when and that it diverged."""
+        text = self.styles[controller.name].label
+        if controller.diverged:
+            at = controller.metrics.get("diverged_at_s")
+            text += " (diverged)" if at is None else f" (diverged at {at:.3g} s)"
+        return text
+
+
+def load_run(folder: Path) -> Run:
+    """metrics.json and every CSV of one run folder."""
+    metrics = output_folder.load_metrics(folder)
+    controllers = output_folder.load_runs(folder, metrics)
+    return Run(metrics["scenario"], controllers, style.styles_for([c.name for c in controllers]))
+
+
+def make_figures(folder: Path, names=None) -> dict:
+    """The figures ``names`` (default: all) of one run folder, by file stem
+    (e.g. ``fig-trajectory-3d``), in the paper's order."""
+    run = load_run(folder)
+    with rc_context(RC):
+        return {spec.name: BUILDERS[spec.name](run) for spec in paper_figures.FIGURES
+                if names is None or spec.name in names}
+
+
+def save_figures(figures: dict, folder: Path, formats=FORMATS) -> list:
+    """Write every figure as ``folder/NAME.FORMAT`` (atomically); returns the paths."""
+    written = []
+    with rc_context(RC):
+        for name, figure in figures.items():
+            for fmt in formats:
+                buffer = io.BytesIO()
+                figure.savefig(buffer, format=fmt, dpi=PNG_DPI, metadata=METADATA[fmt])
+                path = Path(folder) / f"{name}.{fmt}"
+                atomic.write_bytes(path, buffer.getvalue())
+                written.append(path)
+    return written
+
+
+def catalog(folder: Path, scenario: dict, formats=FORMATS) -> dict:
+    """The content of figures.json: every figure's files, title, caption, paper figure."""
+    condition = paper_figures.condition_of(folder, scenario)
+    entries = []
+    for spec in paper_figures.FIGURES:
+        number = spec.paper_figure(condition)
+        entries.append({
+            "name": spec.name,
+            "files": {fmt: f"{spec.name}.{fmt}" for fmt in formats},
+            "title": spec.title,
+            "description": spec.description,
+            "paper_figure": number,
+            "paper_caption": None if number is None else
+            f"Fig. {number} {spec.paper_title} under condition {condition}",
+        })
+    return {"condition": condition, "figures": entries}
+
+
+def write_catalog(folder: Path, formats=FORMATS) -> Path:
+    """Write figures.json of one run folder; returns its path."""
+    scenario = output_folder.load_metrics(folder)["scenario"]
+    path = Path(folder) / CATALOG_FILE
+    atomic.write_text(path, json.dumps(catalog(folder, scenario, formats), indent=2) + "\n")
+    return path
+
+
+def render(folder: Path, formats=FORMATS, jobs=None) -> list:
+    """Draw and save every figure, and figures.json, of every run folder in ``folder``
+    (a run or a paper folder), with ``jobs`` processes (default: one per CPU); returns the
+    run folders drawn."""
+    folders = output_folder.run_folders(folder)
+    tasks = [(run_folder, spec.name, formats)
+             for run_folder in folders for spec in paper_figures.FIGURES]
+    jobs = min(jobs or os.cpu_count() or 1, len(tasks))
+    if jobs == 1:
+        for run_folder in folders:
+            save_figures(make_figures(run_folder), run_folder, formats)
+    else:
+        context = multiprocessing.get_context("fork")
+        with ProcessPoolExecutor(jobs, mp_context=context) as pool:
+            list(pool.map(_draw_task, tasks))
+    for run_folder in folders:
+        write_catalog(run_folder, formats)
+    return folders
+
+
+@functools.lru_cache(maxsize=4)
+def _cached_run(folder: Path) -> Run:
+    """load_run, once per folder in a worker process."""
+    return load_run(folder)
+
+
+def _draw_task(task) -> None:
+    """Worker: draw and save one figure of one run folder."""
+    folder, name, formats = task
+    with rc_context(RC):
+        figure = BUILDERS[name](_cached_run(folder))
+    save_figures({name: figure}, folder, formats)
+
+
+# --- figure builders ------------------------------------------------------------------
+
+def trajectory_3d(run: Run) -> Figure:
+    """Paper Figs. 2/9/16: the 3D paths, z drawn downwards (depth)."""
+    figure = _new_figure((8, 6.5))
+    axes = figure.add_subplot(projection="3d")
+    reference = run.reference
+    paths = [(c.column("x"), c.column("y"), c.column("z"), run.styles[c.name], run.label(c),
+              f"controller:{c.name}") for c in run.controllers]
+    desired = style.KNOWN[style.DESIRED]
+    paths.append((reference.column("x_d"), reference.column("y_d"), reference.column("z_d"),
+                  desired, desired.label, style.DESIRED))
+    for x, y, z, look, label, gid in paths:
+        axes.plot(x, y, z, label=label, gid=gid, **look.plot_kwargs())
+        start = _first_finite(x, y, z)
+        if start is not None:
+            axes.plot(*([v] for v in start), marker="s" if gid == style.DESIRED else "o",
+                      markersize=6, linestyle="none", color=look.color,
+                      markerfacecolor="white", markeredgewidth=1.5, gid=f"start:{gid}")
+    axes.set_xlabel("x (m)")
+    axes.set_ylabel("y (m)")
+    axes.set_zlabel("z (m), depth")
+    axes.invert_zaxis()
+    axes.set_title(_title(run, "Tracking trajectory"))
+    starts = [Line2D([], [], marker="o", linestyle="none", color="#444444",
+                     markerfacecolor="white", label="start (○ vehicle, □ desired)")]
+    _figure_legend(figure, [axes], extra=starts, loc="lower center", ncol=3)
+    figure.subplots_adjust(left=0.02, right=0.98, top=0.93, bottom=0.16)
+    return figure
+
+
+def pose(run: Run) -> Figure:
+    """Paper Figs. 3/10/17: every pose component against the desired one."""
+    return _time_panels(run, "Pose tracking", POSE, POSE_SYMBOL, LENGTH_OR_ANGLE,
+                        desired=[f"{c}_d" for c in POSE])
+
+
+def pose_errors(run: Run) -> Figure:
+    """Paper Figs. 4/11/18: pose tracking errors e = eta - eta_d."""
+    return _time_panels(run, "Pose tracking errors", [f"e_{c}" for c in POSE],
+                        [f"e_{{{s}}}" for s in POSE_SYMBOL], LENGTH_OR_ANGLE)
+
+
+def control_inputs(run: Run) -> Figure:
+    """Paper Figs. 5/12/19: applied control force, with the actuator limits if any."""
+    return _time_panels(run, "Control inputs", [f"tau_{c}" for c in POSE],
+                        [rf"\tau_{{{s}}}" for s in POSE_SYMBOL], FORCE, steps=True,
+                        limits=run.scenario.get("tau_limits"))
+
+
+def velocities(run: Run) -> Figure:
+    """Paper Figs. 6/13/20: body velocity against the desired body velocity."""
+    return _time_panels(run, "Velocity tracking", VELOCITY, VELOCITY_SYMBOL, RATE,
+                        desired=[f"{c}_d" for c in VELOCITY])
+
+
+def velocity_errors(run: Run) -> Figure:
+    """Paper Figs. 7/14/21: body velocity error nu - nu_d."""
+    figure, panels = _five_panels(run, "Velocity tracking errors")
+    for i, (axes, component) in enumerate(zip(panels, VELOCITY)):
+        for controller in run.controllers:
+            error = controller.column(component) - controller.column(f"{component}_d")
+            _plot_controller(axes, run, controller, error)
+        symbol = VELOCITY_SYMBOL[i]
+        _decorate(axes, run, f"${symbol} - {symbol}_d$", RATE[i])
+    _figure_legend(figure, panels)
+    return figure
+
+
+def disturbance_observer(run: Run) -> Figure:
+    """Paper Figs. 8/15/22: true disturbance delta and the FDO's estimate z1."""
+    figure, panels = _five_panels(run, "Disturbance and FDO estimate")
+    observers = [c for c in run.controllers
+                 if any(np.isfinite(c.column(f"z1_{d}")).any() for d in POSE)]
+    reference = run.reference
+    truth = style.KNOWN[style.DESIRED]
+    for i, (axes, dof) in enumerate(zip(panels, POSE)):
+        for controller in observers:
+            look = run.styles[controller.name]
+            axes.plot(controller.column("t"), controller.column(f"z1_{dof}"),
+                      label=f"{run.label(controller)} estimate $z_1$",
+                      gid=f"controller:{controller.name}", **look.plot_kwargs())
+        axes.plot(reference.column("t"), reference.column(f"delta_{dof}"),
+                  label=r"true disturbance $\delta$", gid="delta", zorder=3,
+                  **truth.plot_kwargs())
+        _decorate(axes, run, rf"$\delta_{{{POSE_SYMBOL[i]}}}$", ACCELERATION[i])
+    _figure_legend(figure, panels)
+    return figure
+
+
+BUILDERS = {
+    "fig-trajectory-3d": trajectory_3d,
+    "fig-pose": pose,
+    "fig-pose-errors": pose_errors,
+    "fig-control-inputs": control_inputs,
+    "fig-velocities": velocities,
+    "fig-velocity-errors": velocity_errors,
+    "fig-disturbance-observer": disturbance_observer,
+}
+
+
+# --- layout helpers -------------------------------------------------------------------
+
+def _new_figure(size) -> Figure:
+    """An empty Figure on an Agg canvas."""
+    figure = Figure(figsize=size)
+    FigureCanvasAgg(figure)
+    return figure
+
+
+def _title(run: Run, what: str) -> str:
+    """Figure title: what it shows and which scenario."""
+    return f"{what} — {run.scenario.get('name', '')}".rstrip(" —")
+
+
+def _five_panels(run: Run, what: str):
+    """A Figure with five panels (x, y, z, theta, psi) on a 3x2 grid; the sixth cell is
+    left for the legend. Returns (figure, [five Axes])."""
+    figure = _new_figure((10, 8))
+    grid = figure.add_gridspec(3, 2, left=0.08, right=0.98, top=0.92, bottom=0.07,
+                               hspace=0.45, wspace=0.22)
+    panels = [figure.add_subplot(grid[i // 2, i % 2]) for i in range(5)]
+    for axes in panels[1:]:
+        axes.sharex(panels[0])
+    figure.suptitle(_title(run, what))
+    return figure, panels
+
+
+def _time_panels(run: Run, what: str, columns, symbols, units, desired=None,
+                 steps=False, limits=None) -> Figure:
+    """Five panels of ``columns`` against time, one line per controller, plus the desired
+    ``desired`` columns (from the reference controller) and dashed lines at +-``limits``
+    when given; ``steps`` draws values held until the next sample."""
+    figure, panels = _five_panels(run, what)
+    reference = run.reference
+    wanted = style.KNOWN[style.DESIRED]
+    for i, axes in enumerate(panels):
+        for controller in run.controllers:
+            _plot_controller(axes, run, controller, controller.column(columns[i]), steps)
+        if desired is not None:
+            axes.plot(reference.column("t"), reference.column(desired[i]), label=wanted.label,
+                      gid=style.DESIRED, zorder=3, **wanted.plot_kwargs())
+        if limits is not None and limits[i] is not None and np.isfinite(limits[i]):
+            for value in (limits[i], -limits[i]):
+                axes.axhline(value, label=style.LIMIT.label, gid="limit",
+                             **style.LIMIT.plot_kwargs())
+        _decorate(axes, run, f"${symbols[i]}$", units[i])
+    _figure_legend(figure, panels)
+    return figure
+
+
+def _plot_controller(axes, run: Run, controller, values, steps=False) -> None:
+    """One controller's time series in its fixed style."""
+    axes.plot(controller.column("t"), values, label=run.label(controller),
+              gid=f"controller:{controller.name}",
+              drawstyle="steps-post" if steps else "default",
+              **run.styles[controller.name].plot_kwargs())
+
+
+def _decorate(axes, run: Run, symbol: str, unit: str) -> None:
+    """Axis labels with units, time range of the scenario, shaded step windows."""
+    axes.set_xlabel(TIME_LABEL)
+    axes.set_ylabel(f"{symbol} ({unit})")
+    for start, end in run.step_windows:
+        axes.axvspan(start, end, color=style.STEP_WINDOW_COLOR, alpha=0.35, linewidth=0,
+                     zorder=0, label="step disturbance")
+    horizon = run.scenario.get("horizon_s")
+    if horizon:
+        axes.set_xlim(0, horizon)
+
+
+def _figure_legend(figure: Figure, panels, extra=(), loc=None, ncol=1) -> None:
+    """One legend for the whole figure: every distinct label of the panels, in order, in
+    the free sixth cell of the grid (or at ``loc``)."""
+    handles, labels = [], []
+    for axes in panels:
+        for handle, label in zip(*axes.get_legend_handles_labels()):
+            if label not in labels:
+                handles.append(handle)
+                labels.append(label)
+    handles += list(extra)
+    labels += [h.get_label() for h in extra]
+    if loc is None:
+        cell = panels[0].get_gridspec()[2, 1].get_position(figure)
+        figure.legend(handles, labels, loc="center", bbox_to_anchor=cell.bounds,
+                      bbox_transform=figure.transFigure, frameon=False, handlelength=3.5)
+    else:
+        figure.legend(handles, labels, loc=loc, ncol=ncol, frameon=False, handlelength=3.5)
+
+
+def _first_finite(*series):
+    """The first sample at which every series is finite, as a tuple, or None."""
+    finite = np.all([np.isfinite(s) for s in series], axis=0)
+    indices = np.flatnonzero(finite)
+    return None if indices.size == 0 else tuple(s[indices[0]] for s in series)
+
+
+# --- command line ---------------------------------------------------------------------
+
+def parse_formats(text: str) -> tuple:
+    """``png,svg`` -> ("png", "svg"); raises ValueError for an unknown format."""
+    formats = tuple(f.strip().lower() for f in text.split(",") if f.strip())
+    unknown = [f for f in formats if f not in FORMATS]
+    if unknown or not formats:
+        raise ValueError(f"unknown figure format(s) {unknown or text!r}; choose from "
+                         f"{', '.join(FORMATS)}")
+    return formats
+
+
+def main(argv=None) -> int:
+    """Command line: draw the figures of DIR, print a one-line summary."""
+    parser = argparse.ArgumentParser(prog="python3 -m uuvtrack.plots", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("dir", type=Path, help="output folder of `uuvtrack run` or `paper`")
+    parser.add_argument("--formats", default=",".join(FORMATS),
+                        help="comma-separated figure formats (default: png,svg)")
+    args = parser.parse_args(argv)
+    started = time.perf_counter()
+    try:
+        folders = render(args.dir, parse_formats(args.formats))
+    except (OSError, ValueError) as error:
+        print(f"uuvtrack.plots: error: {error}", file=sys.stderr)
+        return 1
+    print(f"figures: {len(paper_figures.FIGURES)} per folder, {len(folders)} folder(s), "
+          f"{time.perf_counter() - started:.1f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
