@@ -1,0 +1,87 @@
+cmake_minimum_required(VERSION 3.25)
+project(uuvtrack VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the Python extension links the library
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(UUVTRACK_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(UUVTRACK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(UUVTRACK_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+
+set(UUVTRACK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Werror)
+if(UUVTRACK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Built-in copies of the paper's scenarios, vehicle and tables, so that `uuvtrack paper`
+# runs anywhere on its defaults.
+include(cmake/EmbedFiles.cmake)
+embed_files(${CMAKE_BINARY_DIR}/generated/builtin_files.cpp
+  scenarios/paper/condition1.yaml
+  scenarios/paper/condition2.yaml
+  scenarios/paper/condition3.yaml
+  vehicles/paper-auv.yaml
+  data/paper-tables.csv)
+
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE UUVTRACK_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+configure_file(cmake/version.cpp.in ${CMAKE_BINARY_DIR}/generated/version.cpp @ONLY)
+
+add_library(uuvtrack
+  src/vehicle_model.cpp
+  src/signal.cpp
+  src/tracking_error.cpp
+  src/fdo.cpp
+  src/ntsmc.cpp
+  src/bsmc.cpp
+  src/controller_factory.cpp
+  src/scenario.cpp
+  src/scenario_loader.cpp
+  src/metrics.cpp
+  src/simulation.cpp
+  src/builtin.cpp
+  src/atomic_file.cpp
+  src/results_writer.cpp
+  src/paper_tables.cpp
+  ${CMAKE_BINARY_DIR}/generated/builtin_files.cpp
+  ${CMAKE_BINARY_DIR}/generated/version.cpp)
+add_library(uuvtrack::uuvtrack ALIAS uuvtrack)
+target_include_directories(uuvtrack PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(uuvtrack PUBLIC Eigen3::Eigen
+                               PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json PkgConfig::MUPARSER)
+target_compile_options(uuvtrack PRIVATE ${UUVTRACK_WARNINGS})
+
+add_executable(uuvtrack_cli apps/uuvtrack.cpp apps/progress.cpp apps/figures.cpp)
+set_target_properties(uuvtrack_cli PROPERTIES OUTPUT_NAME uuvtrack)
+target_link_libraries(uuvtrack_cli PRIVATE uuvtrack fmt::fmt CLI11::CLI11)
+target_compile_options(uuvtrack_cli PRIVATE ${UUVTRACK_WARNINGS})
+target_compile_definitions(uuvtrack_cli PRIVATE
+  UUVTRACK_PYTHON_DIR="${CMAKE_SOURCE_DIR}/python")
+
+install(TARGETS uuvtrack uuvtrack_cli EXPORT uuvtrackTargets)
+install(DIRECTORY include/ DESTINATION include)
+install(EXPORT uuvtrackTargets NAMESPACE uuvtrack:: DESTINATION lib/cmake/uuvtrack)
+
+if(UUVTRACK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(UUVTRACK_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

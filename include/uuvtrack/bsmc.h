@@ -1,0 +1,31 @@
+#pragma once
+/// Backstepping sliding mode control, the paper's second baseline (spec section 5):
+///   z1 = eta_e,  z2 = omega_e + c1 z1,
+///   J(eta) M^-1 tau = -Theta_e - c1 omega_e - z1 - c2 z2 - eps sign(z2)
+/// (sign replaced by sat(z2 / phi) when a boundary layer phi > 0 is set).
+/// With V = (z1'z1 + z2'z2)/2, V_dot = -c1|z1|^2 - c2|z2|^2 - eps|z2|_1 + z2' delta.
+
+#include "uuvtrack/controller.h"
+
+namespace uuvtrack {
+
+/// BSMC gains, per DOF.
+struct BsmcGains {
+  Vec5 c1 = Vec5::Constant(1.0);   ///< position error gain, 1/s
+  Vec5 c2 = Vec5::Constant(2.0);   ///< velocity error gain, 1/s
+  Vec5 eps = Vec5::Constant(1.0);  ///< switching gain, m/s^2 and rad/s^2
+  Vec5 phi = Vec5::Zero();         ///< boundary layer, m/s and rad/s; 0 means pure sign
+};
+
+class BsmcController final : public Controller {
+ public:
+  explicit BsmcController(const BsmcGains& gains) : gains_(gains) {}
+
+  void reset() override { s_.setZero(); }
+  Vec5 compute(const TrackingError& error) override;
+
+ private:
+  BsmcGains gains_;
+};
+
+}  // namespace uuvtrack

@@ -1,0 +1,40 @@
+#pragma once
+/// Finite-time disturbance observer, FDO (Eqs. 17-18): Levant's second-order robust exact
+/// differentiator run on the velocity error. z0 estimates omega_e, z1 estimates delta,
+/// z2 estimates delta_dot. Discretised with explicit Euler at the control period.
+
+#include "uuvtrack/types.h"
+
+namespace uuvtrack {
+
+/// FDO gains, per DOF (Eq. 18). The paper: beta1 = 2.2, beta2 = 2.6, beta3 = 0.8, L = 30.
+struct FdoGains {
+  Vec5 beta1 = Vec5::Constant(2.2);
+  Vec5 beta2 = Vec5::Constant(2.6);
+  Vec5 beta3 = Vec5::Constant(0.8);
+  Vec5 L = Vec5::Constant(30.0);  ///< bound on |delta_ddot|-like excitation, 1/s^3 scale
+};
+
+class FiniteTimeDisturbanceObserver {
+ public:
+  explicit FiniteTimeDisturbanceObserver(const FdoGains& gains) : gains_(gains) {}
+
+  /// Starts knowing the measured velocity error and nothing of the disturbance:
+  /// z0 = omega_e, z1 = z2 = 0.
+  void reset(const Vec5& omega_e);
+
+  /// One Euler step of Eq. 17 over dt (s). `input` is J(eta) M^-1 tau + Theta_e with tau the
+  /// force actually applied (after any limit), so that saturation is not read as disturbance.
+  void update(const Vec5& omega_e, const Vec5& input, double dt);
+
+  const Vec5& z0() const { return z0_; }
+  const Vec5& z1() const { return z1_; }  ///< estimate of delta, m/s^2 and rad/s^2
+  const Vec5& z2() const { return z2_; }
+  const FdoGains& gains() const { return gains_; }
+
+ private:
+  FdoGains gains_;
+  Vec5 z0_ = Vec5::Zero(), z1_ = Vec5::Zero(), z2_ = Vec5::Zero();
+};
+
+}  // namespace uuvtrack

@@ -1,0 +1,40 @@
+#pragma once
+/// Nonsingular terminal sliding mode control (Eqs. 19-23), with or without the FDO.
+///   s = eta_e + k sig^(q/p)(omega_e)                                   (Eq. 19)
+///   tau = -M J^-1 [ p/(q k) sig^(2-q/p)(omega_e) + z1 + Theta_e + kappa sig^alpha(s) ]
+/// FDO-NTSMC takes z1 from the observer; NTSMC (the paper's first baseline) uses z1 = 0.
+
+#include <optional>
+
+#include "uuvtrack/controller.h"
+#include "uuvtrack/fdo.h"
+
+namespace uuvtrack {
+
+/// NTSMC gains, per DOF. The paper: q = 7, p = 5, k = 2, alpha = 0.7, kappa = 3.6.
+struct NtsmcGains {
+  Vec5 p = Vec5::Constant(5.0);      ///< odd positive integer
+  Vec5 q = Vec5::Constant(7.0);      ///< odd positive integer, 1 < q/p < 2
+  Vec5 k = Vec5::Constant(2.0);      ///< surface gain, s^(q/p) scale
+  Vec5 alpha = Vec5::Constant(0.7);  ///< reaching-law power, 0 < alpha < 1
+  Vec5 kappa = Vec5::Constant(3.6);  ///< reaching-law gain
+};
+
+class NtsmcController final : public Controller {
+ public:
+  /// With `fdo` set this is FDO-NTSMC; without, plain NTSMC.
+  NtsmcController(const NtsmcGains& gains, const std::optional<FdoGains>& fdo);
+
+  void reset() override;
+  Vec5 compute(const TrackingError& error) override;
+  void applied(const TrackingError& error, const Vec5& tau, double dt) override;
+  const Vec5* disturbance_estimate() const override { return fdo_ ? &fdo_->z1() : nullptr; }
+
+ private:
+  NtsmcGains gains_;
+  Vec5 q_over_p_;
+  std::optional<FiniteTimeDisturbanceObserver> fdo_;
+  bool fdo_started_ = false;
+};
+
+}  // namespace uuvtrack

@@ -1,0 +1,38 @@
+#pragma once
+/// Loading and validating scenario and vehicle files (YAML). Every problem is an InputError
+/// naming the file, the key, the line, the value and what was expected; nothing is guessed.
+/// The formats are documented in README.md ("Scenario files", "Vehicle files").
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "uuvtrack/input_error.h"
+#include "uuvtrack/scenario.h"
+
+namespace uuvtrack {
+
+/// Returns a file's text, or nullopt when it cannot be read.
+using FileReader = std::function<std::optional<std::string>(const std::filesystem::path&)>;
+
+/// Reads from the file system.
+std::optional<std::string> read_text_file(const std::filesystem::path& path);
+
+/// A scenario from a file; its `vehicle:` path is relative to the file's folder.
+Scenario load_scenario_file(const std::filesystem::path& path);
+
+/// A scenario from YAML (or JSON) text. `origin` names it in messages; relative vehicle
+/// paths are resolved against `base_dir` and read with `reader`.
+Scenario load_scenario_text(const std::string& text, const std::string& origin,
+                            const std::filesystem::path& base_dir,
+                            const FileReader& reader = read_text_file);
+
+VehicleParameters load_vehicle_file(const std::filesystem::path& path);
+VehicleParameters load_vehicle_text(const std::string& text, const std::string& origin);
+
+/// What a YAML file holds, judged by its top-level keys: "vehicle" or "scenario".
+/// Throws InputError when it is neither or does not parse.
+std::string detect_file_kind(const std::filesystem::path& path);
+
+}  // namespace uuvtrack

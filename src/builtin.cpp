@@ -1,0 +1,36 @@
+#include "uuvtrack/builtin.h"
+
+#include <fmt/format.h>
+
+#include <map>
+
+#include "uuvtrack/scenario_loader.h"
+
+namespace uuvtrack {
+
+namespace detail {
+const std::map<std::string, std::string_view>& builtin_files();  // generated
+}
+
+std::optional<std::string_view> builtin_file(const std::string& relative_path) {
+  const auto& files = detail::builtin_files();
+  const auto it = files.find(relative_path);
+  if (it == files.end()) return std::nullopt;
+  return it->second;
+}
+
+Scenario builtin_paper_scenario(int condition) {
+  const std::string path = fmt::format("scenarios/paper/condition{}.yaml", condition);
+  const std::optional<std::string_view> text = builtin_file(path);
+  if (!text) throw InputError(fmt::format("no built-in scenario for paper condition {}", condition));
+  const FileReader reader = [](const std::filesystem::path& p) -> std::optional<std::string> {
+    const auto t = builtin_file(p.lexically_normal().generic_string());
+    if (!t) return std::nullopt;
+    return std::string(*t);
+  };
+  Scenario s = load_scenario_text(std::string(*text), "(built-in) " + path, "scenarios/paper", reader);
+  s.file = path;
+  return s;
+}
+
+}  // namespace uuvtrack

@@ -1,0 +1,38 @@
+#include "uuvtrack/ntsmc.h"
+
+namespace uuvtrack {
+
+NtsmcController::NtsmcController(const NtsmcGains& gains, const std::optional<FdoGains>& fdo)
+    : gains_(gains), q_over_p_(gains.q.cwiseQuotient(gains.p)) {
+  if (fdo) fdo_.emplace(*fdo);
+}
+
+void NtsmcController::reset() {
+  fdo_started_ = false;
+  s_.setZero();
+  if (fdo_) fdo_->reset(Vec5::Zero());
+}
+
+Vec5 NtsmcController::compute(const TrackingError& e) {
+  if (fdo_ && !fdo_started_) {
+    fdo_->reset(e.omega_e);  // z0(0) = omega_e(0), z1(0) = z2(0) = 0
+    fdo_started_ = true;
+  }
+  Vec5 a;  // the commanded J M^-1 tau, m/s^2 and rad/s^2
+  for (int i = 0; i < kDofs; ++i) {
+    const double r = q_over_p_[i];
+    const double we = e.omega_e[i];
+    s_[i] = e.eta_e[i] + gains_.k[i] * sig(we, r);  // Eq. 19
+    const double z1 = fdo_ ? fdo_->z1()[i] : 0.0;
+    const double equivalent = sig(we, 2.0 - r) / (r * gains_.k[i]) + z1 + e.Theta_e[i];  // Eq. 22
+    const double reaching = gains_.kappa[i] * sig(s_[i], gains_.alpha[i]);                // Eq. 23
+    a[i] = -(equivalent + reaching);
+  }
+  return e.force_for(a);
+}
+
+void NtsmcController::applied(const TrackingError& e, const Vec5& tau, double dt) {
+  if (fdo_) fdo_->update(e.omega_e, e.acceleration_of(tau) + e.Theta_e, dt);
+}
+
+}  // namespace uuvtrack

@@ -1,0 +1,526 @@
+#include "uuvtrack/scenario_loader.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <vector>
+
+namespace uuvtrack {
+
+namespace {
+
+/// Where we are in a file, for messages: "file:line: key 'a.b' ...".
+struct Where {
+  std::string file;
+  std::string key;  // dotted path from the root, e.g. "controllers.bsmc.c1"
+
+  Where child(const std::string& name) const { return {file, key.empty() ? name : key + "." + name}; }
+  Where index(size_t i) const { return {file, fmt::format("{}[{}]", key, i)}; }
+};
+
+std::string location(const Where& w, const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  if (mark.line >= 0) return fmt::format("{}:{}", w.file, mark.line + 1);
+  return w.file;
+}
+
+/// The node's value as the user wrote it, shortened.
+std::string shown(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "(nothing)";
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  std::string text = YAML::Dump(node);
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  if (text.size() > 60) text = text.substr(0, 57) + "...";
+  return node.IsSequence() ? "a list " + text : "a map " + text;
+}
+
+[[noreturn]] void fail(const Where& w, const YAML::Node& node, const std::string& expected) {
+  throw InputError(fmt::format("{}: key '{}': value {}: expected {}", location(w, node), w.key,
+                               shown(node), expected));
+}
+
+[[noreturn]] void fail_missing(const Where& parent, const YAML::Node& parent_node,
+                               const std::string& name, const std::string& expected) {
+  const Where w = parent.child(name);
+  throw InputError(fmt::format("{}: key '{}' is missing: expected {}", location(parent, parent_node),
+                               w.key, expected));
+}
+
+void require_map(const Where& w, const YAML::Node& node) {
+  if (!node.IsMap()) fail(w, node, "a map of keys");
+}
+
+/// Rejects keys outside `allowed` (typos must not be silently ignored).
+void check_keys(const Where& w, const YAML::Node& node, const std::vector<std::string>& allowed) {
+  require_map(w, node);
+  for (const auto& item : node) {
+    const std::string key = item.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string list;
+      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw InputError(fmt::format("{}: unknown key '{}': expected one of: {}",
+                                   location(w, item.first), w.child(key).key, list));
+    }
+  }
+}
+
+/// A finite number, written as a number or a constant expression such as "0.2*pi".
+double number(const Where& w, const YAML::Node& node) {
+  if (!node.IsScalar()) fail(w, node, "a number");
+  const std::string& text = node.Scalar();
+  double value = 0;
+  try {
+    value = node.as<double>();
+  } catch (const YAML::Exception&) {
+    try {
+      value = evaluate_constant(text);
+    } catch (const std::invalid_argument&) {
+      fail(w, node, "a number (or a constant expression such as 0.2*pi)");
+    }
+  }
+  if (!std::isfinite(value)) fail(w, node, "a finite number");
+  return value;
+}
+
+using Check = std::function<bool(double)>;
+const Check kAny = [](double) { return true; };
+const Check kPositive = [](double v) { return v > 0; };
+const Check kNonNegative = [](double v) { return v >= 0; };
+
+double checked_number(const Where& w, const YAML::Node& node, const Check& ok,
+                      const std::string& expected) {
+  const double v = number(w, node);
+  if (!ok(v)) fail(w, node, expected);
+  return v;
+}
+
+/// A list of exactly five numbers, one per DOF.
+Vec5 vec5(const Where& w, const YAML::Node& node, const Check& ok = kAny,
+          const std::string& expected = "numbers") {
+  if (!node.IsSequence() || node.size() != kDofs)
+    fail(w, node, fmt::format("a list of 5 {} (x, y, z, theta, psi)", expected));
+  Vec5 v;
+  for (size_t i = 0; i < kDofs; ++i) v[static_cast<int>(i)] = checked_number(w.index(i), node[i], ok, expected);
+  return v;
+}
+
+/// A per-DOF gain: one number for all five DOF, or a list of five.
+Vec5 gain(const Where& w, const YAML::Node& node, const Check& ok, const std::string& expected) {
+  if (node.IsSequence()) return vec5(w, node, ok, expected);
+  return Vec5::Constant(checked_number(w, node, ok, expected + " (or a list of 5)"));
+}
+
+/// Reads an optional per-DOF gain into `out`; absent keeps the default.
+void optional_gain(const Where& parent, const YAML::Node& node, const std::string& name, Vec5& out,
+                   const Check& ok, const std::string& expected) {
+  if (node[name]) out = gain(parent.child(name), node[name], ok, expected);
+}
+
+std::string scalar_text(const YAML::Node& node) { return node.IsScalar() ? node.Scalar() : ""; }
+
+// ---- signals ---------------------------------------------------------------------------
+
+SignalTerm periodic_term(const Where& w, const YAML::Node& node, bool squared) {
+  check_keys(w, node, {"a", "w", "phi"});
+  if (!node["a"]) fail_missing(w, node, "a", "the amplitude");
+  if (!node["w"]) fail_missing(w, node, "w", "the angular frequency in rad/s, e.g. 0.2*pi");
+  const double a = number(w.child("a"), node["a"]);
+  const double omega = number(w.child("w"), node["w"]);
+  const double phi = node["phi"] ? number(w.child("phi"), node["phi"]) : 0.0;
+  const std::string phi_text = node["phi"] ? scalar_text(node["phi"]) : "0";
+  return squared ? cos2_term(a, omega, phi, scalar_text(node["a"]), scalar_text(node["w"]), phi_text)
+                 : cos_term(a, omega, phi, scalar_text(node["a"]), scalar_text(node["w"]), phi_text);
+}
+
+SignalTerm expression(const Where& w, const YAML::Node& node) {
+  if (!node.IsScalar()) fail(w, node, "an expression in t, e.g. \"0.3*cos(0.2*pi*t - pi/3)\"");
+  try {
+    return expression_term(node.Scalar());
+  } catch (const std::invalid_argument& e) {
+    fail(w, node, fmt::format("an expression in t (muParser says: {})", e.what()));
+  }
+}
+
+SignalTerm term(const Where& w, const YAML::Node& node) {
+  if (node.IsScalar()) {
+    // A plain or constant-expression number is a constant; anything else an expression in t.
+    try {
+      return constant_term(node.as<double>(), node.Scalar());
+    } catch (const YAML::Exception&) {
+    }
+    try {
+      return constant_term(evaluate_constant(node.Scalar()), node.Scalar());
+    } catch (const std::invalid_argument&) {
+    }
+    return expression(w, node);
+  }
+  const std::string expected =
+      "a number, an expression in t, or one of {constant: a}, {cos: {a, w, phi}}, "
+      "{cos2: {a, w, phi}}, {expr: \"...\"}";
+  if (!node.IsMap() || node.size() != 1) fail(w, node, expected);
+  const std::string kind = node.begin()->first.as<std::string>();
+  const YAML::Node body = node.begin()->second;
+  const Where wk = w.child(kind);
+  if (kind == "constant") return constant_term(number(wk, body), scalar_text(body));
+  if (kind == "cos") return periodic_term(wk, body, false);
+  if (kind == "cos2") return periodic_term(wk, body, true);
+  if (kind == "expr") return expression(wk, body);
+  fail(w, node, expected);
+}
+
+Signal signal(const Where& w, const YAML::Node& node) {
+  std::vector<SignalTerm> terms;
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) terms.push_back(term(w.index(i), node[i]));
+  } else {
+    terms.push_back(term(w, node));
+  }
+  for (const SignalTerm& t : terms)
+    if (!std::isfinite(t(0.0))) fail(w, node, "a signal that is finite at t = 0");
+  return Signal(std::move(terms));
+}
+
+VectorSignal vector_signal(const Where& w, const YAML::Node& node) {
+  if (!node.IsSequence() || node.size() != kDofs)
+    fail(w, node, "a list of 5 signals (x, y, z, theta, psi)");
+  std::array<Signal, kDofs> c;
+  for (size_t i = 0; i < kDofs; ++i) c[i] = signal(w.index(i), node[i]);
+  return VectorSignal(std::move(c));
+}
+
+// ---- sections --------------------------------------------------------------------------
+
+SimulationOptions simulation_options(const Where& w, const YAML::Node& node) {
+  SimulationOptions o;
+  if (!node) return o;  // the spec's defaults, on purpose
+  check_keys(w, node, {"horizon", "plant_step", "control_period", "log_decimation", "settling_time"});
+  if (node["horizon"])
+    o.horizon_s = checked_number(w.child("horizon"), node["horizon"], kPositive, "a positive time in s");
+  if (node["plant_step"])
+    o.plant_step_s = checked_number(w.child("plant_step"), node["plant_step"], kPositive,
+                                    "a positive step in s");
+  if (node["control_period"])
+    o.control_period_s = checked_number(w.child("control_period"), node["control_period"],
+                                        kPositive, "a positive period in s");
+  if (node["log_decimation"]) {
+    const Where wl = w.child("log_decimation");
+    const double n = number(wl, node["log_decimation"]);
+    if (n < 1 || n != std::floor(n) || n > 1e9) fail(wl, node["log_decimation"], "a whole number >= 1");
+    o.log_decimation = static_cast<int>(n);
+  }
+  if (node["settling_time"])
+    o.settling_time_s = checked_number(w.child("settling_time"), node["settling_time"],
+                                       kNonNegative, "a time >= 0 in s");
+  const double ratio = o.control_period_s / o.plant_step_s;
+  if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+    const YAML::Node at = node["control_period"] ? node["control_period"] : node;
+    fail(w.child("control_period"), at,
+         fmt::format("a whole multiple of plant_step = {} s (got {} steps)", o.plant_step_s, ratio));
+  }
+  if (o.horizon_s < o.control_period_s)
+    fail(w.child("horizon"), node["horizon"] ? node["horizon"] : node,
+         fmt::format("at least one control period ({} s)", o.control_period_s));
+  return o;
+}
+
+InitialState initial_state(const Where& w, const YAML::Node& node) {
+  if (!node) fail_missing(w, YAML::Node(), "initial", "a map with eta, eta_d (and nu, nu_d)");
+  const Where wi = w.child("initial");
+  check_keys(wi, node, {"eta", "nu", "eta_d", "nu_d"});
+  InitialState s;
+  if (!node["eta"]) fail_missing(wi, node, "eta", "the initial pose [x, y, z, theta, psi] in m, rad");
+  if (!node["eta_d"]) fail_missing(wi, node, "eta_d", "the initial desired pose in m, rad");
+  s.eta = vec5(wi.child("eta"), node["eta"]);
+  s.eta_d = vec5(wi.child("eta_d"), node["eta_d"]);
+  if (node["nu"]) s.nu = vec5(wi.child("nu"), node["nu"]);
+  if (node["nu_d"]) s.nu_d = vec5(wi.child("nu_d"), node["nu_d"]);
+  for (const auto& [name, eta] : {std::pair{"eta", s.eta}, std::pair{"eta_d", s.eta_d}})
+    if (std::abs(eta[3]) >= 89.0 * M_PI / 180.0)
+      fail(wi.child(name), node[name], "|theta| below 89 deg (J is singular at 90 deg)");
+  return s;
+}
+
+Disturbance disturbance(const Where& w, const YAML::Node& node) {
+  Disturbance d;
+  if (!node) return d;  // no disturbance
+  check_keys(w, node, {"delta", "steps"});
+  if (node["delta"]) d.delta = vector_signal(w.child("delta"), node["delta"]);
+  if (const YAML::Node steps = node["steps"]) {
+    const Where ws = w.child("steps");
+    if (!steps.IsSequence()) fail(ws, steps, "a list of {start, end, value} windows");
+    for (size_t i = 0; i < steps.size(); ++i) {
+      const Where wi = ws.index(i);
+      const YAML::Node s = steps[i];
+      check_keys(wi, s, {"start", "end", "value"});
+      for (const char* k : {"start", "end", "value"})
+        if (!s[k]) fail_missing(wi, s, k, "start and end in s, value a list of 5");
+      StepWindow step;
+      step.start_s = checked_number(wi.child("start"), s["start"], kNonNegative, "a time >= 0 in s");
+      step.end_s = number(wi.child("end"), s["end"]);
+      if (step.end_s <= step.start_s) fail(wi.child("end"), s["end"], "a time after start");
+      step.value = vec5(wi.child("value"), s["value"]);
+      d.steps.push_back(step);
+    }
+  }
+  return d;
+}
+
+std::optional<Vec5> actuator_limits(const Where& w, const YAML::Node& node) {
+  if (!node || node.IsNull()) return std::nullopt;
+  check_keys(w, node, {"tau_max"});
+  if (!node["tau_max"] || node["tau_max"].IsNull()) return std::nullopt;
+  return vec5(w.child("tau_max"), node["tau_max"], kPositive, "positive limits (N, N m)");
+}
+
+const std::string kOddInteger = "an odd positive integer";
+bool odd_positive_integer(double v) { return v > 0 && v == std::floor(v) && std::fmod(v, 2.0) == 1.0; }
+
+NtsmcGains ntsmc_gains(const Where& w, const YAML::Node& node) {
+  NtsmcGains g;
+  if (!node || node.IsNull()) return g;
+  check_keys(w, node, {"p", "q", "k", "alpha", "kappa"});
+  optional_gain(w, node, "p", g.p, odd_positive_integer, kOddInteger);
+  optional_gain(w, node, "q", g.q, odd_positive_integer, kOddInteger);
+  optional_gain(w, node, "k", g.k, kPositive, "a positive gain");
+  optional_gain(w, node, "alpha", g.alpha, [](double v) { return v > 0 && v < 1; },
+                "a number in (0, 1)");
+  optional_gain(w, node, "kappa", g.kappa, kPositive, "a positive gain");
+  for (int i = 0; i < kDofs; ++i) {
+    const double r = g.q[i] / g.p[i];
+    if (!(r > 1 && r < 2)) {
+      const YAML::Node at = node["q"] ? node["q"] : node;
+      fail(w.child("q"), at, fmt::format("q/p in (1, 2) (got q/p = {}/{} = {} for {})", g.q[i],
+                                         g.p[i], r, kPoseNames[static_cast<size_t>(i)]));
+    }
+  }
+  return g;
+}
+
+FdoGains fdo_gains(const Where& w, const YAML::Node& node) {
+  FdoGains g;
+  if (!node || node.IsNull()) return g;
+  check_keys(w, node, {"beta1", "beta2", "beta3", "L"});
+  optional_gain(w, node, "beta1", g.beta1, kPositive, "a positive gain");
+  optional_gain(w, node, "beta2", g.beta2, kPositive, "a positive gain");
+  optional_gain(w, node, "beta3", g.beta3, kPositive, "a positive gain");
+  optional_gain(w, node, "L", g.L, kPositive, "a positive gain");
+  return g;
+}
+
+BsmcGains bsmc_gains(const Where& w, const YAML::Node& node) {
+  BsmcGains g;
+  if (!node || node.IsNull()) return g;
+  check_keys(w, node, {"c1", "c2", "eps", "phi"});
+  optional_gain(w, node, "c1", g.c1, kPositive, "a positive gain");
+  optional_gain(w, node, "c2", g.c2, kPositive, "a positive gain");
+  optional_gain(w, node, "eps", g.eps, kNonNegative, "a gain >= 0");
+  optional_gain(w, node, "phi", g.phi, kNonNegative, "a boundary layer >= 0 (0: pure sign)");
+  return g;
+}
+
+std::string known_types() {
+  std::string list;
+  for (const std::string& t : controller_types()) list += (list.empty() ? "" : ", ") + t;
+  return list;
+}
+
+std::vector<ControllerConfig> controllers(const Where& w, const YAML::Node& node) {
+  if (!node) fail_missing(Where{w.file, ""}, YAML::Node(), "controllers",
+                          "a map of controllers to compare, e.g. fdo-ntsmc, ntsmc, bsmc");
+  if (!node.IsMap() || node.size() == 0) fail(w, node, "a map of controller names to their gains");
+  std::vector<ControllerConfig> out;
+  for (const auto& item : node) {
+    const std::string name = item.first.as<std::string>();
+    const Where wc = w.child(name);
+    const YAML::Node body = item.second;
+    ControllerConfig c;
+    c.name = name;
+    c.type = name;
+    if (!body.IsNull()) {
+      require_map(wc, body);
+      if (body["type"]) c.type = body["type"].as<std::string>();
+    }
+    if (!is_controller_type(c.type)) {
+      const YAML::Node at = (!body.IsNull() && body["type"]) ? body["type"] : item.first;
+      throw InputError(fmt::format("{}: key '{}': unknown controller '{}': expected one of: {}",
+                                   location(wc, at), wc.key, c.type, known_types()));
+    }
+    if (!body.IsNull()) {
+      std::vector<std::string> allowed{"type"};
+      if (c.type == "bsmc") allowed.push_back("bsmc");
+      if (c.type == "ntsmc" || c.type == "fdo-ntsmc") allowed.push_back("ntsmc");
+      if (c.type == "fdo-ntsmc") allowed.push_back("fdo");
+      check_keys(wc, body, allowed);
+      c.ntsmc = ntsmc_gains(wc.child("ntsmc"), body["ntsmc"]);
+      c.fdo = fdo_gains(wc.child("fdo"), body["fdo"]);
+      c.bsmc = bsmc_gains(wc.child("bsmc"), body["bsmc"]);
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::string& origin) {
+  try {
+    YAML::Node root = YAML::Load(text);
+    if (!root.IsMap())
+      throw InputError(fmt::format("{}: expected a YAML map of keys at the top level, got {}", origin,
+                                   root.IsNull() ? "an empty file" : shown(root)));
+    return root;
+  } catch (const YAML::ParserException& e) {
+    throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", origin, e.mark.line + 1,
+                                 e.mark.column + 1, e.msg));
+  }
+}
+
+std::string read_or_fail(const std::filesystem::path& path, const FileReader& reader,
+                         const std::string& what) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(fmt::format("{}: cannot read the {}: it is a directory", path.string(), what));
+  std::optional<std::string> text = reader(path);
+  if (!text)
+    throw InputError(fmt::format("{}: cannot read the {}: {}", path.string(), what,
+                                 std::filesystem::exists(path, ec) ? "permission denied or unreadable"
+                                                                   : "no such file"));
+  return *text;
+}
+
+VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& origin) {
+  const Where w{origin, ""};
+  const std::vector<std::string> fields{
+      "m",    "I_y",  "I_z",  "X_udot", "Y_vdot", "Z_wdot", "M_qdot", "N_rdot", "X_u",
+      "Y_v",  "Z_w",  "M_q",  "N_r",    "X_uu",   "Y_vv",   "Z_ww",   "M_qq",   "N_rr",
+      "W",    "B",    "z_B"};
+  std::vector<std::string> allowed = fields;
+  allowed.insert(allowed.end(), {"name", "source"});
+  check_keys(w, root, allowed);
+  for (const std::string& f : fields)
+    if (!root[f]) fail_missing(w, root, f, "every parameter of the vehicle (see README, Vehicle files)");
+  VehicleParameters p;
+  p.name = root["name"] ? root["name"].as<std::string>() : std::filesystem::path(origin).stem().string();
+  p.source = root["source"] ? root["source"].as<std::string>() : "";
+  auto get = [&](const std::string& k, const Check& ok, const std::string& expected) {
+    return checked_number(w.child(k), root[k], ok, expected);
+  };
+  p.m = get("m", kPositive, "a positive mass in kg");
+  p.I_y = get("I_y", kPositive, "a positive moment of inertia in kg m^2");
+  p.I_z = get("I_z", kPositive, "a positive moment of inertia in kg m^2");
+  const Check non_positive = [](double v) { return v <= 0; };
+  const std::string damping = "a damping derivative <= 0 (Fossen's sign convention)";
+  p.X_udot = get("X_udot", kAny, "a number");
+  p.Y_vdot = get("Y_vdot", kAny, "a number");
+  p.Z_wdot = get("Z_wdot", kAny, "a number");
+  p.M_qdot = get("M_qdot", kAny, "a number");
+  p.N_rdot = get("N_rdot", kAny, "a number");
+  p.X_u = get("X_u", non_positive, damping);
+  p.Y_v = get("Y_v", non_positive, damping);
+  p.Z_w = get("Z_w", non_positive, damping);
+  p.M_q = get("M_q", non_positive, damping);
+  p.N_r = get("N_r", non_positive, damping);
+  p.X_uu = get("X_uu", non_positive, damping);
+  p.Y_vv = get("Y_vv", non_positive, damping);
+  p.Z_ww = get("Z_ww", non_positive, damping);
+  p.M_qq = get("M_qq", non_positive, damping);
+  p.N_rr = get("N_rr", non_positive, damping);
+  p.W = get("W", kNonNegative, "a weight >= 0 in N");
+  p.B = get("B", kNonNegative, "a buoyancy >= 0 in N");
+  p.z_B = get("z_B", kAny, "a number");
+  // M must be positive definite: m - X_udot > 0 etc.
+  const std::vector<std::pair<std::string, double>> inertia{{"X_udot", p.m - p.X_udot},
+                                                            {"Y_vdot", p.m - p.Y_vdot},
+                                                            {"Z_wdot", p.m - p.Z_wdot},
+                                                            {"M_qdot", p.I_y - p.M_qdot},
+                                                            {"N_rdot", p.I_z - p.N_rdot}};
+  for (const auto& [key, value] : inertia)
+    if (value <= 0)
+      fail(w.child(key), root[key],
+           fmt::format("an added mass that keeps M positive (m or I minus it is {})", value));
+  return p;
+}
+
+}  // namespace
+
+std::optional<std::string> read_text_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return std::nullopt;
+  return ss.str();
+}
+
+VehicleParameters load_vehicle_text(const std::string& text, const std::string& origin) {
+  return vehicle_from_node(parse_yaml(text, origin), origin);
+}
+
+VehicleParameters load_vehicle_file(const std::filesystem::path& path) {
+  return load_vehicle_text(read_or_fail(path, read_text_file, "vehicle file"), path.string());
+}
+
+Scenario load_scenario_text(const std::string& text, const std::string& origin,
+                            const std::filesystem::path& base_dir, const FileReader& reader) {
+  const YAML::Node root = parse_yaml(text, origin);
+  const Where w{origin, ""};
+  check_keys(w, root, {"name", "description", "vehicle", "simulation", "initial", "reference",
+                       "disturbance", "actuator", "controllers"});
+  Scenario s;
+  s.file = origin;
+  s.source_text = text;
+  s.name = root["name"] ? root["name"].as<std::string>() : std::filesystem::path(origin).stem().string();
+  s.description = root["description"] ? root["description"].as<std::string>() : "";
+
+  const YAML::Node vehicle = root["vehicle"];
+  if (!vehicle) fail_missing(w, root, "vehicle", "a vehicle file path, or a map of its parameters");
+  if (vehicle.IsScalar()) {
+    const std::filesystem::path path = (base_dir / vehicle.Scalar()).lexically_normal();
+    s.vehicle_file = path.string();
+    try {
+      s.vehicle = load_vehicle_text(read_or_fail(path, reader, "vehicle file"), path.string());
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{} (vehicle of {}:{})", e.what(), origin, vehicle.Mark().line + 1));
+    }
+  } else if (vehicle.IsMap()) {
+    s.vehicle_file = origin;
+    s.vehicle = vehicle_from_node(vehicle, origin);
+  } else {
+    fail(w.child("vehicle"), vehicle, "a vehicle file path, or a map of its parameters");
+  }
+
+  s.simulation = simulation_options(w.child("simulation"), root["simulation"]);
+  s.initial = initial_state(w, root["initial"]);
+
+  const YAML::Node reference = root["reference"];
+  if (!reference) fail_missing(w, root, "reference", "a map with tau_d, the input of Eq. 11");
+  check_keys(w.child("reference"), reference, {"tau_d"});
+  if (!reference["tau_d"])
+    fail_missing(w.child("reference"), reference, "tau_d", "a list of 5 signals (N, N m)");
+  s.tau_d = vector_signal(w.child("reference.tau_d"), reference["tau_d"]);
+
+  s.disturbance = disturbance(w.child("disturbance"), root["disturbance"]);
+  s.tau_max = actuator_limits(w.child("actuator"), root["actuator"]);
+  s.controllers = controllers(w.child("controllers"), root["controllers"]);
+  return s;
+}
+
+Scenario load_scenario_file(const std::filesystem::path& path) {
+  return load_scenario_text(read_or_fail(path, read_text_file, "scenario file"), path.string(),
+                            path.parent_path());
+}
+
+std::string detect_file_kind(const std::filesystem::path& path) {
+  const YAML::Node root = parse_yaml(read_or_fail(path, read_text_file, "file"), path.string());
+  if (root["controllers"] || root["reference"] || root["initial"]) return "scenario";
+  if (root["m"] || root["X_udot"] || root["W"]) return "vehicle";
+  throw InputError(fmt::format(
+      "{}: neither a scenario (keys controllers, reference, initial) nor a vehicle file "
+      "(keys m, I_y, X_udot, ...)",
+      path.string()));
+}
+
+}  // namespace uuvtrack

@@ -1,0 +1,145 @@
+#include "uuvtrack/signal.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <muParser.h>
+#include <numbers>
+#include <stdexcept>
+
+namespace uuvtrack {
+
+/// muParser compiles the expression to bytecode once; Eval() reuses it. The variable t lives
+/// inside the object, so an Expression must not be evaluated from two threads at once.
+class Expression {
+ public:
+  explicit Expression(const std::string& text, bool allow_t) {
+    try {
+      parser_.DefineConst("pi", std::numbers::pi);
+      parser_.DefineConst("e", std::numbers::e);
+      if (allow_t) parser_.DefineVar("t", &t_);
+      parser_.SetExpr(text);
+      parser_.Eval();  // forces the parse so errors surface at load time
+    } catch (const mu::Parser::exception_type& e) {
+      throw std::invalid_argument(e.GetMsg());
+    }
+  }
+  double operator()(double t) const {
+    t_ = t;
+    return parser_.Eval();
+  }
+
+ private:
+  mutable double t_ = 0;
+  mu::Parser parser_;
+};
+
+double SignalTerm::operator()(double t) const {
+  switch (kind) {
+    case Kind::Constant:
+      return a;
+    case Kind::Cos:
+      return a * std::cos(w * t + phi);
+    case Kind::Cos2: {
+      const double c = std::cos(w * t + phi);
+      return a * c * c;
+    }
+    case Kind::Expression:
+      return (*expression)(t);
+  }
+  return 0.0;
+}
+
+namespace {
+
+/// "a*cos(w*t + phi)" from the user's own text, leaving out a zero phase.
+std::string periodic_text(const std::string& fn, const std::string& a, const std::string& w,
+                          const std::string& phi, double phi_value) {
+  std::string arg = w + "*t";
+  if (phi_value != 0.0) {
+    if (!phi.empty() && phi.front() == '-')
+      arg += " - " + phi.substr(1);
+    else
+      arg += " + " + phi;
+  }
+  return fmt::format("{}*{}({})", a, fn, arg);
+}
+
+}  // namespace
+
+SignalTerm constant_term(double a, const std::string& a_text) {
+  SignalTerm term;
+  term.kind = SignalTerm::Kind::Constant;
+  term.a = a;
+  term.text = a_text;
+  return term;
+}
+
+SignalTerm cos_term(double a, double w, double phi, const std::string& a_text,
+                    const std::string& w_text, const std::string& phi_text) {
+  SignalTerm term{SignalTerm::Kind::Cos, a, w, phi, nullptr, ""};
+  term.text = periodic_text("cos", a_text, w_text, phi_text, phi);
+  return term;
+}
+
+SignalTerm cos2_term(double a, double w, double phi, const std::string& a_text,
+                     const std::string& w_text, const std::string& phi_text) {
+  SignalTerm term{SignalTerm::Kind::Cos2, a, w, phi, nullptr, ""};
+  term.text = periodic_text("cos^2", a_text, w_text, phi_text, phi);
+  return term;
+}
+
+SignalTerm expression_term(const std::string& text) {
+  SignalTerm term;
+  term.kind = SignalTerm::Kind::Expression;
+  term.expression = std::make_shared<const Expression>(text, true);
+  term.text = text;
+  return term;
+}
+
+double evaluate_constant(const std::string& text) {
+  return Expression(text, false)(0.0);
+}
+
+double Signal::operator()(double t) const {
+  double sum = 0.0;
+  for (const SignalTerm& term : terms_) sum += term(t);
+  return sum;
+}
+
+std::string Signal::describe() const {
+  if (terms_.empty()) return "0";
+  std::string out;
+  for (const SignalTerm& term : terms_) {
+    if (!out.empty()) out += " + ";
+    out += term.text;
+  }
+  return out;
+}
+
+bool Signal::uses_expressions() const {
+  for (const SignalTerm& term : terms_)
+    if (term.kind == SignalTerm::Kind::Expression) return true;
+  return false;
+}
+
+Vec5 VectorSignal::operator()(double t) const {
+  Vec5 out;
+  for (int i = 0; i < kDofs; ++i) out[i] = c_[static_cast<size_t>(i)](t);
+  return out;
+}
+
+std::array<std::string, kDofs> VectorSignal::describe() const {
+  std::array<std::string, kDofs> out;
+  for (size_t i = 0; i < out.size(); ++i) out[i] = c_[i].describe();
+  return out;
+}
+
+Vec5 Disturbance::operator()(double t) const {
+  Vec5 d = delta(t);
+  for (const StepWindow& step : steps)
+    if (t >= step.start_s && t < step.end_s) d += step.value;
+  return d;
+}
+
+}  // namespace uuvtrack

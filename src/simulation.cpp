@@ -1,0 +1,155 @@
+#include "uuvtrack/simulation.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace uuvtrack {
+
+namespace {
+
+Vec10 stack(const Vec5& a, const Vec5& b) {
+  Vec10 x;
+  x << a, b;
+  return x;
+}
+
+/// Plant (Eq. 5) with tau held, or reference (Eq. 11) with delta = 0: [eta_dot; nu_dot].
+Vec10 vehicle_rhs(const VehicleModel& model, const Vec10& x, const Vec5& tau, const Vec5& delta) {
+  const Vec5 eta = x.head<kDofs>(), nu = x.tail<kDofs>();
+  return stack(J_times(eta, nu), model.nu_dot(eta, nu, tau, delta));
+}
+
+const Vec5 kNan = Vec5::Constant(std::numeric_limits<double>::quiet_NaN());
+
+}  // namespace
+
+Simulation::Simulation(const Scenario& scenario, const ControllerConfig& controller)
+    : scenario_(scenario),
+      model_(scenario.vehicle),
+      controller_name_(controller.name),
+      controller_(make_controller(controller)),
+      period_(scenario.simulation.control_period_s),
+      h_(scenario.simulation.plant_step_s),
+      substeps_(scenario.simulation.substeps()),
+      control_steps_(scenario.simulation.control_steps()),
+      decimation_(scenario.simulation.log_decimation),
+      x_(stack(scenario.initial.eta, scenario.initial.nu)),
+      x_d_(stack(scenario.initial.eta_d, scenario.initial.nu_d)),
+      metrics_(scenario.simulation.settling_time_s, scenario.tau_max,
+               controller.type == "fdo-ntsmc") {
+  log_.reserve(static_cast<size_t>(control_steps_ / decimation_ + 2));
+  metrics_.add_error(0.0, x_.head<kDofs>() - x_d_.head<kDofs>());
+  check_divergence(0.0);
+}
+
+bool Simulation::step() {
+  if (finished_) return false;
+  const double t = time();
+  const Vec5 eta = x_.head<kDofs>(), nu = x_.tail<kDofs>();
+  const Vec5 eta_d = x_d_.head<kDofs>(), nu_d = x_d_.tail<kDofs>();
+  const Vec5 tau_d = scenario_.tau_d(t);
+  const TrackingError e = tracking_error(model_, eta, nu, eta_d, nu_d, tau_d);
+
+  const Vec5 tau_cmd = controller_->compute(e);
+  Vec5 tau = tau_cmd;
+  if (scenario_.tau_max) tau = tau_cmd.cwiseMax(-*scenario_.tau_max).cwiseMin(*scenario_.tau_max);
+  const Vec5 delta_now = scenario_.disturbance(t);
+  if (k_ % decimation_ == 0) log_row(t, e, tau_cmd, tau, delta_now);
+  if (const Vec5* z1 = controller_->disturbance_estimate()) metrics_.add_observer_error(*z1 - delta_now);
+  controller_->applied(e, tau, period_);
+  metrics_.add_control(tau_cmd, tau, period_);
+  last_tau_ = tau;
+  last_tau_cmd_ = tau_cmd;
+
+  // Plant and reference over one control period, tau held.
+  for (int j = 0; j < substeps_; ++j) {
+    const double tj = t + j * h_;
+    x_ = rk4_step(
+        [&](double ts, const Vec10& x) {
+          return vehicle_rhs(model_, x, tau, scenario_.disturbance(ts));
+        },
+        tj, x_, h_);
+    x_d_ = rk4_step(
+        [&](double ts, const Vec10& x) {
+          return vehicle_rhs(model_, x, scenario_.tau_d(ts), Vec5::Zero());
+        },
+        tj, x_d_, h_);
+    const double t_next = (j + 1 == substeps_) ? static_cast<double>(k_ + 1) * period_ : tj + h_;
+    if (!check_divergence(t_next)) {
+      ++k_;
+      return false;
+    }
+    metrics_.add_error(t_next, x_.head<kDofs>() - x_d_.head<kDofs>());
+  }
+  ++k_;
+  if (k_ >= control_steps_) {
+    // Final row at the horizon: the state reached, the last force held.
+    const double t_end = time();
+    const TrackingError e_end =
+        tracking_error(model_, x_.head<kDofs>(), x_.tail<kDofs>(), x_d_.head<kDofs>(),
+                       x_d_.tail<kDofs>(), scenario_.tau_d(t_end));
+    log_row(t_end, e_end, last_tau_cmd_, last_tau_, scenario_.disturbance(t_end));
+    finished_ = true;
+    return false;
+  }
+  return true;
+}
+
+void Simulation::log_row(double t, const TrackingError& e, const Vec5& tau_cmd, const Vec5& tau,
+                         const Vec5& delta) {
+  LogRow row;
+  row.t = t;
+  row.eta = x_.head<kDofs>();
+  row.nu = x_.tail<kDofs>();
+  row.eta_d = x_d_.head<kDofs>();
+  row.nu_d = x_d_.tail<kDofs>();
+  row.eta_e = e.eta_e;
+  row.omega_e = e.omega_e;
+  row.tau = tau;
+  row.tau_cmd = tau_cmd;
+  row.delta = delta;
+  const Vec5* z1 = controller_->disturbance_estimate();
+  row.z1 = z1 ? *z1 : kNan;
+  row.s = controller_->s();
+  if (log_.size() < log_.capacity()) log_.push_back(row);  // never reallocates in the loop
+}
+
+bool Simulation::check_divergence(double t) {
+  const char* cause = nullptr;
+  if (!x_.allFinite() || !x_d_.allFinite())
+    cause = "the state became non-finite (NaN or Inf)";
+  else if (std::abs(x_[3]) >= kPitchLimitRad)
+    cause = "|theta| reached 89 deg, where J(eta) is singular";
+  else if (std::abs(x_d_[3]) >= kPitchLimitRad)
+    cause = "the desired |theta_d| reached 89 deg, where J(eta_d) is singular";
+  if (cause == nullptr) return true;
+  status_ = RunStatus::Diverged;
+  diverged_at_s_ = t;
+  divergence_cause_ = cause;
+  finished_ = true;
+  return false;
+}
+
+RunResult Simulation::result() const {
+  RunResult r;
+  r.controller = controller_name_;
+  r.status = status_;
+  r.diverged_at_s = diverged_at_s_;
+  r.divergence_cause = divergence_cause_;
+  r.metrics = metrics_.finish();
+  r.log = log_;
+  return r;
+}
+
+RunResult simulate(const Scenario& scenario, const ControllerConfig& controller) {
+  const auto start = std::chrono::steady_clock::now();
+  Simulation sim(scenario, controller);
+  while (sim.step()) {
+  }
+  RunResult r = sim.result();
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace uuvtrack
