@@ -1,0 +1,116 @@
+"""Tables 1-3 of the paper beside ours, from a paper folder's tables.csv.
+
+tables.csv has one row per value: ``table,condition,metric,dof,controller,ours,paper``;
+``ours`` is empty or ``nan`` where our run diverged, ``paper`` empty where the paper gives
+no value. Each of our values shows its relative difference to the paper's below it; a difference
+over TOLERANCE is marked.
+"""
+import csv
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+from uuvtrack.html_parts import Html, cell, esc, format_number
+from uuvtrack.output_folder import OutputFolderError
+
+COLUMNS = ("table", "condition", "metric", "dof", "controller", "ours", "paper")
+TOLERANCE = 0.10
+DIGITS = 4  # the paper prints four decimals
+CONTROLLER_LABELS = {"fdo-ntsmc": "FDO-NTSMC", "ntsmc": "NTSMC", "bsmc": "BSMC"}
+DOF_LABELS = {"x": "x_e", "y": "y_e", "z": "z_e", "theta": "θ_e", "psi": "ψ_e"}
+
+
+@dataclass(frozen=True)
+class Value:
+    """One value of a table: ours (NaN when missing) beside the paper's (NaN when missing)."""
+
+    ours: float
+    paper: float
+
+    @property
+    def relative_difference(self) -> float:
+        """(ours - paper) / |paper|; NaN when either is missing or the paper's is 0."""
+        if math.isnan(self.ours) or math.isnan(self.paper) or self.paper == 0:
+            return math.nan
+        return (self.ours - self.paper) / abs(self.paper)
+
+    @property
+    def verdict(self) -> str:
+        """``missing`` (no value of ours or the paper's), ``close`` (within TOLERANCE) or
+        ``differs``; used as the CSS class of the cell."""
+        difference = self.relative_difference
+        if math.isnan(difference):
+            return "missing" if math.isnan(self.ours) or math.isnan(self.paper) else "differs"
+        return "close" if abs(difference) <= TOLERANCE else "differs"
+
+
+def _number(text: str) -> float:
+    """A tables.csv number; empty means missing (NaN)."""
+    text = (text or "").strip()
+    return math.nan if text == "" else float(text)
+
+
+def read_tables(path: Path) -> dict:
+    """{(table, condition): {(metric, controller): {dof: Value}}}, all in file order."""
+    tables = {}
+    with open(path, newline="", encoding="utf-8") as f:
+        reader = csv.DictReader(f)
+        missing = [c for c in COLUMNS if c not in (reader.fieldnames or [])]
+        if missing:
+            raise OutputFolderError(f"{path}: missing column(s) {', '.join(missing)}")
+        for line, row in enumerate(reader, start=2):
+            try:
+                value = Value(_number(row["ours"]), _number(row["paper"]))
+            except ValueError:
+                raise OutputFolderError(f"{path}:{line}: not a number in {row}") from None
+            key = (row["table"], row["condition"])
+            rows = tables.setdefault(key, {})
+            rows.setdefault((row["metric"], row["controller"]), {})[row["dof"]] = value
+    return tables
+
+
+def _difference_text(value: Value) -> str:
+    """The cell text of a relative difference: ``+12.3 %``, with ``≠`` when it differs."""
+    difference = value.relative_difference
+    if math.isnan(difference):
+        return "n/a"
+    marker = " ≠" if value.verdict == "differs" else ""
+    return f"{difference * 100:+.1f} %{marker}"
+
+
+def _ours_cell(value: Value) -> str:
+    """Our value with the relative difference below it; CSS class = the verdict."""
+    return (f'<td class="num {value.verdict}">{esc(format_number(value.ours, DIGITS))}'
+            f'<span class="delta">{esc(_difference_text(value))}</span></td>')
+
+
+def table_html(table: str, condition: str, rows: dict) -> str:
+    """One comparison table: rows (metric, controller), per DOF ours (with the difference)
+    beside the paper's."""
+    dofs = []
+    for values in rows.values():
+        dofs += [d for d in values if d not in dofs]
+    title = f"Table {table}" if table.strip().isdigit() else table
+    head_top = ('<tr><th rowspan="2">metric</th><th rowspan="2">controller</th>'
+                + "".join(f'<th colspan="2">{esc(DOF_LABELS.get(d, d))}</th>' for d in dofs)
+                + "</tr>")
+    head_sub = "<tr>" + "<th>ours (Δ)</th><th>paper</th>" * len(dofs) + "</tr>"
+    body = []
+    for (metric, controller), values in rows.items():
+        cells = [cell(metric), cell(CONTROLLER_LABELS.get(controller, controller), "name")]
+        for dof in dofs:
+            value = values.get(dof, Value(math.nan, math.nan))
+            cells += [_ours_cell(value), cell(format_number(value.paper, DIGITS), "num")]
+        body.append("<tr>" + "".join(cells) + "</tr>")
+    return (f"<h3>{esc(title)} (condition {esc(condition)})</h3>\n"
+            f'<div class="wide"><table class="compare"><thead>{head_top}{head_sub}</thead>'
+            f"<tbody>{''.join(body)}</tbody></table></div>")
+
+
+def tables_html(path: Path) -> Html:
+    """Every table of tables.csv, with a note on how differences are marked."""
+    tables = read_tables(path)
+    note = (f"<p>Under each of our values: Δ = (ours − paper) / |paper|. Cells marked ≠ "
+            f"(bold, amber) differ by more than {TOLERANCE:.0%}; green ones are within it; "
+            "grey ones have no value to compare (nan: our run diverged).</p>")
+    return Html(note + "\n".join(table_html(t, c, rows) for (t, c), rows in tables.items()))

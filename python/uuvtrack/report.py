@@ -1,0 +1,366 @@
+"""One self-contained HTML report per output folder.
+
+    python3 -m uuvtrack.report DIR
+
+A run folder gets ``DIR/report.html``: warning banner for diverged controllers, the
+scenario, every metric of every controller, the figures (embedded PNGs named in
+figures.json, drawn by ``uuvtrack.plots``) with the paper's figure numbers, and metadata.
+A paper folder gets one per condition*/ folder plus ``DIR/report.html`` with Tables 1-3
+beside the paper's (from tables.csv) and every condition's figures.
+
+The files load nothing: images are data: URIs, the style is inline, there are no scripts.
+Needs numpy (through output_folder) but not matplotlib.
+"""
+import argparse
+import json
+import os
+import platform
+import sys
+from pathlib import Path
+
+from uuvtrack.dependencies import exit_for_missing_dependency
+
+try:
+    from uuvtrack import atomic, output_folder, paper_tables
+    from uuvtrack.html_parts import (PLACEHOLDER, Html, cell, esc, format_number, page,
+                                     png_data_uri, table)
+except ImportError as missing:
+    if __name__ == "__main__":
+        exit_for_missing_dependency("uuvtrack.report", missing)
+    raise
+
+REPORT_FILE = "report.html"
+UNNAMED = "unnamed"
+PARAMETERS_PER_ROW = 4
+CATALOG_FILE = "figures.json"  # written by uuvtrack.plots
+
+DOF_LABELS = {"x": "x", "y": "y", "z": "z", "theta": "θ", "psi": "ψ"}
+# Units of each per-DOF metric: (translational DOF x y z, rotational DOF theta psi).
+METRIC_UNITS = {
+    "IAE": ("m s", "rad s"),
+    "ITAE": ("m s²", "rad s²"),
+    "ISE": ("m² s", "rad² s"),
+    "RMS_error": ("m", "rad"),
+    "max_abs_error_after_settling": ("m", "rad"),
+    "control_effort": ("N s", "N m s"),
+    "tau_total_variation": ("N", "N m"),
+    "max_abs_tau": ("N", "N m"),
+    "fraction_at_limit": ("1", "1"),
+    "fdo_rms_error": ("m/s²", "rad/s²"),
+}
+RUN_KEYS = {"status", "diverged_at_s", "divergence_cause", "csv", "wall_time_s"}
+SCENARIO_FIELDS = [  # (key, label, unit)
+    ("name", "name", ""), ("description", "description", ""), ("file", "scenario file", ""),
+    ("horizon_s", "horizon", "s"), ("plant_step_s", "plant step", "s"),
+    ("control_period_s", "control period", "s"), ("log_decimation", "log decimation", ""),
+    ("settling_time_s", "settling time (for max error after settling)", "s"),
+]
+VECTOR_FIELDS = [("eta0", "η(0) initial pose"), ("nu0", "ν(0) initial velocity"),
+                 ("eta_d0", "η_d(0) desired pose"), ("nu_d0", "ν_d(0) desired velocity")]
+SHOWN_SCENARIO_KEYS = ({k for k, _, _ in SCENARIO_FIELDS} | {k for k, _ in VECTOR_FIELDS}
+                       | {"vehicle", "tau_d", "delta", "step_disturbances", "tau_limits",
+                          "controllers"})
+
+
+# --- sections of a run report -----------------------------------------------------------
+
+def diverged_banner(items: list) -> str:
+    """The warning banner for [(where, controller name, metrics entry)] of diverged runs;
+    empty when there are none."""
+    if not items:
+        return ""
+    lines = []
+    for where, name, entry in items:
+        at = entry.get("diverged_at_s")
+        when = f" at t = {format_number(at)} s" if at is not None else ""
+        cause = entry.get("divergence_cause") or "cause not reported"
+        prefix = f"{where}: " if where else ""
+        lines.append(f"<li>{esc(prefix)}<b>{esc(name)}</b> diverged{esc(when)}: "
+                     f"{esc(cause)}</li>")
+    return ('<div class="banner" role="alert"><strong>⚠ Diverged run(s)</strong> — their '
+            f"metrics and curves stop at the divergence.<ul>{''.join(lines)}</ul></div>")
+
+
+def diverged_runs(metrics: dict, where: str = "") -> list:
+    """[(where, controller, entry)] for every diverged controller of one run."""
+    return [(where, name, entry) for name, entry in metrics["controllers"].items()
+            if entry.get("status") == "diverged"]
+
+
+def _dof_header(dofs: list) -> list:
+    return [DOF_LABELS.get(d, d) for d in dofs]
+
+
+def _vector_row(label: str, values, dofs: list) -> list:
+    """A table row: label, then one value per DOF (or one dash for null)."""
+    if values is None:
+        return [label] + [None] * len(dofs)
+    return [label] + list(values)
+
+
+def _flatten(mapping: dict, prefix: str = "") -> list:
+    """[(dotted key, value)] of a nested dict (gains, vehicle parameters)."""
+    items = []
+    for key, value in mapping.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, dict):
+            items += _flatten(value, f"{name}.")
+        else:
+            items.append((name, value))
+    return items
+
+
+def scenario_html(scenario: dict, dofs: list) -> str:
+    """The scenario as run: settings, vehicle, initial state, disturbances, step windows,
+    actuator limits, gains of every controller, and any further keys."""
+    parts = ["<h2 id=\"scenario\">Scenario</h2>"]
+    rows = []
+    for key, label, unit in SCENARIO_FIELDS:
+        if key in scenario:
+            rows.append([label, scenario[key], unit])
+    if scenario.get("horizon_s") and scenario.get("plant_step_s"):
+        rows.append(["plant steps", round(scenario["horizon_s"] / scenario["plant_step_s"]), ""])
+    parts.append(table(["setting", "value", "unit"], rows))
+
+    vehicle = scenario.get("vehicle") or {}
+    parts.append(f"<h3>Vehicle: {esc(vehicle.get('name', UNNAMED))}</h3>")
+    if vehicle.get("file"):
+        parts.append(f"<p>from <code>{esc(vehicle['file'])}</code></p>")
+    parameters = _flatten(vehicle.get("parameters") or {})
+    if parameters:
+        per_row = PARAMETERS_PER_ROW
+        rows = [sum((list(p) for p in parameters[i:i + per_row]), [])
+                for i in range(0, len(parameters), per_row)]
+        rows[-1] += [""] * (2 * per_row - len(rows[-1]))
+        parts.append(table(["parameter", "value"] * min(per_row, len(parameters)), rows))
+
+    parts.append("<h3>Initial state</h3>")
+    parts.append(table([""] + _dof_header(dofs),
+                       [_vector_row(label, scenario.get(key), dofs)
+                        for key, label in VECTOR_FIELDS if key in scenario]))
+
+    parts.append("<h3>Disturbances and desired-trajectory force</h3>")
+    expressions = []
+    for i, dof in enumerate(dofs):
+        tau_d = (scenario.get("tau_d") or [None] * len(dofs))[i]
+        delta = (scenario.get("delta") or [None] * len(dofs))[i]
+        expressions.append([DOF_LABELS.get(dof, dof), Html(cell(tau_d, "expr")),
+                            Html(cell(delta, "expr"))])
+    parts.append(table(["DOF", "τ_d(t) (desired trajectory)", "δ(t) (disturbance)"],
+                       expressions))
+
+    steps = scenario.get("step_disturbances") or []
+    parts.append("<h3>Step disturbances</h3>")
+    if steps:
+        parts.append(table(["start (s)", "end (s)"] + _dof_header(dofs),
+                           [[s.get("start_s"), s.get("end_s")] + list(s.get("value") or [])
+                            for s in steps]))
+    else:
+        parts.append("<p>none</p>")
+
+    parts.append("<h3>Actuator limits |τ| ≤</h3>")
+    limits = scenario.get("tau_limits")
+    if limits is None:
+        parts.append("<p>none (unlimited)</p>")
+    else:
+        parts.append(table(_dof_header(dofs), [list(limits)]))
+
+    parts.append("<h3>Controller gains</h3>")
+    gains = [[name, "; ".join(f"{key} = {format_number(value)}" for key, value
+                              in _flatten((entry or {}).get("gains") or {})) or PLACEHOLDER]
+             for name, entry in (scenario.get("controllers") or {}).items()]
+    parts.append(table(["controller", "gains"], gains))
+
+    others = [(k, v) for k, v in scenario.items() if k not in SHOWN_SCENARIO_KEYS]
+    if others:
+        parts.append("<h3>Further scenario settings</h3>")
+        parts.append(table(["key", "value"],
+                           [[k, json.dumps(v) if isinstance(v, (dict, list)) else v]
+                            for k, v in others]))
+    return "\n".join(parts)
+
+
+def metric_keys(controllers: dict, dofs: list) -> list:
+    """The per-DOF metrics to show: the documented ones in their order, then any other
+    key holding one value per DOF."""
+    keys = list(METRIC_UNITS)
+    for entry in controllers.values():
+        for key, value in entry.items():
+            if (key not in keys and key not in RUN_KEYS and isinstance(value, list)
+                    and len(value) == len(dofs)):
+                keys.append(key)
+    return keys
+
+
+def _metric_unit(key: str) -> str:
+    """``m s / rad s``: the unit of a metric for translational / rotational DOF."""
+    units = METRIC_UNITS.get(key)
+    return "" if units is None else units[0] if units[0] == units[1] else " / ".join(units)
+
+
+def metrics_html(metrics: dict) -> str:
+    """Status of every controller, then every per-DOF metric of every controller."""
+    dofs = metrics.get("dofs") or list(DOF_LABELS)
+    controllers = metrics["controllers"]
+    status_rows = [[name, entry.get("status", "?"), entry.get("diverged_at_s"),
+                    entry.get("divergence_cause"), entry.get("wall_time_s"), entry.get("csv")]
+                   for name, entry in controllers.items()]
+    parts = ['<h2 id="metrics">Metrics</h2>',
+             "<p>Computed by the simulator at the full plant rate (not from the CSV). "
+             "Units: translational DOF (x, y, z) / rotational DOF (θ, ψ).</p>",
+             table(["controller", "status", "diverged at (s)", "cause", "wall time (s)", "CSV"],
+                   status_rows,
+                   ["diverged" if e.get("status") == "diverged" else ""
+                    for e in controllers.values()])]
+    rows, classes = [], []
+    for key in metric_keys(controllers, dofs):
+        for name, entry in controllers.items():
+            values = entry.get(key)
+            rows.append([key, _metric_unit(key), name]
+                        + (list(values) if isinstance(values, list) else [values] * len(dofs)))
+            classes.append("diverged" if entry.get("status") == "diverged" else "")
+    parts.append(table(["metric", "unit", "controller"] + _dof_header(dofs), rows, classes))
+    return "\n".join(parts)
+
+
+def figures_html(folder: Path, link_prefix: str = "") -> str:
+    """The figures listed in figures.json, PNGs embedded, captions with the paper's figure
+    numbers, links to the SVGs (relative, prefixed by ``link_prefix``)."""
+    catalog_path = Path(folder) / CATALOG_FILE
+    if not catalog_path.is_file():
+        return ("<p class=\"muted\">No figures yet: run <code>python3 -m uuvtrack.render "
+                f"{esc(folder)}</code>.</p>")
+    catalog = json.loads(catalog_path.read_text(encoding="utf-8"))
+    parts = []
+    for entry in catalog.get("figures", []):
+        files = entry.get("files", {})
+        png = Path(folder) / files.get("png", "")
+        number = entry.get("paper_figure")
+        heading = f"Fig. {number}: " if number is not None else ""
+        caption = (f"<b>{esc(heading + entry.get('title', entry.get('name', '')))}</b>. "
+                   f"{esc(entry.get('description', ''))}")
+        if entry.get("paper_caption"):
+            caption += f" <span class=\"muted\">Paper: “{esc(entry['paper_caption'])}”.</span>"
+        if "svg" in files and (Path(folder) / files["svg"]).is_file():
+            caption += f' <a href="{esc(link_prefix + files["svg"])}">SVG</a>'
+        if "png" in files and png.is_file():
+            image = (f'<img src="{png_data_uri(png.read_bytes())}" '
+                     f'alt="{esc(entry.get("title", ""))}">')
+        else:
+            image = f"<p class=\"muted\">missing: {esc(files.get('png', entry.get('name')))}</p>"
+        parts.append(f"<figure id=\"{esc(entry.get('name', ''))}\">{image}"
+                     f"<figcaption>{caption}</figcaption></figure>")
+    return "\n".join(parts)
+
+
+def machine_info() -> dict:
+    """The machine writing the report, as Python sees it."""
+    cpu = platform.processor()
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as f:
+            names = [line.split(":", 1)[1].strip() for line in f if line.startswith("model name")]
+        cpu = names[0] if names else cpu
+    except OSError:
+        pass
+    return {"platform": platform.platform(), "machine": platform.machine(),
+            "cpu": cpu or "unknown", "cpu_count": os.cpu_count(),
+            "python": platform.python_version()}
+
+
+def metadata_html(metrics: dict) -> str:
+    """Version, commit, creation time, wall time of every controller, and the machine."""
+    items = [("uuvtrack_version", metrics.get("uuvtrack_version")),
+             ("git_commit", metrics.get("git_commit")),
+             ("created_utc", metrics.get("created_utc"))]
+    items += [(f"wall_time_s ({name})", entry.get("wall_time_s"))
+              for name, entry in metrics.get("controllers", {}).items()]
+    items += [(f"report machine: {key}", value) for key, value in machine_info().items()]
+    rows = "".join(f"<dt>{esc(k)}</dt><dd>{esc(format_number(v))}</dd>" for k, v in items)
+    return f'<h2 id="metadata">Metadata</h2>\n<dl class="meta">{rows}</dl>'
+
+
+def run_report(folder: Path) -> str:
+    """The HTML report of one run folder."""
+    metrics = output_folder.load_metrics(folder)
+    scenario = metrics["scenario"]
+    name = scenario.get("name") or Path(folder).name
+    dofs = metrics.get("dofs") or list(DOF_LABELS)
+    body = [f"<h1>uuvtrack report: {esc(name)}</h1>",
+            f"<p class=\"lead\">{esc(scenario.get('description', ''))}</p>",
+            diverged_banner(diverged_runs(metrics)),
+            '<nav><a href="#scenario">Scenario</a><a href="#metrics">Metrics</a>'
+            '<a href="#figures">Figures</a><a href="#metadata">Metadata</a></nav>',
+            scenario_html(scenario, dofs),
+            metrics_html(metrics),
+            '<h2 id="figures">Figures</h2>', figures_html(folder),
+            metadata_html(metrics)]
+    return page(f"uuvtrack report: {name}", "\n".join(body))
+
+
+# --- the paper folder's summary report --------------------------------------------------
+
+def paper_report(folder: Path) -> str:
+    """The HTML report of a paper folder: Tables 1-3 against the paper, then each
+    condition (status, link to its own report, figures)."""
+    conditions = output_folder.condition_folders(folder)
+    all_metrics = [output_folder.load_metrics(c) for c in conditions]
+    diverged = [item for c, m in zip(conditions, all_metrics)
+                for item in diverged_runs(m, c.name)]
+    tables = Path(folder) / output_folder.TABLES_FILE
+    body = ["<h1>uuvtrack: reproduction of the paper</h1>",
+            "<p class=\"lead\">FDO-NTSMC vs NTSMC vs BSMC: Tables 1-3 and Figs. 2-22 for "
+            f"{esc(', '.join(c.name for c in conditions))}.</p>",
+            diverged_banner(diverged),
+            '<nav><a href="#tables">Tables</a>'
+            + "".join(f'<a href="#{esc(c.name)}">{esc(c.name)}</a>' for c in conditions)
+            + '<a href="#metadata">Metadata</a></nav>',
+            '<h2 id="tables">Tables 1-3: ours beside the paper\'s</h2>',
+            paper_tables.tables_html(tables) if tables.is_file() else
+            f"<p class=\"muted\">no {esc(output_folder.TABLES_FILE)} in this folder</p>"]
+    for condition, metrics in zip(conditions, all_metrics):
+        scenario = metrics["scenario"]
+        status = ", ".join(f"{name}: {entry.get('status', '?')}"
+                           for name, entry in metrics["controllers"].items())
+        body += [f'<h2 id="{esc(condition.name)}">{esc(condition.name)}: '
+                 f"{esc(scenario.get('description', ''))}</h2>",
+                 f'<p>Full report: <a href="{esc(condition.name)}/{REPORT_FILE}">'
+                 f"{esc(condition.name)}/{REPORT_FILE}</a> (scenario, all metrics). "
+                 f"Status: {esc(status)}.</p>",
+                 figures_html(condition, f"{condition.name}/")]
+    body.append(metadata_html(all_metrics[0]))
+    return page("uuvtrack: reproduction of the paper", "\n".join(body))
+
+
+def write_reports(folder: Path) -> list:
+    """Write report.html of every run folder in ``folder`` and, for a paper folder, its
+    summary report; returns the files written."""
+    folder = Path(folder)
+    written = []
+    for run_folder in output_folder.run_folders(folder):
+        path = run_folder / REPORT_FILE
+        atomic.write_text(path, run_report(run_folder))
+        written.append(path)
+    if output_folder.is_paper_folder(folder):
+        path = folder / REPORT_FILE
+        atomic.write_text(path, paper_report(folder))
+        written.append(path)
+    return written
+
+
+def main(argv=None) -> int:
+    """Command line: write the report(s) of DIR."""
+    parser = argparse.ArgumentParser(prog="python3 -m uuvtrack.report", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("dir", type=Path, help="output folder of `uuvtrack run` or `paper`")
+    args = parser.parse_args(argv)
+    try:
+        written = write_reports(args.dir)
+    except (OSError, ValueError) as error:
+        print(f"uuvtrack.report: error: {error}", file=sys.stderr)
+        return 1
+    print(f"reports: {len(written)} written ({', '.join(str(p) for p in written)})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
