@@ -1,0 +1,168 @@
+"""The matplotlib Figures: panels, one line per controller (plus desired), units, legend,
+the same look for a controller everywhere."""
+import numpy as np
+import pytest
+
+from uuvtrack import output_folder, paper_figures, plots
+
+FIVE_PANEL_UNITS = {
+    "fig-pose": plots.LENGTH_OR_ANGLE,
+    "fig-pose-errors": plots.LENGTH_OR_ANGLE,
+    "fig-control-inputs": plots.FORCE,
+    "fig-velocities": plots.RATE,
+    "fig-velocity-errors": plots.RATE,
+    "fig-disturbance-observer": plots.ACCELERATION,
+}
+WITH_DESIRED = {"fig-pose", "fig-velocities"}
+
+
+@pytest.fixture(scope="module")
+def drawn(run_folders) -> list:
+    """[(metrics, {name: Figure})] for every run folder."""
+    return [(output_folder.load_metrics(f), plots.make_figures(f)) for f in run_folders]
+
+
+def gids(axes, prefix: str) -> list:
+    """gid of every line of ``axes`` whose gid starts with ``prefix``."""
+    return [line.get_gid() for line in axes.get_lines()
+            if (line.get_gid() or "").startswith(prefix)]
+
+
+def dash_pattern(line) -> tuple:
+    """The line's dash pattern as drawn (get_linestyle() says only "--" for any dashes)."""
+    offset, dashes = line._unscaled_dash_pattern
+    return (offset, None if dashes is None else tuple(dashes))
+
+
+def controllers_with_observer(metrics, folder) -> set:
+    """Controllers whose CSV has a finite z1 somewhere."""
+    runs = output_folder.load_runs(folder, metrics)
+    return {r.name for r in runs if any(np.isfinite(r.column(f"z1_{d}")).any()
+                                        for d in plots.POSE)}
+
+
+def test_every_paper_figure_is_drawn(drawn):
+    for _, figures in drawn:
+        assert list(figures) == [spec.name for spec in paper_figures.FIGURES]
+
+
+@pytest.mark.parametrize("name", sorted(FIVE_PANEL_UNITS))
+def test_five_panels_with_units_and_a_line_per_controller(drawn, name):
+    for metrics, figures in drawn:
+        figure = figures[name]
+        controllers = sorted(f"controller:{c}" for c in metrics["controllers"])
+        assert len(figure.axes) == 5
+        for axes, unit in zip(figure.axes, FIVE_PANEL_UNITS[name]):
+            assert axes.get_xlabel() == "t (s)"
+            assert axes.get_ylabel().endswith(f"({unit})"), axes.get_ylabel()
+            if name == "fig-disturbance-observer":
+                continue  # only controllers with an FDO; see the test below
+            assert sorted(gids(axes, "controller:")) == controllers
+            assert len(gids(axes, "desired")) == (1 if name in WITH_DESIRED else 0)
+
+
+def test_disturbance_figure_shows_truth_and_each_fdo_estimate(drawn, run_folders):
+    for (metrics, figures), folder in zip(drawn, run_folders):
+        observers = sorted(f"controller:{c}" for c in controllers_with_observer(metrics, folder))
+        windows = len(metrics["scenario"].get("step_disturbances") or [])
+        for axes in figures["fig-disturbance-observer"].axes:
+            assert len(gids(axes, "delta")) == 1
+            assert sorted(gids(axes, "controller:")) == observers
+            shaded = [p for p in axes.patches if p.get_label() == "step disturbance"]
+            assert len(shaded) == windows
+
+
+def test_synthetic_disturbance_figure_leaves_out_controllers_without_fdo(drawn, run_folders):
+    metrics, figures = drawn[0]
+    if "fdo-ntsmc" not in metrics["controllers"]:
+        pytest.skip("no fdo-ntsmc in this folder")
+    observers = controllers_with_observer(metrics, run_folders[0])
+    assert "fdo-ntsmc" in observers and observers != set(metrics["controllers"])
+    lines = gids(figures["fig-disturbance-observer"].axes[0], "controller:")
+    assert "controller:fdo-ntsmc" in lines and len(lines) == len(observers)
+
+
+def test_control_inputs_show_limits_when_set(drawn):
+    for metrics, figures in drawn:
+        limits = metrics["scenario"].get("tau_limits")
+        for i, axes in enumerate(figures["fig-control-inputs"].axes):
+            lines = [line for line in axes.get_lines() if line.get_gid() == "limit"]
+            expected = [] if limits is None else [limits[i], -limits[i]]
+            assert sorted(line.get_ydata()[0] for line in lines) == sorted(expected)
+            assert all(line.get_linestyle() == "--" for line in lines)
+
+
+def test_trajectory_3d_depth_downwards_with_start_points(drawn):
+    for metrics, figures in drawn:
+        figure = figures["fig-trajectory-3d"]
+        assert len(figure.axes) == 1
+        axes = figure.axes[0]
+        assert axes.name == "3d"
+        low, high = axes.get_zlim()
+        assert low > high, "z axis must be inverted (depth grows downwards)"
+        assert sorted(gids(axes, "controller:")) == sorted(
+            f"controller:{c}" for c in metrics["controllers"])
+        assert gids(axes, "desired") == ["desired"]
+        assert len(gids(axes, "start:")) == len(metrics["controllers"]) + 1
+        assert "(m)" in axes.get_xlabel() and "(m)" in axes.get_zlabel()
+
+
+def test_one_legend_per_figure_naming_every_controller(drawn):
+    for metrics, figures in drawn:
+        for figure in figures.values():
+            assert len(figure.legends) == 1
+            assert all(axes.get_legend() is None for axes in figure.axes)
+        texts = [t.get_text() for t in figures["fig-pose"].legends[0].get_texts()]
+        for name in metrics["controllers"]:
+            assert any(plots.style.styles_for([name])[name].label in t for t in texts)
+        assert "desired" in texts
+
+
+def test_diverged_controller_is_labelled_as_such(drawn):
+    for metrics, figures in drawn:
+        texts = [t.get_text() for t in figures["fig-pose-errors"].legends[0].get_texts()]
+        for name, entry in metrics["controllers"].items():
+            label = plots.style.styles_for([name])[name].label
+            [text] = [t for t in texts if t.startswith(label + " ") or t == label]
+            assert ("diverged" in text) == (entry["status"] == "diverged")
+
+
+def test_controller_keeps_its_colour_and_line_style_everywhere(drawn):
+    for _, figures in drawn:
+        looks = {}
+        for figure in figures.values():
+            for axes in figure.axes:
+                for line in axes.get_lines():
+                    gid = line.get_gid() or ""
+                    if gid.startswith("controller:") or gid == "desired":
+                        look = (line.get_color(), dash_pattern(line))
+                        assert looks.setdefault(gid, look) == look, gid
+        styles = [look[1] for look in looks.values()]
+        assert len(set(styles)) == len(styles), "line styles must differ (black and white)"
+
+
+def test_saved_figures_are_byte_identical_for_the_same_data(run_folders, tmp_path):
+    figure = {"fig-pose": plots.make_figures(run_folders[0], ["fig-pose"])["fig-pose"]}
+    first, second = tmp_path / "a", tmp_path / "b"
+    first.mkdir()
+    second.mkdir()
+    plots.save_figures(figure, first)
+    again = {"fig-pose": plots.make_figures(run_folders[0], ["fig-pose"])["fig-pose"]}
+    plots.save_figures(again, second)
+    for fmt in plots.FORMATS:
+        assert (first / f"fig-pose.{fmt}").read_bytes() == (second / f"fig-pose.{fmt}").read_bytes()
+
+
+def test_known_controllers_have_fixed_looks_and_unknown_ones_new_looks():
+    styles = plots.style.styles_for(["bsmc", "mine", "fdo-ntsmc", "other"])
+    assert styles["bsmc"] == plots.style.KNOWN["bsmc"]
+    assert styles["fdo-ntsmc"] == plots.style.KNOWN["fdo-ntsmc"]
+    colors = {s.color for s in styles.values()} | {plots.style.KNOWN["desired"].color}
+    assert len(colors) == 5
+
+
+def test_parse_formats_rejects_unknown_formats():
+    assert plots.parse_formats("svg, PNG") == ("svg", "png")
+    with pytest.raises(ValueError, match="jpg"):
+        plots.parse_formats("png,jpg")
+
