@@ -4,6 +4,12 @@
 
 namespace uuvtrack {
 
+FiniteTimeDisturbanceObserver::FiniteTimeDisturbanceObserver(const FdoGains& gains)
+    : gains_(gains),
+      gain0_(gains.beta1.cwiseProduct(gains.L.unaryExpr([](double l) { return std::cbrt(l); }))),
+      gain1_(gains.beta2.cwiseProduct(gains.L.cwiseSqrt())),
+      gain2_(gains.beta3.cwiseProduct(gains.L)) {}
+
 void FiniteTimeDisturbanceObserver::reset(const Vec5& omega_e) {
   z0_ = omega_e;
   z1_.setZero();
@@ -12,11 +18,13 @@ void FiniteTimeDisturbanceObserver::reset(const Vec5& omega_e) {
 
 void FiniteTimeDisturbanceObserver::update(const Vec5& omega_e, const Vec5& input, double dt) {
   for (int i = 0; i < kDofs; ++i) {
-    const double L = gains_.L[i];
-    // Eq. 18
-    const double xi0 = -gains_.beta1[i] * std::cbrt(L) * sig(z0_[i] - omega_e[i], 2.0 / 3.0) + z1_[i];
-    const double xi1 = -gains_.beta2[i] * std::sqrt(L) * sig(z1_[i] - xi0, 0.5) + z2_[i];
-    const double xi2 = -gains_.beta3[i] * L * sign(z2_[i] - xi1);
+    // Eq. 18, with sig^(2/3)(x) = sign(x) cbrt(|x|)^2 and sig^(1/2)(x) = sign(x) sqrt(|x|)
+    const double e0 = z0_[i] - omega_e[i];
+    const double cbrt_e0 = std::cbrt(e0);
+    const double xi0 = -gain0_[i] * sign(e0) * cbrt_e0 * cbrt_e0 + z1_[i];
+    const double e1 = z1_[i] - xi0;
+    const double xi1 = -gain1_[i] * sign(e1) * std::sqrt(std::abs(e1)) + z2_[i];
+    const double xi2 = -gain2_[i] * sign(z2_[i] - xi1);
     // Eq. 17
     z0_[i] += dt * (xi0 + input[i]);
     z1_[i] += dt * xi1;

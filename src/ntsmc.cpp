@@ -1,5 +1,7 @@
 #include "uuvtrack/ntsmc.h"
 
+#include <cmath>
+
 namespace uuvtrack {
 
 NtsmcController::NtsmcController(const NtsmcGains& gains, const std::optional<FdoGains>& fdo)
@@ -22,9 +24,14 @@ Vec5 NtsmcController::compute(const TrackingError& e) {
   for (int i = 0; i < kDofs; ++i) {
     const double r = q_over_p_[i];
     const double we = e.omega_e[i];
-    s_[i] = e.eta_e[i] + gains_.k[i] * sig(we, r);  // Eq. 19
+    // sig^r(we) and sig^(2-r)(we) = we^2 / sig^r(we), with one pow
+    const double abs_we = std::abs(we);
+    const double pow_r = std::pow(abs_we, r);
+    const double sig_r = sign(we) * pow_r;
+    const double sig_2_minus_r = abs_we > 0.0 ? we * abs_we / pow_r : 0.0;
+    s_[i] = e.eta_e[i] + gains_.k[i] * sig_r;  // Eq. 19
     const double z1 = fdo_ ? fdo_->z1()[i] : 0.0;
-    const double equivalent = sig(we, 2.0 - r) / (r * gains_.k[i]) + z1 + e.Theta_e[i];  // Eq. 22
+    const double equivalent = sig_2_minus_r / (r * gains_.k[i]) + z1 + e.Theta_e[i];  // Eq. 22
     const double reaching = gains_.kappa[i] * sig(s_[i], gains_.alpha[i]);                // Eq. 23
     a[i] = -(equivalent + reaching);
   }

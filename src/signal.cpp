@@ -124,8 +124,40 @@ bool Signal::uses_expressions() const {
 }
 
 Vec5 VectorSignal::operator()(double t) const {
-  Vec5 out;
-  for (int i = 0; i < kDofs; ++i) out[i] = c_[static_cast<size_t>(i)](t);
+  // Terms of different DOF often share their argument (the paper's tau_d: four cos^2(0.1 pi t));
+  // each distinct (w, phi) is evaluated once per call.
+  constexpr int kCacheSize = 8;
+  std::array<double, kCacheSize> cached_w{}, cached_phi{}, cached_cos{};
+  int cached = 0;
+  const auto cos_of = [&](double w, double phi) {
+    for (int j = 0; j < cached; ++j)
+      if (cached_w[static_cast<size_t>(j)] == w && cached_phi[static_cast<size_t>(j)] == phi)
+        return cached_cos[static_cast<size_t>(j)];
+    const double c = std::cos(w * t + phi);
+    if (cached < kCacheSize) {
+      cached_w[static_cast<size_t>(cached)] = w;
+      cached_phi[static_cast<size_t>(cached)] = phi;
+      cached_cos[static_cast<size_t>(cached)] = c;
+      ++cached;
+    }
+    return c;
+  };
+  Vec5 out = Vec5::Zero();
+  for (int i = 0; i < kDofs; ++i)
+    for (const SignalTerm& term : c_[static_cast<size_t>(i)].terms()) {
+      switch (term.kind) {
+        case SignalTerm::Kind::Cos:
+          out[i] += term.a * cos_of(term.w, term.phi);
+          break;
+        case SignalTerm::Kind::Cos2: {
+          const double c = cos_of(term.w, term.phi);
+          out[i] += term.a * c * c;
+          break;
+        }
+        default:
+          out[i] += term(t);
+      }
+    }
   return out;
 }
 

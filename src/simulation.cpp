@@ -16,8 +16,9 @@ Vec10 stack(const Vec5& a, const Vec5& b) {
 
 /// Plant (Eq. 5) with tau held, or reference (Eq. 11) with delta = 0: [eta_dot; nu_dot].
 Vec10 vehicle_rhs(const VehicleModel& model, const Vec10& x, const Vec5& tau, const Vec5& delta) {
-  const Vec5 eta = x.head<kDofs>(), nu = x.tail<kDofs>();
-  return stack(J_times(eta, nu), model.nu_dot(eta, nu, tau, delta));
+  const Attitude a(x.head<kDofs>());
+  const Vec5 nu = x.tail<kDofs>();
+  return stack(J_times(a, nu), model.nu_dot(a, nu, tau, delta));
 }
 
 const Vec5 kNan = Vec5::Constant(std::numeric_limits<double>::quiet_NaN());
@@ -36,6 +37,8 @@ Simulation::Simulation(const Scenario& scenario, const ControllerConfig& control
       decimation_(scenario.simulation.log_decimation),
       x_(stack(scenario.initial.eta, scenario.initial.nu)),
       x_d_(stack(scenario.initial.eta_d, scenario.initial.nu_d)),
+      delta_now_(scenario.disturbance(0.0)),
+      tau_d_now_(scenario.tau_d(0.0)),
       metrics_(scenario.simulation.settling_time_s, scenario.tau_max,
                controller.type == "fdo-ntsmc") {
   log_.reserve(static_cast<size_t>(control_steps_ / decimation_ + 2));
@@ -48,13 +51,13 @@ bool Simulation::step() {
   const double t = time();
   const Vec5 eta = x_.head<kDofs>(), nu = x_.tail<kDofs>();
   const Vec5 eta_d = x_d_.head<kDofs>(), nu_d = x_d_.tail<kDofs>();
-  const Vec5 tau_d = scenario_.tau_d(t);
+  const Vec5 tau_d = tau_d_now_;
   const TrackingError e = tracking_error(model_, eta, nu, eta_d, nu_d, tau_d);
 
   const Vec5 tau_cmd = controller_->compute(e);
   Vec5 tau = tau_cmd;
   if (scenario_.tau_max) tau = tau_cmd.cwiseMax(-*scenario_.tau_max).cwiseMin(*scenario_.tau_max);
-  const Vec5 delta_now = scenario_.disturbance(t);
+  const Vec5 delta_now = delta_now_;
   if (k_ % decimation_ == 0) log_row(t, e, tau_cmd, tau, delta_now);
   if (const Vec5* z1 = controller_->disturbance_estimate()) metrics_.add_observer_error(*z1 - delta_now);
   controller_->applied(e, tau, period_);
@@ -62,34 +65,37 @@ bool Simulation::step() {
   last_tau_ = tau;
   last_tau_cmd_ = tau_cmd;
 
-  // Plant and reference over one control period, tau held.
+  // Plant and reference over one control period, tau held; delta and tau_d at the RK stages.
+  const auto plant = [&](const Vec10& x, const Vec5& delta) { return vehicle_rhs(model_, x, tau, delta); };
+  const auto reference = [&](const Vec10& x, const Vec5& tau_d_stage) {
+    return vehicle_rhs(model_, x, tau_d_stage, Vec5::Zero());
+  };
+  Vec5 delta_start = delta_now, tau_d_start = tau_d;
   for (int j = 0; j < substeps_; ++j) {
     const double tj = t + j * h_;
-    x_ = rk4_step(
-        [&](double ts, const Vec10& x) {
-          return vehicle_rhs(model_, x, tau, scenario_.disturbance(ts));
-        },
-        tj, x_, h_);
-    x_d_ = rk4_step(
-        [&](double ts, const Vec10& x) {
-          return vehicle_rhs(model_, x, scenario_.tau_d(ts), Vec5::Zero());
-        },
-        tj, x_d_, h_);
+    const double t_mid = tj + 0.5 * h_;
     const double t_next = (j + 1 == substeps_) ? static_cast<double>(k_ + 1) * period_ : tj + h_;
+    const Vec5 delta_mid = scenario_.disturbance(t_mid), delta_end = scenario_.disturbance(t_next);
+    const Vec5 tau_d_mid = scenario_.tau_d(t_mid), tau_d_end = scenario_.tau_d(t_next);
+    x_ = rk4_step_with_input(plant, x_, h_, delta_start, delta_mid, delta_end);
+    x_d_ = rk4_step_with_input(reference, x_d_, h_, tau_d_start, tau_d_mid, tau_d_end);
+    delta_start = delta_end;
+    tau_d_start = tau_d_end;
     if (!check_divergence(t_next)) {
       ++k_;
       return false;
     }
     metrics_.add_error(t_next, x_.head<kDofs>() - x_d_.head<kDofs>());
   }
+  delta_now_ = delta_start;  // evaluated at the next control instant
+  tau_d_now_ = tau_d_start;
   ++k_;
   if (k_ >= control_steps_) {
     // Final row at the horizon: the state reached, the last force held.
     const double t_end = time();
-    const TrackingError e_end =
-        tracking_error(model_, x_.head<kDofs>(), x_.tail<kDofs>(), x_d_.head<kDofs>(),
-                       x_d_.tail<kDofs>(), scenario_.tau_d(t_end));
-    log_row(t_end, e_end, last_tau_cmd_, last_tau_, scenario_.disturbance(t_end));
+    const TrackingError e_end = tracking_error(model_, x_.head<kDofs>(), x_.tail<kDofs>(),
+                                               x_d_.head<kDofs>(), x_d_.tail<kDofs>(), tau_d_now_);
+    log_row(t_end, e_end, last_tau_cmd_, last_tau_, delta_now_);
     finished_ = true;
     return false;
   }

@@ -4,13 +4,15 @@ namespace uuvtrack {
 
 TrackingError tracking_error(const VehicleModel& model, const Vec5& eta, const Vec5& nu,
                              const Vec5& eta_d, const Vec5& nu_d, const Vec5& tau_d) {
+  const Attitude a(eta), a_d(eta_d);
   TrackingError e;
   e.eta = eta;
+  e.attitude = a;
   e.eta_e = eta - eta_d;
-  e.omega_e = J_times(eta, nu) - J_times(eta_d, nu_d);
+  e.omega_e = J_times(a, nu) - J_times(a_d, nu_d);
   e.M_diagonal = model.M_diagonal();
-  const Vec5 input_d = J_times(eta_d, tau_d.cwiseProduct(model.M_inv_diagonal()));
-  e.Theta_e = -input_d + model.Theta(eta, nu) - model.Theta(eta_d, nu_d);
+  const Vec5 input_d = J_times(a_d, tau_d.cwiseProduct(model.M_inv_diagonal()));
+  e.Theta_e = -input_d + model.Theta(a, nu) - model.Theta(a_d, nu_d);
   return e;
 }
 

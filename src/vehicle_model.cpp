@@ -4,6 +4,11 @@
 
 namespace uuvtrack {
 
+Attitude::Attitude(const Vec5& eta) {
+  ::sincos(eta[3], &st, &ct);
+  ::sincos(eta[4], &sp, &cp);
+}
+
 VehicleModel::VehicleModel(const VehicleParameters& parameters) : p_(parameters) {
   m_diag_ << p_.m - p_.X_udot, p_.m - p_.Y_vdot, p_.m - p_.Z_wdot, p_.I_y - p_.M_qdot,
       p_.I_z - p_.N_rdot;
@@ -33,8 +38,10 @@ Mat5 VehicleModel::D(const Vec5& nu) const {
   return (-d).asDiagonal();
 }
 
-Vec5 VehicleModel::g(const Vec5& eta) const {
-  const double st = std::sin(eta[3]), ct = std::cos(eta[3]);
+Vec5 VehicleModel::g(const Vec5& eta) const { return g(Attitude(eta)); }
+
+Vec5 VehicleModel::g(const Attitude& a) const {
+  const double st = a.st, ct = a.ct;
   const double net = p_.W - p_.B;  // N, positive when the vehicle is heavy
   Vec5 g;
   g << net * st, 0.0, -net * ct, -p_.z_B * p_.B * st, 0.0;
@@ -66,8 +73,8 @@ Mat5 VehicleModel::J_inv(const Vec5& eta) {
 }
 
 Mat5 VehicleModel::J_dot(const Vec5& eta, const Vec5& eta_dot) {
-  const double st = std::sin(eta[3]), ct = std::cos(eta[3]);
-  const double sp = std::sin(eta[4]), cp = std::cos(eta[4]);
+  const Attitude a(eta);
+  const double st = a.st, ct = a.ct, sp = a.sp, cp = a.cp;
   const double th_dot = eta_dot[3], psi_dot = eta_dot[4];
   Mat5 jd = Mat5::Zero();
   // dR/dt = dR/dtheta * theta_dot + dR/dpsi * psi_dot
@@ -100,32 +107,52 @@ Vec5 VehicleModel::coriolis_damping_force(const Vec5& nu) const {
 
 Vec5 VehicleModel::nu_dot(const Vec5& eta, const Vec5& nu, const Vec5& tau,
                           const Vec5& delta) const {
+  return nu_dot(Attitude(eta), nu, tau, delta);
+}
+
+Vec5 VehicleModel::nu_dot(const Attitude& a, const Vec5& nu, const Vec5& tau,
+                          const Vec5& delta) const {
   // M^-1 tau_delta = M^-1 M J^-1 delta = J^-1 delta
-  return m_inv_diag_.cwiseProduct(tau - coriolis_damping_force(nu) - g(eta)) +
-         J_inv_times(eta, delta);
+  return m_inv_diag_.cwiseProduct(tau - coriolis_damping_force(nu) - g(a)) + J_inv_times(a, delta);
 }
 
-Vec5 VehicleModel::Theta(const Vec5& eta, const Vec5& nu) const {
-  const Vec5 accel = -m_inv_diag_.cwiseProduct(coriolis_damping_force(nu) + g(eta));
-  const Vec5 eta_dot = J_times(eta, nu);
-  return J_times(eta, accel) + J_dot(eta, eta_dot) * nu;
+Vec5 VehicleModel::Theta(const Vec5& eta, const Vec5& nu) const { return Theta(Attitude(eta), nu); }
+
+Vec5 VehicleModel::Theta(const Attitude& a, const Vec5& nu) const {
+  const Vec5 accel = -m_inv_diag_.cwiseProduct(coriolis_damping_force(nu) + g(a));
+  return J_times(a, accel) + J_dot_times(a, J_times(a, nu), nu);
 }
 
-Vec5 J_times(const Vec5& eta, const Vec5& v) {
-  const double st = std::sin(eta[3]), ct = std::cos(eta[3]);
-  const double sp = std::sin(eta[4]), cp = std::cos(eta[4]);
+Vec5 J_times(const Attitude& a, const Vec5& v) {
+  const double st = a.st, ct = a.ct, sp = a.sp, cp = a.cp;
   Vec5 out;
   out << cp * ct * v[0] - sp * v[1] + cp * st * v[2], sp * ct * v[0] + cp * v[1] + sp * st * v[2],
       -st * v[0] + ct * v[2], v[3], v[4] / ct;
   return out;
 }
 
-Vec5 J_inv_times(const Vec5& eta, const Vec5& v) {
-  const double st = std::sin(eta[3]), ct = std::cos(eta[3]);
-  const double sp = std::sin(eta[4]), cp = std::cos(eta[4]);
+Vec5 J_inv_times(const Attitude& a, const Vec5& v) {
+  const double st = a.st, ct = a.ct, sp = a.sp, cp = a.cp;
   Vec5 out;
   out << cp * ct * v[0] + sp * ct * v[1] - st * v[2], -sp * v[0] + cp * v[1],
       cp * st * v[0] + sp * st * v[1] + ct * v[2], v[3], v[4] * ct;
+  return out;
+}
+
+}  // namespace uuvtrack
+
+namespace uuvtrack {
+
+Vec5 J_dot_times(const Attitude& a, const Vec5& eta_dot, const Vec5& v) {
+  const double st = a.st, ct = a.ct, sp = a.sp, cp = a.cp;
+  const double th_dot = eta_dot[3], psi_dot = eta_dot[4];
+  // The rows of VehicleModel::J_dot applied to v (only the 3x3 block and (4,4) are non-zero).
+  Vec5 out;
+  out << (-cp * st * th_dot - sp * ct * psi_dot) * v[0] - cp * psi_dot * v[1] +
+             (cp * ct * th_dot - sp * st * psi_dot) * v[2],
+      (-sp * st * th_dot + cp * ct * psi_dot) * v[0] - sp * psi_dot * v[1] +
+          (sp * ct * th_dot + cp * st * psi_dot) * v[2],
+      -ct * th_dot * v[0] - st * th_dot * v[2], 0.0, st / (ct * ct) * th_dot * v[4];
   return out;
 }
 

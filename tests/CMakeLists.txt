@@ -1,1 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# One executable per test file; every *_test.cpp here is a GoogleTest under ctest.
+function(uuvtrack_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE uuvtrack::uuvtrack GTest::gtest GTest::gtest_main fmt::fmt)
+  target_compile_options(${name} PRIVATE ${UUVTRACK_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    UUVTRACK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    UUVTRACK_CLI="$<TARGET_FILE:uuvtrack_cli>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(source IN LISTS test_sources)
+  get_filename_component(name ${source} NAME_WE)
+  uuvtrack_test(${name})
+endforeach()

@@ -17,7 +17,7 @@ struct FdoGains {
 
 class FiniteTimeDisturbanceObserver {
  public:
-  explicit FiniteTimeDisturbanceObserver(const FdoGains& gains) : gains_(gains) {}
+  explicit FiniteTimeDisturbanceObserver(const FdoGains& gains);
 
   /// Starts knowing the measured velocity error and nothing of the disturbance:
   /// z0 = omega_e, z1 = z2 = 0.
@@ -34,6 +34,7 @@ class FiniteTimeDisturbanceObserver {
 
  private:
   FdoGains gains_;
+  Vec5 gain0_, gain1_, gain2_;  ///< beta1 L^(1/3), beta2 L^(1/2), beta3 L
   Vec5 z0_ = Vec5::Zero(), z1_ = Vec5::Zero(), z2_ = Vec5::Zero();
 };
 

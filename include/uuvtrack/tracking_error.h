@@ -10,6 +10,7 @@ namespace uuvtrack {
 /// The error system's state and input map at one instant: what every controller works on.
 struct TrackingError {
   Vec5 eta = Vec5::Zero();      ///< actual pose (J(eta) is the input matrix's kinematic part)
+  Attitude attitude;            ///< sin and cos of eta's pitch and yaw
   Vec5 eta_e = Vec5::Zero();    ///< eta - eta_d, m and rad
   Vec5 omega_e = Vec5::Zero();  ///< J(eta) nu - J(eta_d) nu_d, m/s and rad/s (Eq. 12)
   Vec5 Theta_e = Vec5::Zero();  ///< drift of Eq. 15, m/s^2 and rad/s^2
@@ -17,10 +18,11 @@ struct TrackingError {
 
   /// J(eta) M^-1 tau: the inertial acceleration a force tau produces.
   Vec5 acceleration_of(const Vec5& tau) const {
-    return J_times(eta, tau.cwiseQuotient(M_diagonal));
+    return J_times(attitude, tau.cwiseQuotient(M_diagonal));
   }
   /// M J(eta)^-1 a: the force that produces inertial acceleration a (inverse of the above).
-  Vec5 force_for(const Vec5& a) const { return M_diagonal.cwiseProduct(J_inv_times(eta, a)); }
+  Vec5 force_for(const Vec5& a) const { return M_diagonal.cwiseProduct(J_inv_times(attitude, a));
+  }
 };
 
 /// Eqs. 12-15 with the paper's J(eta_e) typo corrected to J(eta):

@@ -27,6 +27,14 @@ struct VehicleParameters {
   double z_B = 0;  ///< z of the centre of buoyancy in the body frame, m (negative: above the CG)
 };
 
+/// sin and cos of pitch and yaw, computed once and shared by J, J^-1 and g (hot path).
+struct Attitude {
+  double st, ct;  ///< sin(theta), cos(theta)
+  double sp, cp;  ///< sin(psi), cos(psi)
+  Attitude() : st(0.0), ct(1.0), sp(0.0), cp(1.0) {}
+  explicit Attitude(const Vec5& eta);
+};
+
 /// A const model: holds parameters only; state is always passed in (no hidden state).
 class VehicleModel {
  public:
@@ -55,13 +63,16 @@ class VehicleModel {
 
   /// C(nu) nu + D(nu) nu, computed without forming the matrices (hot path).
   Vec5 coriolis_damping_force(const Vec5& nu) const;
+  Vec5 g(const Attitude& attitude) const;
 
   /// Eq. 5 kinetics: nu_dot = M^-1 (tau + M J^-1 delta - C nu - D nu - g).
   /// delta is the disturbance as an inertial-frame acceleration (m/s^2, rad/s^2).
   Vec5 nu_dot(const Vec5& eta, const Vec5& nu, const Vec5& tau, const Vec5& delta) const;
+  Vec5 nu_dot(const Attitude& attitude, const Vec5& nu, const Vec5& tau, const Vec5& delta) const;
 
   /// Eq. 13: Theta(eta, nu) = -J M^-1 [(C + D) nu + g] + J_dot nu.
   Vec5 Theta(const Vec5& eta, const Vec5& nu) const;
+  Vec5 Theta(const Attitude& attitude, const Vec5& nu) const;
 
  private:
   VehicleParameters p_;
@@ -70,8 +81,12 @@ class VehicleModel {
 };
 
 /// J(eta) v without forming J (hot path).
-Vec5 J_times(const Vec5& eta, const Vec5& v);
+Vec5 J_times(const Attitude& attitude, const Vec5& v);
+inline Vec5 J_times(const Vec5& eta, const Vec5& v) { return J_times(Attitude(eta), v); }
 /// J(eta)^-1 v without forming J^-1 (hot path).
-Vec5 J_inv_times(const Vec5& eta, const Vec5& v);
+Vec5 J_inv_times(const Attitude& attitude, const Vec5& v);
+inline Vec5 J_inv_times(const Vec5& eta, const Vec5& v) { return J_inv_times(Attitude(eta), v); }
+/// J_dot(eta, eta_dot) v without forming J_dot (hot path).
+Vec5 J_dot_times(const Attitude& attitude, const Vec5& eta_dot, const Vec5& v);
 
 }  // namespace uuvtrack
