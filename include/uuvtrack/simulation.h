@@ -75,7 +75,7 @@ class Simulation {
   bool finished_ = false;
   RunStatus status_ = RunStatus::Ok;
   double diverged_at_s_ = 0;
-  std::string divergence_cause_;
+  const char* divergence_cause_ = "";  ///< a literal: recording it must not allocate
 };
 
 /// Runs one controller of the scenario to the end (or to divergence), timing it.
