@@ -125,7 +125,8 @@ def test_paper_tables_show_ours_beside_the_paper(paper_root):
     assert len(cells) == sum(2 + 2 * len(dofs) for rows in tables.values() for dofs in rows.values())
     text = "".join(parsed.text)
     for table, condition in tables:
-        assert f"Table {table} (condition {condition})" in text
+        where = f"condition {condition}" if condition.isdigit() else condition
+        assert f"Table {table} ({where})" in text
 
 
 def test_synthetic_paper_marks_diverged_values_missing(paper_root):
@@ -134,6 +135,16 @@ def test_synthetic_paper_marks_diverged_values_missing(paper_root):
     if not any(math.isnan(v.ours) for v in values):
         pytest.skip("no diverged value in this tables.csv")
     assert Tags((paper_root / report.REPORT_FILE).read_text()).has_class("td", "missing")
+
+
+def test_status_of_a_diverged_run_is_shown_in_the_table(tmp_path):
+    path = tmp_path / "tables.csv"
+    path.write_text("table,condition,metric,dof,controller,ours,paper,status\n"
+                    "2,condition2,IAE,x,ntsmc,nan,5.9162,diverged at 33.748 s\n"
+                    "2,condition2,IAE,x,bsmc,1.0,1.1,ok\n")
+    text = paper_tables.tables_html(path)
+    assert "Table 2 (condition2)" in text
+    assert text.count("diverged at 33.748 s") == 1 and text.count("n/a") == 0
 
 
 @pytest.mark.parametrize("ours, paper, verdict", [

@@ -33,7 +33,7 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: now
 td.expr { font-family: "DejaVu Sans Mono", Menlo, Consolas, monospace; }
 tr.diverged td { background: #fdf1f2; }
 td.name { white-space: nowrap; }
-td .delta { display: block; font-size: 0.85em; }
+td .delta { display: block; font-size: 0.85em; white-space: normal; }
 td.differs { background: #fff1cc; }
 td.differs .delta { font-weight: bold; }
 .wide { overflow-x: auto; }

@@ -2,8 +2,9 @@
 
 tables.csv has one row per value: ``table,condition,metric,dof,controller,ours,paper``;
 ``ours`` is empty or ``nan`` where our run diverged, ``paper`` empty where the paper gives
-no value. Each of our values shows its relative difference to the paper's below it; a difference
-over TOLERANCE is marked.
+no value; an optional ``status`` column (``ok``, or e.g. ``diverged at 33.7 s``) is shown
+where it is not ``ok``. Each of our values shows its relative difference to the paper's
+below it; a difference over TOLERANCE is marked.
 """
 import csv
 import math
@@ -22,10 +23,12 @@ DOF_LABELS = {"x": "x_e", "y": "y_e", "z": "z_e", "theta": "θ_e", "psi": "ψ_e"
 
 @dataclass(frozen=True)
 class Value:
-    """One value of a table: ours (NaN when missing) beside the paper's (NaN when missing)."""
+    """One value of a table: ours (NaN when missing) beside the paper's (NaN when missing),
+    and the status of our run."""
 
     ours: float
     paper: float
+    status: str = "ok"
 
     @property
     def relative_difference(self) -> float:
@@ -60,7 +63,8 @@ def read_tables(path: Path) -> dict:
             raise OutputFolderError(f"{path}: missing column(s) {', '.join(missing)}")
         for line, row in enumerate(reader, start=2):
             try:
-                value = Value(_number(row["ours"]), _number(row["paper"]))
+                value = Value(_number(row["ours"]), _number(row["paper"]),
+                              (row.get("status") or "ok").strip() or "ok")
             except ValueError:
                 raise OutputFolderError(f"{path}:{line}: not a number in {row}") from None
             key = (row["table"], row["condition"])
@@ -70,10 +74,11 @@ def read_tables(path: Path) -> dict:
 
 
 def _difference_text(value: Value) -> str:
-    """The cell text of a relative difference: ``+12.3 %``, with ``≠`` when it differs."""
+    """The cell text of a relative difference: ``+12.3 %``, with ``≠`` when it differs;
+    the run's status instead when it is not ok and there is no difference."""
     difference = value.relative_difference
     if math.isnan(difference):
-        return "n/a"
+        return "n/a" if value.status == "ok" else value.status
     marker = " ≠" if value.verdict == "differs" else ""
     return f"{difference * 100:+.1f} %{marker}"
 
@@ -91,6 +96,7 @@ def table_html(table: str, condition: str, rows: dict) -> str:
     for values in rows.values():
         dofs += [d for d in values if d not in dofs]
     title = f"Table {table}" if table.strip().isdigit() else table
+    where = f"condition {condition}" if condition.strip().isdigit() else condition
     head_top = ('<tr><th rowspan="2">metric</th><th rowspan="2">controller</th>'
                 + "".join(f'<th colspan="2">{esc(DOF_LABELS.get(d, d))}</th>' for d in dofs)
                 + "</tr>")
@@ -102,7 +108,7 @@ def table_html(table: str, condition: str, rows: dict) -> str:
             value = values.get(dof, Value(math.nan, math.nan))
             cells += [_ours_cell(value), cell(format_number(value.paper, DIGITS), "num")]
         body.append("<tr>" + "".join(cells) + "</tr>")
-    return (f"<h3>{esc(title)} (condition {esc(condition)})</h3>\n"
+    return (f"<h3>{esc(title)} ({esc(where)})</h3>\n"
             f'<div class="wide"><table class="compare"><thead>{head_top}{head_sub}</thead>'
             f"<tbody>{''.join(body)}</tbody></table></div>")
 

@@ -245,9 +245,8 @@ def velocity_errors(run: Run) -> Figure:
     """Paper Figs. 7/14/21: body velocity error nu - nu_d."""
     figure, panels = _five_panels(run, "Velocity tracking errors")
     for i, (axes, component) in enumerate(zip(panels, VELOCITY)):
-        for controller in run.controllers:
-            error = controller.column(component) - controller.column(f"{component}_d")
-            _plot_controller(axes, run, controller, error)
+        _plot_controllers(axes, run, [c.column(component) - c.column(f"{component}_d")
+                                      for c in run.controllers])
         symbol = VELOCITY_SYMBOL[i]
         _decorate(axes, run, f"${symbol} - {symbol}_d$", RATE[i])
     _figure_legend(figure, panels)
@@ -322,8 +321,7 @@ def _time_panels(run: Run, what: str, columns, symbols, units, desired=None,
     reference = run.reference
     wanted = style.KNOWN[style.DESIRED]
     for i, axes in enumerate(panels):
-        for controller in run.controllers:
-            _plot_controller(axes, run, controller, controller.column(columns[i]), steps)
+        _plot_controllers(axes, run, [c.column(columns[i]) for c in run.controllers], steps)
         if desired is not None:
             axes.plot(reference.column("t"), reference.column(desired[i]), label=wanted.label,
                       gid=style.DESIRED, zorder=3, **wanted.plot_kwargs())
@@ -336,12 +334,16 @@ def _time_panels(run: Run, what: str, columns, symbols, units, desired=None,
     return figure
 
 
-def _plot_controller(axes, run: Run, controller, values, steps=False) -> None:
-    """One controller's time series in its fixed style."""
-    axes.plot(controller.column("t"), values, label=run.label(controller),
-              gid=f"controller:{controller.name}",
-              drawstyle="steps-post" if steps else "default",
-              **run.styles[controller.name].plot_kwargs())
+def _plot_controllers(axes, run: Run, series: list, steps=False) -> None:
+    """Every controller's time series (``series``, in run order) in its fixed style. The
+    roughest curve lies lowest, so a chattering one cannot hide the smooth ones."""
+    roughness = [np.nansum(np.abs(np.diff(values))) for values in series]
+    layer = {i: rank for rank, i in enumerate(np.argsort(roughness, kind="stable")[::-1])}
+    for i, (controller, values) in enumerate(zip(run.controllers, series)):
+        axes.plot(controller.column("t"), values, label=run.label(controller),
+                  gid=f"controller:{controller.name}", zorder=2 + 0.1 * layer[i],
+                  drawstyle="steps-post" if steps else "default",
+                  **run.styles[controller.name].plot_kwargs())
 
 
 def _decorate(axes, run: Run, symbol: str, unit: str) -> None:

@@ -110,6 +110,13 @@ def _flatten(mapping: dict, prefix: str = "") -> list:
     return items
 
 
+def _gain_text(value) -> str:
+    """A gain as text; a per-DOF list of equal values as that one value."""
+    if isinstance(value, list) and value and all(v == value[0] for v in value):
+        value = value[0]
+    return format_number(value)
+
+
 def scenario_html(scenario: dict, dofs: list) -> str:
     """The scenario as run: settings, vehicle, initial state, disturbances, step windows,
     actuator limits, gains of every controller, and any further keys."""
@@ -126,6 +133,9 @@ def scenario_html(scenario: dict, dofs: list) -> str:
     parts.append(f"<h3>Vehicle: {esc(vehicle.get('name', UNNAMED))}</h3>")
     if vehicle.get("file"):
         parts.append(f"<p>from <code>{esc(vehicle['file'])}</code></p>")
+    for key, value in vehicle.items():
+        if key not in ("name", "file", "parameters"):
+            parts.append(f"<p><b>{esc(key)}</b>: {esc(format_number(value))}</p>")
     parameters = _flatten(vehicle.get("parameters") or {})
     if parameters:
         per_row = PARAMETERS_PER_ROW
@@ -165,11 +175,13 @@ def scenario_html(scenario: dict, dofs: list) -> str:
     else:
         parts.append(table(_dof_header(dofs), [list(limits)]))
 
-    parts.append("<h3>Controller gains</h3>")
-    gains = [[name, "; ".join(f"{key} = {format_number(value)}" for key, value
-                              in _flatten((entry or {}).get("gains") or {})) or PLACEHOLDER]
+    parts.append("<h3>Controller gains</h3>\n<p class=\"muted\">One value stands for the "
+                 "same value on every DOF.</p>")
+    gains = [[name, (entry or {}).get("type", PLACEHOLDER),
+              "; ".join(f"{key} = {_gain_text(value)}" for key, value
+                        in _flatten((entry or {}).get("gains") or {})) or PLACEHOLDER]
              for name, entry in (scenario.get("controllers") or {}).items()]
-    parts.append(table(["controller", "gains"], gains))
+    parts.append(table(["controller", "type", "gains"], gains))
 
     others = [(k, v) for k, v in scenario.items() if k not in SHOWN_SCENARIO_KEYS]
     if others:
@@ -198,18 +210,26 @@ def _metric_unit(key: str) -> str:
     return "" if units is None else units[0] if units[0] == units[1] else " / ".join(units)
 
 
+def _is_scalar(value) -> bool:
+    """True for a number, a string or null (a value for one table cell)."""
+    return value is None or isinstance(value, (int, float, str))
+
+
 def metrics_html(metrics: dict) -> str:
     """Status of every controller, then every per-DOF metric of every controller."""
     dofs = metrics.get("dofs") or list(DOF_LABELS)
     controllers = metrics["controllers"]
+    extra = [key for key in dict.fromkeys(k for e in controllers.values() for k in e)
+             if key not in RUN_KEYS and key not in METRIC_UNITS and all(_is_scalar(e.get(key)) for e in controllers.values())]
     status_rows = [[name, entry.get("status", "?"), entry.get("diverged_at_s"),
                     entry.get("divergence_cause"), entry.get("wall_time_s"), entry.get("csv")]
+                   + [entry.get(key) for key in extra]
                    for name, entry in controllers.items()]
     parts = ['<h2 id="metrics">Metrics</h2>',
              "<p>Computed by the simulator at the full plant rate (not from the CSV). "
              "Units: translational DOF (x, y, z) / rotational DOF (θ, ψ).</p>",
-             table(["controller", "status", "diverged at (s)", "cause", "wall time (s)", "CSV"],
-                   status_rows,
+             table(["controller", "status", "diverged at (s)", "cause", "wall time (s)", "CSV"]
+                   + extra, status_rows,
                    ["diverged" if e.get("status") == "diverged" else ""
                     for e in controllers.values()])]
     rows, classes = [], []
