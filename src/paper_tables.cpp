@@ -108,6 +108,14 @@ std::string tables_markdown(const ConditionResults& results) {
       "the initial desired pose, the BSMC law or gains, the step sizes or the limits of "
       "condition 3; uuvtrack's choices for them are in docs/paper-model.md (section 6). "
       "Compare the orderings between controllers, not the digits.\n";
+  constexpr double deg = 180.0 / M_PI;
+  out += fmt::format(
+      "\nThe paper does not give the unit of its theta and psi rows. Ours are in rad, with the "
+      "value in deg beside it: FDO-NTSMC's condition-1 IAE in deg ({:.2f}, {:.2f}) against the "
+      "paper's ({:.2f}, {:.2f}) suggests deg, but the paper's other angle values do not follow "
+      "one unit consistently.\n",
+      ours(results, 1, "IAE", "theta", "fdo-ntsmc") * deg, ours(results, 1, "IAE", "psi", "fdo-ntsmc") * deg,
+      paper(1, "IAE", "theta", "fdo-ntsmc"), paper(1, "IAE", "psi", "fdo-ntsmc"));
   for (int table = 1; table <= 3; ++table) {
     out += fmt::format("\n## {}\n\n", kTableNames[static_cast<size_t>(table - 1)]);
     for (const std::string& c : kTableControllers) {
@@ -123,8 +131,11 @@ std::string tables_markdown(const ConditionResults& results) {
         for (const std::string& c : kTableControllers) {
           const double o = ours(results, table, metric, dof, c);
           const double p = paper(table, metric, dof, c);
+          const bool angle = dof == "theta" || dof == "psi";
           if (std::isnan(o))
             out += fmt::format(" - / {:.4f} | - |", p);
+          else if (angle)  // ours in rad, and in deg in case the paper's angle rows are in deg
+            out += fmt::format(" **{:.4f}** ({:.4f} in deg) / {:.4f} | {:.2f} |", o, o * 180.0 / M_PI, p, o / p);
           else
             out += fmt::format(" **{:.4f}** / {:.4f} | {:.2f} |", o, p, o / p);
         }

@@ -1,0 +1,66 @@
+// Signals: the term vocabulary, expressions, step windows and their descriptions.
+
+#include "uuvtrack/signal.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "uuvtrack/builtin.h"
+
+namespace uuvtrack {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+TEST(Signal, VocabularyTermsEvaluateAsWritten) {
+  const SignalTerm c = cos_term(0.3, 0.2 * pi, -pi / 3, "0.3", "0.2*pi", "-pi/3");
+  const SignalTerm c2 = cos2_term(30, 0.1 * pi, 0, "30", "0.1*pi", "0");
+  for (double t : {0.0, 1.7, 12.25, 59.9}) {
+    EXPECT_DOUBLE_EQ(c(t), 0.3 * std::cos(0.2 * pi * t - pi / 3));
+    EXPECT_DOUBLE_EQ(c2(t), 30 * std::pow(std::cos(0.1 * pi * t), 2));
+  }
+  EXPECT_EQ(c.text, "0.3*cos(0.2*pi*t - pi/3)");
+  EXPECT_EQ(c2.text, "30*cos^2(0.1*pi*t)");
+}
+
+TEST(Signal, ExpressionsAgreeWithTheVocabulary) {
+  const SignalTerm e = expression_term("0.3*cos(0.2*pi*t - pi/3)");
+  const SignalTerm c = cos_term(0.3, 0.2 * pi, -pi / 3, "0.3", "0.2*pi", "-pi/3");
+  for (double t = 0; t < 10; t += 0.77) EXPECT_NEAR(e(t), c(t), 1e-15);
+  EXPECT_THROW(expression_term("0.3*cos(0.2*pi*t"), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(evaluate_constant("-pi/3"), -pi / 3);
+  EXPECT_THROW(evaluate_constant("2*t"), std::invalid_argument);  // no t in a constant
+}
+
+TEST(Signal, VectorSignalSumsTermsPerDof) {
+  const Signal s({constant_term(50, "50"), cos_term(1, 2, 0, "1", "2", "0")});
+  const VectorSignal v({s, Signal{}, Signal{}, Signal{}, Signal({cos2_term(2, 2, 0, "2", "2", "0")})});
+  const Vec5 at = v(0.4);
+  EXPECT_DOUBLE_EQ(at[0], 50 + std::cos(0.8));
+  EXPECT_DOUBLE_EQ(at[1], 0.0);
+  EXPECT_DOUBLE_EQ(at[4], 2 * std::cos(0.8) * std::cos(0.8));
+  EXPECT_EQ(v.describe()[0], "50 + 1*cos(2*t)");
+  EXPECT_EQ(v.describe()[1], "0");
+}
+
+TEST(Signal, StepWindowsAreHalfOpen) {
+  Disturbance d;
+  d.steps.push_back({30.0, 40.0, Vec5::Constant(5.0)});
+  EXPECT_DOUBLE_EQ(d(29.999)[0], 0.0);
+  EXPECT_DOUBLE_EQ(d(30.0)[0], 5.0);
+  EXPECT_DOUBLE_EQ(d(39.999)[4], 5.0);
+  EXPECT_DOUBLE_EQ(d(40.0)[4], 0.0);
+}
+
+TEST(Signal, ThePapersScenarioReadsAsThePaperWritesIt) {
+  const Scenario s = builtin_paper_scenario(2);
+  EXPECT_EQ(s.tau_d.describe()[0], "50");
+  EXPECT_EQ(s.tau_d.describe()[3], "-12*cos^2(0.1*pi*t)");
+  EXPECT_EQ(s.disturbance.delta.describe()[2], "0.6*cos(0.6*pi*t - pi/6)");
+  ASSERT_EQ(s.disturbance.steps.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.disturbance(35.0)[3], 5.0 + 0.2 * std::cos(0.2 * pi * 35.0 - pi / 2));
+}
+
+}  // namespace
+}  // namespace uuvtrack
