@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <chrono>
 #include <ctime>
 #include <nlohmann/json.hpp>
@@ -108,12 +109,21 @@ std::vector<std::pair<std::string, const Vec5*>> metric_fields(const Metrics& m)
           {"fdo_rms_error", m.fdo_rms_error ? &*m.fdo_rms_error : nullptr}};
 }
 
+/// Appends x in its shortest round-trip form ("nan" for NaN).
+void append_number(std::string& out, double x) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, ec == std::errc() ? end : buf);
+}
+
 void append_row(std::string& out, const LogRow& r) {
-  auto buf = std::back_inserter(out);
-  fmt::format_to(buf, "{}", r.t);
+  append_number(out, r.t);
   for (const Vec5* v : {&r.eta, &r.eta_d, &r.nu, &r.nu_d, &r.eta_e, &r.omega_e, &r.tau,
                         &r.tau_cmd, &r.delta, &r.z1, &r.s})
-    for (int i = 0; i < kDofs; ++i) fmt::format_to(buf, ",{}", (*v)[i]);
+    for (int i = 0; i < kDofs; ++i) {
+      out += ',';
+      append_number(out, (*v)[i]);
+    }
   out += '\n';
 }
 
