@@ -1,3 +1,82 @@
-"""uuvtrack's Python side: figures (``uuvtrack.plots``) and an HTML report
-(``uuvtrack.report``) for the output folders the C++ CLI writes; ``uuvtrack.render``
-does both. Kept free of imports so that ``import uuvtrack`` stays cheap."""
+"""uuvtrack from Python: trajectory-tracking control of underwater vehicles under disturbances
+(FDO-NTSMC vs NTSMC vs BSMC, 5 DOF), computed by the same C++ library as the CLI.
+
+Whole runs::
+
+    import uuvtrack
+    result = uuvtrack.run("scenarios/paper/condition1.yaml")   # or YAML text, or a dict
+    result["fdo-ntsmc"].metrics["IAE"]; result["fdo-ntsmc"].eta_e  # numpy (N, 5)
+    result.to_folder("out/c1")                                   # as `uuvtrack run --out`
+    tables = uuvtrack.paper(out="out/paper")                     # as `uuvtrack paper --out`
+
+The pieces: ``VehicleModel``, ``FiniteTimeDisturbanceObserver``, ``tracking_error``, the
+controllers ``FdoNtsmc``, ``Ntsmc``, ``Bsmc`` (or ``Controller(type, ...)``) with
+``step()``, and ``load_scenario``. Errors: ``InputError`` (a ValueError) for bad input;
+a diverged run is a result with ``status == "diverged"``, and ``raise_if_diverged()``
+raises ``DivergedError``.
+
+Figures and reports of output folders: ``uuvtrack.plots``, ``uuvtrack.report``,
+``uuvtrack.render`` (they need no C++ extension).
+
+``import uuvtrack`` itself imports nothing: the extension (``uuvtrack._uuvtrack``) and
+numpy load on first use of a name above. See python/README-python.md.
+"""
+import os as _os
+from pathlib import Path as _Path
+
+# The names core.py provides; each is loaded on first access (PEP 562).
+_CORE_NAMES = (
+    "run", "paper", "load_scenario", "RunSet", "RunResult", "PaperResults", "DivergedError",
+    "InputError", "Scenario", "VehicleModel", "FiniteTimeDisturbanceObserver", "TrackingError",
+    "tracking_error", "Controller", "FdoNtsmc", "Ntsmc", "Bsmc", "make_controller",
+    "controller_types", "version", "git_commit", "DOFS",
+)
+__all__ = list(_CORE_NAMES)
+
+_EXTENSION_HELP = (
+    "uuvtrack's C++ extension (uuvtrack._uuvtrack) is not built or not found. Build it with\n"
+    "  cmake -S . -B build && cmake --build build -j2\n"
+    "and import the package from the build folder: PYTHONPATH=build/python /usr/bin/python3,\n"
+    "or point UUVTRACK_EXTENSION_DIR at the folder that holds _uuvtrack*.so "
+    "(python/README-python.md).")
+
+
+def _extension_dirs():
+    """Folders searched for the extension besides the package's own: $UUVTRACK_EXTENSION_DIR,
+    and, when this package is the source tree's python/uuvtrack, <repo>/build/python/uuvtrack."""
+    dirs = []
+    env = _os.environ.get("UUVTRACK_EXTENSION_DIR")
+    if env:
+        dirs.append(_os.path.abspath(env))
+    here = _Path(__file__).resolve().parent
+    if (here.parent / "CMakeLists.txt").is_file():  # python/uuvtrack in a checkout
+        build = here.parent.parent / "build" / "python" / "uuvtrack"
+        if build.is_dir():
+            dirs.append(str(build))
+    return dirs
+
+
+def _load_extension():
+    """The C++ extension module, or ImportError saying how to build it."""
+    for d in _extension_dirs():
+        if d not in __path__:
+            __path__.append(d)  # submodule search: finds _uuvtrack*.so there
+    try:
+        from uuvtrack import _uuvtrack
+    except ModuleNotFoundError as e:  # (an extension that is found but fails to load says why)
+        if e.name != "uuvtrack._uuvtrack":
+            raise
+        raise ModuleNotFoundError(f"{_EXTENSION_HELP}\n(searched: {', '.join(__path__)})",
+                                  name="uuvtrack._uuvtrack") from e
+    return _uuvtrack
+
+
+def __getattr__(name):
+    if name in _CORE_NAMES:
+        from uuvtrack import core
+        return getattr(core, name)
+    raise AttributeError(f"module 'uuvtrack' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_CORE_NAMES))

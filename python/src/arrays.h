@@ -1,0 +1,128 @@
+#pragma once
+/// Conversions between numpy and the library's fixed-size Eigen types, with the checks the
+/// Python API promises: a wrong shape, a non-numeric dtype or a non-finite value is a
+/// ValueError that names the argument ("eta: expected shape (5,), got (4,)").
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <string>
+
+#include "uuvtrack/types.h"
+
+namespace uuvtrack::python {
+
+namespace py = pybind11;
+
+/// numpy's way of writing a shape: "(4,)", "(5, 5)", "()".
+inline std::string shape_text(const py::array& a) {
+  std::string out = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) {
+    if (i > 0) out += ", ";
+    out += std::to_string(a.shape(i));
+  }
+  if (a.ndim() == 1) out += ",";
+  return out + ")";
+}
+
+inline std::string type_name(py::handle obj) {
+  return py::str(py::type::handle_of(obj).attr("__name__")).cast<std::string>();
+}
+
+/// `obj` as a float64 numpy array (no copy when it already is one), or a ValueError.
+inline py::array_t<double> float_array(py::handle obj, const std::string& name) {
+  if (py::isinstance<py::array>(obj)) {
+    const char kind = py::reinterpret_borrow<py::array>(obj).dtype().kind();
+    if (kind == 'c')
+      throw py::value_error(name + ": expected real numbers, got a complex array");
+    if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b')
+      throw py::value_error(name + ": expected an array of numbers, got dtype " +
+                            py::str(py::reinterpret_borrow<py::array>(obj).dtype()).cast<std::string>());
+  } else if (py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj) || obj.is_none()) {
+    throw py::value_error(name + ": expected numbers, got " + type_name(obj));
+  }
+  auto a = py::array_t<double, py::array::forcecast>::ensure(obj);
+  if (!a) throw py::value_error(name + ": expected numbers, got " + type_name(obj) + " that numpy cannot read as float64");
+  return a;
+}
+
+/// Checks every value is finite; the message says which one is not.
+inline void check_finite(const double* v, py::ssize_t n, const std::string& name) {
+  for (py::ssize_t i = 0; i < n; ++i)
+    if (!std::isfinite(v[i]))
+      throw py::value_error(name + ": non-finite value " + std::to_string(v[i]) + " at index " +
+                            std::to_string(i));
+}
+
+/// A (5,) argument (list, tuple or array; any real dtype), finite.
+inline Vec5 vec5_arg(py::handle obj, const std::string& name) {
+  const py::array_t<double> a = float_array(obj, name);
+  if (a.ndim() != 1 || a.shape(0) != kDofs)
+    throw py::value_error(name + ": expected shape (5,), got " + shape_text(a));
+  Vec5 v;
+  const auto r = a.unchecked<1>();
+  for (int i = 0; i < kDofs; ++i) v[i] = r(i);
+  check_finite(v.data(), kDofs, name);
+  return v;
+}
+
+/// A finite scalar argument (a Python number or a 0-d array).
+inline double scalar_arg(py::handle obj, const std::string& name) {
+  const py::array_t<double> a = float_array(obj, name);
+  if (a.ndim() != 0 && !(a.ndim() == 1 && a.shape(0) == 1))
+    throw py::value_error(name + ": expected a number, got shape " + shape_text(a));
+  const double v = *a.data();
+  if (!std::isfinite(v)) throw py::value_error(name + ": expected a finite number, got " + std::to_string(v));
+  return v;
+}
+
+/// A finite, strictly positive scalar (a time step, a period).
+inline double positive_arg(py::handle obj, const std::string& name) {
+  const double v = scalar_arg(obj, name);
+  if (!(v > 0)) throw py::value_error(name + ": expected a positive number, got " + std::to_string(v));
+  return v;
+}
+
+/// A per-DOF gain: one number for all five DOF, or five numbers. `ok` checks each value;
+/// `expected` says what it should be ("a positive gain").
+inline Vec5 gain_arg(py::handle obj, const std::string& name, const std::function<bool(double)>& ok,
+                     const std::string& expected) {
+  const py::array_t<double> a = float_array(obj, name);
+  Vec5 v;
+  if (a.ndim() == 0) {
+    v.setConstant(*a.data());
+  } else if (a.ndim() == 1 && a.shape(0) == kDofs) {
+    const auto r = a.unchecked<1>();
+    for (int i = 0; i < kDofs; ++i) v[i] = r(i);
+  } else {
+    throw py::value_error(name + ": expected a number or 5 numbers (x, y, z, theta, psi), got shape " +
+                          shape_text(a));
+  }
+  for (int i = 0; i < kDofs; ++i)
+    if (!std::isfinite(v[i]) || !ok(v[i]))
+      throw py::value_error(name + ": value " + py::repr(py::float_(v[i])).cast<std::string>() +
+                            " (" + std::string(kPoseNames[static_cast<size_t>(i)]) + "): expected " +
+                            expected);
+  return v;
+}
+
+/// A new (5,) float64 array.
+inline py::array_t<double> to_array(const Vec5& v) {
+  py::array_t<double> a(kDofs);
+  std::memcpy(a.mutable_data(), v.data(), sizeof(double) * kDofs);
+  return a;
+}
+
+/// A new (5, 5) float64 array, C order.
+inline py::array_t<double> to_array(const Mat5& m) {
+  py::array_t<double> a({kDofs, kDofs});
+  auto w = a.mutable_unchecked<2>();
+  for (int i = 0; i < kDofs; ++i)
+    for (int j = 0; j < kDofs; ++j) w(i, j) = m(i, j);
+  return a;
+}
+
+}  // namespace uuvtrack::python

@@ -1,0 +1,387 @@
+"""Whole runs and the paper's tables from Python, and the C++ pieces re-exported.
+
+Everything here is computed by the C++ library (``uuvtrack._uuvtrack``), the same code the
+CLI runs, so ``run()`` gives the CLI's numbers exactly. Import it as ``uuvtrack``: the
+package loads this module on first use of one of its names.
+"""
+import csv
+import io
+import json
+import os
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+
+from uuvtrack import _load_extension
+
+_ext = _load_extension()
+
+InputError = _ext.InputError
+Scenario = _ext.Scenario
+VehicleModel = _ext.VehicleModel
+FiniteTimeDisturbanceObserver = _ext.FiniteTimeDisturbanceObserver
+TrackingError = _ext.TrackingError
+tracking_error = _ext.tracking_error
+Controller = _ext.Controller
+FdoNtsmc = _ext.FdoNtsmc
+Ntsmc = _ext.Ntsmc
+Bsmc = _ext.Bsmc
+controller_types = _ext.controller_types
+version = _ext.version
+git_commit = _ext.git_commit
+
+#: The DOF order of every (5,) vector and every column of an (N, 5) array.
+DOFS = ("x", "y", "z", "theta", "psi")
+
+#: The time series of a run, as RunResult attributes: name -> what it is.
+LOG_ARRAYS = {
+    "t": "time, s, (N,)",
+    "eta": "actual pose [x, y, z, theta, psi], m and rad, (N, 5)",
+    "eta_d": "desired pose (Eq. 11), (N, 5)",
+    "nu": "actual body velocity [u, v, w, q, r], m/s and rad/s, (N, 5)",
+    "nu_d": "desired body velocity, (N, 5)",
+    "eta_e": "pose error eta - eta_d, (N, 5)",
+    "omega_e": "inertial velocity error J(eta) nu - J(eta_d) nu_d (Eq. 12), (N, 5)",
+    "tau": "force applied to the plant (after the actuator limit), N and N m, (N, 5)",
+    "tau_cmd": "force the controller asked for (before the limit), (N, 5)",
+    "delta": "true disturbance (inertial acceleration), m/s^2 and rad/s^2, (N, 5)",
+    "z1": "the FDO's estimate of delta (nan without an FDO), (N, 5)",
+    "s": "sliding variable (NTSMC) or backstepping z2 (BSMC), (N, 5)",
+}
+
+
+class DivergedError(RuntimeError):
+    """A run diverged (non-finite state, or pitch reaching the J singularity at 89 deg).
+
+    Raised only on request, by ``RunResult.raise_if_diverged()`` or
+    ``RunSet.raise_if_diverged()``: ``run()`` itself returns diverged runs as results with
+    ``status == "diverged"`` (and what they computed up to then). Attributes: ``result``
+    (the RunResult), ``controller``, ``diverged_at_s``, ``cause``.
+    """
+
+    def __init__(self, result):
+        self.result = result
+        self.controller = result.controller
+        self.diverged_at_s = result.diverged_at_s
+        self.cause = result.divergence_cause
+        super().__init__(f"{result.scenario.file}: controller '{result.controller}' diverged at "
+                         f"t = {result.diverged_at_s:.3f} s: {result.divergence_cause}")
+
+
+# ---- scenarios ---------------------------------------------------------------------------
+
+def _json_default(value):
+    """json.dumps hook: numpy arrays and scalars, paths."""
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, os.PathLike):
+        return os.fspath(value)
+    raise TypeError(f"scenario dict: cannot express a {type(value).__name__} in a scenario: {value!r}")
+
+
+def load_scenario(scenario):
+    """A validated ``Scenario`` from a path, YAML text, a dict, or a Scenario (returned as is).
+
+    - A path (str or os.PathLike) to a scenario file: its ``vehicle:`` path is relative to the
+      file's folder, as with ``uuvtrack run``.
+    - YAML text: a str that is not an existing path and contains a newline or ':'. Relative
+      vehicle paths resolve against the current directory; outputs name it '<string>'.
+    - A dict with the keys of a scenario file (name, vehicle, simulation, initial, reference,
+      disturbance, actuator, controllers). It is converted to JSON (which is YAML) and loaded
+      like text, so it is validated exactly as a file: a typo'd key is an InputError.
+      ``vehicle`` may be a path (relative to the current directory) or a dict of the vehicle's
+      parameters; numpy arrays and numbers are accepted as values. Outputs name it '<dict>'.
+
+    Raises InputError (a ValueError) with the CLI's message for bad content, TypeError for
+    something that is none of the above.
+    """
+    if isinstance(scenario, Scenario):
+        return scenario
+    if isinstance(scenario, Mapping):
+        text = json.dumps(scenario, indent=2, default=_json_default)
+        return Scenario.from_text(text, "<dict>", os.getcwd())
+    if isinstance(scenario, str) and not os.path.exists(scenario) and ("\n" in scenario or ":" in scenario):
+        return Scenario.from_text(scenario, "<string>", os.getcwd())
+    if isinstance(scenario, (str, os.PathLike)):
+        return Scenario.from_file(os.fspath(scenario))
+    raise TypeError("scenario: expected a path, YAML text, a dict or a uuvtrack.Scenario, got "
+                    f"{type(scenario).__name__}")
+
+
+def make_controller(type, model=None, control_period=1e-3, **gains):  # noqa: A002 (the library's word)
+    """A controller object by type name ('fdo-ntsmc', 'ntsmc', 'bsmc'): the same as
+    ``Controller(type, model, control_period, **gains)``; see FdoNtsmc, Ntsmc, Bsmc."""
+    return Controller(type, model, control_period, **gains)
+
+
+# ---- results -----------------------------------------------------------------------------
+
+def _vector_text(values):
+    return " ".join("nan" if v is None else f"{v:.4f}" for v in values)
+
+
+def _log_property(name, doc):
+    def get(self):
+        return self._arrays()[name]
+    get.__name__ = name
+    return property(get, doc=f"{doc} (numpy float64; one row per logged sample).")
+
+
+class RunResult:
+    """One controller's run of a scenario.
+
+    Time series (numpy float64, one row per logged sample: every ``log_decimation`` control
+    periods and at the final time): ``t`` (N,), and (N, 5) ``eta``, ``eta_d``, ``nu``,
+    ``nu_d``, ``eta_e``, ``omega_e``, ``tau``, ``tau_cmd``, ``delta``, ``z1``, ``s``
+    (docs/output-format.md describes each).
+
+    ``metrics``: this controller's entry of metrics.json as a dict (IAE, ITAE, ISE, RMS_error,
+    ..., fdo_rms_error, status, wall_time_s), the CLI's keys and values exactly; metrics are
+    computed at the full plant rate, not from the logged samples.
+
+    ``status`` ("ok" or "diverged"), ``diverged_at_s`` and ``divergence_cause`` (None when
+    ok), ``wall_time_s``, ``scenario`` (the Scenario it ran).
+    """
+
+    def __init__(self, data, scenario, metrics):
+        self._data = data
+        self._log = None
+        self.scenario = scenario
+        self.controller = data.controller
+        self.status = data.status
+        self.diverged_at_s = data.diverged_at_s
+        self.divergence_cause = data.divergence_cause
+        self.wall_time_s = data.wall_time_s
+        self.metrics = metrics
+
+    def _arrays(self):
+        if self._log is None:
+            self._log = self._data.log()
+        return self._log
+
+    @property
+    def ok(self):
+        """True when the run reached the horizon."""
+        return self.status == "ok"
+
+    def arrays(self):
+        """All time series as a dict name -> numpy array (the same arrays as the attributes)."""
+        return dict(self._arrays())
+
+    def raise_if_diverged(self):
+        """Raises DivergedError if this run diverged; returns self otherwise."""
+        if not self.ok:
+            raise DivergedError(self)
+        return self
+
+    def to_folder(self, path):
+        """Writes an output folder with this controller only (as ``uuvtrack run --controller
+        NAME --out path --no-plots``): NAME.csv, metrics.json, metrics.md, scenario.yaml.
+        Returns the folder as a Path. OSError when it cannot be written."""
+        _ext.write_run_folder(os.fspath(path), self.scenario, [self._data])
+        return Path(path)
+
+    def __repr__(self):
+        status = self.status if self.ok else f"diverged at {self.diverged_at_s:.3f} s"
+        return (f"<RunResult '{self.controller}' {status}: IAE [{_vector_text(self.metrics['IAE'])}]"
+                f" ITAE [{_vector_text(self.metrics['ITAE'])}]>")
+
+
+for _name, _doc in LOG_ARRAYS.items():
+    setattr(RunResult, _name, _log_property(_name, _doc))
+del _name, _doc
+
+
+class RunSet(Mapping):
+    """The runs of one scenario: a mapping controller name -> RunResult, in the scenario's
+    order (or the order asked for).
+
+    ``metrics``: the whole metrics.json document as a dict (uuvtrack_version, git_commit,
+    created_utc, scenario, dofs, controllers); ``scenario``: the Scenario; ``to_folder(path)``
+    writes what ``uuvtrack run --out path --no-plots`` writes.
+    """
+
+    def __init__(self, scenario, runs):
+        self.scenario = scenario
+        self._runs_data = list(runs)
+        self.metrics = json.loads(_ext.metrics_json(scenario, self._runs_data))
+        self._runs = {d.controller: RunResult(d, scenario, self.metrics["controllers"][d.controller])
+                      for d in self._runs_data}
+
+    def __getitem__(self, name):
+        try:
+            return self._runs[name]
+        except KeyError:
+            raise KeyError(f"{name!r}: no such controller in this run: expected one of: "
+                           f"{', '.join(self._runs)}") from None
+
+    def __iter__(self):
+        return iter(self._runs)
+
+    def __len__(self):
+        return len(self._runs)
+
+    @property
+    def diverged(self):
+        """The names of the controllers whose run diverged."""
+        return [name for name, r in self._runs.items() if not r.ok]
+
+    @property
+    def ok(self):
+        """True when no run diverged."""
+        return not self.diverged
+
+    @property
+    def wall_time_s(self):
+        """The runs' total wall time, s (the sum of each result's wall_time_s)."""
+        return sum(r.wall_time_s for r in self._runs.values())
+
+    def raise_if_diverged(self):
+        """Raises DivergedError for the first diverged run; returns self otherwise."""
+        for r in self._runs.values():
+            r.raise_if_diverged()
+        return self
+
+    def to_folder(self, path):
+        """Writes the output folder of ``uuvtrack run SCENARIO --out path --no-plots``: one
+        CSV per controller, metrics.json, metrics.md, scenario.yaml (docs/output-format.md).
+        Creates the folder if needed; returns it as a Path. OSError when it cannot be written."""
+        _ext.write_run_folder(os.fspath(path), self.scenario, self._runs_data)
+        return Path(path)
+
+    def __repr__(self):
+        s = self.scenario
+        lines = [f"<RunSet '{s.name}' ({s.file}), T = {s.horizon_s:g} s, {len(self)} controller(s); "
+                 f"IAE and ITAE per DOF {', '.join(DOFS)}:"]
+        for name, r in self._runs.items():
+            status = "ok" if r.ok else "DIVERGED"
+            lines.append(f"  {name:<10} {status:<8} IAE [{_vector_text(r.metrics['IAE'])}]  "
+                         f"ITAE [{_vector_text(r.metrics['ITAE'])}]")
+        return "\n".join(lines) + ">"
+
+
+def run(scenario, controllers=None):
+    """Runs a scenario's controllers, as ``uuvtrack run`` does, and returns a RunSet.
+
+    scenario: a path, YAML text, a dict or a Scenario (see load_scenario()).
+    controllers: None for all of the scenario's controllers, a name, or a list of names (run
+    in that order; an unknown name is a ValueError listing the known ones).
+
+    The controllers run one after the other in C++ (the GIL is released). A diverged run is
+    not an exception: its result has ``status == "diverged"``; call ``raise_if_diverged()``
+    to turn that into DivergedError. Bad input raises InputError (a ValueError) with the
+    CLI's message.
+    """
+    s = load_scenario(scenario)
+    if isinstance(controllers, str):
+        controllers = [controllers]
+    elif controllers is not None:
+        controllers = list(controllers)
+    return RunSet(s, s.simulate(controllers))
+
+
+# ---- the paper ---------------------------------------------------------------------------
+
+class PaperResults(Mapping):
+    """The paper's Tables 1-3, ours beside the paper's: a mapping
+    ``(table, metric, dof, controller) -> (ours, paper)``, e.g.
+    ``results[1, "IAE", "x", "fdo-ntsmc"]``; ``ours`` is nan when that run diverged.
+
+    Also: ``rows`` (tables.csv as a list of dicts: table, condition, metric, dof, controller,
+    ours, paper, status), ``conditions`` (the three RunSets), ``csv`` and ``markdown`` (the
+    texts of tables.csv and tables.md), ``to_folder(path)``.
+    """
+
+    def __init__(self, conditions):
+        self.conditions = list(conditions)
+        runs = [rs._runs_data for rs in self.conditions]
+        self.csv = _ext.tables_csv(runs)
+        self.markdown = _ext.tables_markdown(runs)
+        self.rows = []
+        for row in csv.DictReader(io.StringIO(self.csv)):
+            row["table"] = int(row["table"])
+            row["ours"] = float(row["ours"])
+            row["paper"] = float(row["paper"])
+            self.rows.append(row)
+        self._values = {(r["table"], r["metric"], r["dof"], r["controller"]): (r["ours"], r["paper"])
+                        for r in self.rows}
+
+    def __getitem__(self, key):
+        return self._values[key]
+
+    def __iter__(self):
+        return iter(self._values)
+
+    def __len__(self):
+        return len(self._values)
+
+    def to_folder(self, path):
+        """Writes what ``uuvtrack paper --out path --no-plots`` writes: condition1/ ..
+        condition3/ (each as RunSet.to_folder) and tables.csv, tables.md. Returns the Path."""
+        out = _output_dir(path)
+        for i, rs in enumerate(self.conditions, start=1):
+            rs.to_folder(out / f"condition{i}")
+        _ext.write_file_atomic(os.fspath(out / "tables.csv"), self.csv)
+        _ext.write_file_atomic(os.fspath(out / "tables.md"), self.markdown)
+        return out
+
+    def __repr__(self):
+        lines = ["<PaperResults: Tables 1-3, ours / paper, per DOF " + ", ".join(DOFS) + ":"]
+        for table in sorted({k[0] for k in self._values}):
+            for metric in ("IAE", "ITAE"):
+                for controller in sorted({k[3] for k in self._values}):
+                    pairs = [self._values.get((table, metric, dof, controller)) for dof in DOFS]
+                    if None in pairs:
+                        continue
+                    cells = " ".join(f"{o:.4g}/{p:.4g}" for o, p in pairs)
+                    lines.append(f"  table {table} {metric:<4} {controller:<10} {cells}")
+        return "\n".join(lines) + ">"
+
+
+def _output_dir(path):
+    """The output folder, created and checked writable before anything runs (as the CLI
+    does); InputError naming it otherwise."""
+    out = Path(path)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"out {out}: exists and is not a directory")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        probe = out / ".uuvtrack-write-test"
+        probe.write_text("")
+        probe.unlink()
+    except OSError as e:
+        raise InputError(f"out {out}: cannot create or write the directory: {e}") from e
+    return out
+
+
+def paper(out=None, scenarios=None):
+    """Reproduces the paper, as ``uuvtrack paper`` does: runs conditions 1-3 with all three
+    controllers and returns PaperResults (Tables 1-3, ours beside the paper's).
+
+    out: when given, also writes ``uuvtrack paper --out out --no-plots``'s folder:
+    condition1/ .. condition3/ and tables.csv, tables.md (no figures; draw them with
+    ``python3 -m uuvtrack.render out``). The folder is checked writable before the runs.
+    scenarios: a folder with condition1.yaml .. condition3.yaml to use instead of the
+    built-in ones (the CLI's --scenarios).
+    """
+    if out is not None:
+        _output_dir(out)
+    conditions = []
+    for n in (1, 2, 3):
+        s = Scenario.paper(n) if scenarios is None else Scenario.from_file(
+            os.fspath(Path(scenarios) / f"condition{n}.yaml"))
+        conditions.append(RunSet(s, s.simulate(None)))
+    results = PaperResults(conditions)
+    if out is not None:
+        results.to_folder(out)
+    return results
+
+
+__all__ = ["run", "paper", "load_scenario", "make_controller", "RunSet", "RunResult",
+           "PaperResults", "DivergedError", "InputError", "Scenario", "VehicleModel",
+           "FiniteTimeDisturbanceObserver", "TrackingError", "tracking_error", "Controller",
+           "FdoNtsmc", "Ntsmc", "Bsmc", "controller_types", "version", "git_commit", "DOFS",
+           "LOG_ARRAYS"]
