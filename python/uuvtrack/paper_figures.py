@@ -3,12 +3,12 @@
 Every condition of the paper has seven figures in the same order: condition 1 is
 Figs. 2-8, condition 2 Figs. 9-15, condition 3 Figs. 16-22.
 """
-import re
 from dataclasses import dataclass
 from pathlib import Path
 
+from uuvtrack.output_folder import CONDITION_FOLDER
+
 FIRST_PAPER_FIGURE = {1: 2, 2: 9, 3: 16}
-CONDITION_NAME = re.compile(r"condition(\d+)$")
 
 
 @dataclass(frozen=True)
@@ -64,7 +64,7 @@ def condition_of(folder: Path, scenario: dict) -> "int | None":
     """The paper's condition a run folder reproduces (from ``conditionN`` in its folder or
     scenario name), None when it is not one of the paper's conditions."""
     for name in (Path(folder).name, str(scenario.get("name", ""))):
-        match = CONDITION_NAME.match(name)
+        match = CONDITION_FOLDER.match(name)
         if match and int(match.group(1)) in FIRST_PAPER_FIGURE:
             return int(match.group(1))
     return None

@@ -30,7 +30,6 @@ try:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
     from matplotlib.lines import Line2D
-    from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the "3d" projection)
 
     from uuvtrack import atomic, output_folder, paper_figures, style
 except ImportError as missing:
