@@ -5,17 +5,12 @@ runs the same tests on a copy of it; the tests read what to expect from its metr
 """
 import os
 import shutil
-import sys
 from pathlib import Path
 
 import pytest
 
-TESTS = Path(__file__).resolve().parent
-PYTHON_DIR = TESTS.parent
-sys.path[:0] = [str(PYTHON_DIR), str(TESTS)]
-
-import synthetic_output  # noqa: E402
-from uuvtrack import output_folder, render  # noqa: E402
+import synthetic_output
+from uuvtrack import output_folder, render
 
 REAL_RUN_DIR = os.environ.get("UUVTRACK_RUN_DIR")
 

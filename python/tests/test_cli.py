@@ -8,9 +8,11 @@ import sys
 import pytest
 
 import synthetic_output
+import uuvtrack
 from uuvtrack import report
 
-PYTHON_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# The folder holding the uuvtrack package the tests import, for the subprocesses too.
+PYTHON_DIR = os.path.dirname(os.path.dirname(os.path.abspath(uuvtrack.__file__)))
 SUMMARY = re.compile(r"^figures: 7 per folder, (\d+) folder\(s\), reports: (\d+), [\d.]+ s$")
 INSTALL_HINT = "apt-get install python3-matplotlib"
 
