@@ -15,8 +15,10 @@ Vec10 stack(const Vec5& a, const Vec5& b) {
 }
 
 /// Plant (Eq. 5) with tau held, or reference (Eq. 11) with delta = 0: [eta_dot; nu_dot].
-Vec10 vehicle_rhs(const VehicleModel& model, const Vec10& x, const Vec5& tau, const Vec5& delta) {
-  const Attitude a(x.head<kDofs>());
+/// `base` is the attitude at the step's start state x_base (RK stages are near it).
+Vec10 vehicle_rhs(const VehicleModel& model, const Attitude& base, const Vec10& x_base, const Vec10& x,
+                  const Vec5& tau, const Vec5& delta) {
+  const Attitude a(base, x_base.head<kDofs>(), x.head<kDofs>());
   const Vec5 nu = x.tail<kDofs>();
   return stack(J_times(a, nu), model.nu_dot(a, nu, tau, delta));
 }
@@ -52,7 +54,8 @@ bool Simulation::step() {
   const Vec5 eta = x_.head<kDofs>(), nu = x_.tail<kDofs>();
   const Vec5 eta_d = x_d_.head<kDofs>(), nu_d = x_d_.tail<kDofs>();
   const Vec5 tau_d = tau_d_now_;
-  const TrackingError e = tracking_error(model_, eta, nu, eta_d, nu_d, tau_d);
+  Attitude attitude(eta), attitude_d(eta_d);
+  const TrackingError e = tracking_error(model_, eta, attitude, nu, eta_d, attitude_d, nu_d, tau_d);
 
   const Vec5 tau_cmd = controller_->compute(e);
   Vec5 tau = tau_cmd;
@@ -66,12 +69,21 @@ bool Simulation::step() {
   last_tau_cmd_ = tau_cmd;
 
   // Plant and reference over one control period, tau held; delta and tau_d at the RK stages.
-  const auto plant = [&](const Vec10& x, const Vec5& delta) { return vehicle_rhs(model_, x, tau, delta); };
+  Vec10 x_start = x_, x_d_start = x_d_;
+  const auto plant = [&](const Vec10& x, const Vec5& delta) {
+    return vehicle_rhs(model_, attitude, x_start, x, tau, delta);
+  };
   const auto reference = [&](const Vec10& x, const Vec5& tau_d_stage) {
-    return vehicle_rhs(model_, x, tau_d_stage, Vec5::Zero());
+    return vehicle_rhs(model_, attitude_d, x_d_start, x, tau_d_stage, Vec5::Zero());
   };
   Vec5 delta_start = delta_now, tau_d_start = tau_d;
   for (int j = 0; j < substeps_; ++j) {
+    if (j > 0) {
+      x_start = x_;
+      x_d_start = x_d_;
+      attitude = Attitude(x_start.head<kDofs>());
+      attitude_d = Attitude(x_d_start.head<kDofs>());
+    }
     const double tj = t + j * h_;
     const double t_mid = tj + 0.5 * h_;
     const double t_next = (j + 1 == substeps_) ? static_cast<double>(k_ + 1) * period_ : tj + h_;

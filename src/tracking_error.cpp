@@ -4,7 +4,12 @@ namespace uuvtrack {
 
 TrackingError tracking_error(const VehicleModel& model, const Vec5& eta, const Vec5& nu,
                              const Vec5& eta_d, const Vec5& nu_d, const Vec5& tau_d) {
-  const Attitude a(eta), a_d(eta_d);
+  return tracking_error(model, eta, Attitude(eta), nu, eta_d, Attitude(eta_d), nu_d, tau_d);
+}
+
+TrackingError tracking_error(const VehicleModel& model, const Vec5& eta, const Attitude& a,
+                             const Vec5& nu, const Vec5& eta_d, const Attitude& a_d,
+                             const Vec5& nu_d, const Vec5& tau_d) {
   TrackingError e;
   e.eta = eta;
   e.attitude = a;

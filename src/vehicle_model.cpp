@@ -9,6 +9,30 @@ Attitude::Attitude(const Vec5& eta) {
   ::sincos(eta[4], &sp, &cp);
 }
 
+namespace {
+
+/// sin and cos of a + d from those of a, for |d| <= 0.01: the series below are exact to double
+/// precision there (the first omitted terms are below 3e-21).
+void rotate_small(double s, double c, double d, double& s_out, double& c_out) {
+  const double d2 = d * d;
+  const double cos_d = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0));
+  const double sin_d = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
+  s_out = s * cos_d + c * sin_d;
+  c_out = c * cos_d - s * sin_d;
+}
+
+}  // namespace
+
+Attitude::Attitude(const Attitude& base, const Vec5& eta_base, const Vec5& eta) {
+  const double d_theta = eta[3] - eta_base[3], d_psi = eta[4] - eta_base[4];
+  if (std::abs(d_theta) > 0.01 || std::abs(d_psi) > 0.01) {
+    *this = Attitude(eta);
+    return;
+  }
+  rotate_small(base.st, base.ct, d_theta, st, ct);
+  rotate_small(base.sp, base.cp, d_psi, sp, cp);
+}
+
 VehicleModel::VehicleModel(const VehicleParameters& parameters) : p_(parameters) {
   m_diag_ << p_.m - p_.X_udot, p_.m - p_.Y_vdot, p_.m - p_.Z_wdot, p_.I_y - p_.M_qdot,
       p_.I_z - p_.N_rdot;

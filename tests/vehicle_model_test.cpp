@@ -132,3 +132,24 @@ TEST(VehicleModel, DampingNeverAddsEnergy) {
 
 }  // namespace
 }  // namespace uuvtrack
+
+namespace uuvtrack {
+namespace {
+
+TEST(VehicleModel, NearbyAttitudeMatchesSinAndCos) {
+  const Vec5 base = (Vec5() << 0, 0, 0, -0.13, 2.9).finished();
+  const Attitude a0(base);
+  for (const double d : {0.0, 1e-7, -3e-4, 2e-3, -0.0099, 0.02, -0.5}) {
+    Vec5 eta = base;
+    eta[3] += d;
+    eta[4] -= 0.7 * d;
+    const Attitude nearby(a0, base, eta), direct(eta);
+    EXPECT_NEAR(nearby.st, direct.st, 4e-16) << d;
+    EXPECT_NEAR(nearby.ct, direct.ct, 4e-16) << d;
+    EXPECT_NEAR(nearby.sp, direct.sp, 4e-16) << d;
+    EXPECT_NEAR(nearby.cp, direct.cp, 4e-16) << d;
+  }
+}
+
+}  // namespace
+}  // namespace uuvtrack

@@ -30,6 +30,11 @@ struct TrackingError {
 TrackingError tracking_error(const VehicleModel& model, const Vec5& eta, const Vec5& nu,
                              const Vec5& eta_d, const Vec5& nu_d, const Vec5& tau_d);
 
+/// The same, with the attitudes of eta and eta_d already computed (hot path).
+TrackingError tracking_error(const VehicleModel& model, const Vec5& eta, const Attitude& attitude,
+                             const Vec5& nu, const Vec5& eta_d, const Attitude& attitude_d,
+                             const Vec5& nu_d, const Vec5& tau_d);
+
 /// Right-hand side of Eq. 15 (for tests): omega_e_dot given the applied tau and delta.
 inline Vec5 omega_e_dot(const TrackingError& e, const Vec5& tau, const Vec5& delta) {
   return e.acceleration_of(tau) + delta + e.Theta_e;
