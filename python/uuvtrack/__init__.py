@@ -21,6 +21,7 @@ Figures and reports of output folders: ``uuvtrack.plots``, ``uuvtrack.report``,
 ``import uuvtrack`` itself imports nothing: the extension (``uuvtrack._uuvtrack``) and
 numpy load on first use of a name above. See python/README-python.md.
 """
+import importlib as _importlib
 import os as _os
 from pathlib import Path as _Path
 
@@ -62,7 +63,7 @@ def _load_extension():
         if d not in __path__:
             __path__.append(d)  # submodule search: finds _uuvtrack*.so there
     try:
-        from uuvtrack import _uuvtrack
+        _uuvtrack = _importlib.import_module("uuvtrack._uuvtrack")
     except ModuleNotFoundError as e:  # (an extension that is found but fails to load says why)
         if e.name != "uuvtrack._uuvtrack":
             raise
