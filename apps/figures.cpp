@@ -43,8 +43,11 @@ bool render_figures(const std::filesystem::path& dir) {
     return false;
   }
   if (run_shell(render) != 0) {
-    fmt::print(stderr, "warning: drawing the figures failed (see above); CSV, JSON and tables are complete. "
-                       "Retry with:\n  {}\n", render);
+    fmt::print(
+        stderr,
+        "warning: drawing the figures failed (see above); CSV, JSON and tables are complete. "
+        "Retry with:\n  {}\n",
+        render);
     return false;
   }
   return true;

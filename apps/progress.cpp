@@ -7,7 +7,8 @@
 
 namespace uuvtrack::cli {
 
-Progress::Progress() : enabled_(::isatty(STDERR_FILENO) == 1), begin_(std::chrono::steady_clock::now()) {}
+Progress::Progress()
+    : enabled_(::isatty(STDERR_FILENO) == 1), begin_(std::chrono::steady_clock::now()) {}
 
 void Progress::start(const std::string& label) {
   if (!enabled_) return;
@@ -17,8 +18,10 @@ void Progress::start(const std::string& label) {
 
 void Progress::done(const std::string& label, const std::string& outcome, double seconds) {
   if (!enabled_) return;
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin_).count();
-  fmt::print(stderr, "\r\x1b[K{} {} in {:.3f} s (elapsed {:.1f} s)\n", label, outcome, seconds, elapsed);
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin_).count();
+  fmt::print(stderr, "\r\x1b[K{} {} in {:.3f} s (elapsed {:.1f} s)\n", label, outcome, seconds,
+             elapsed);
 }
 
 }  // namespace uuvtrack::cli

@@ -1,8 +1,8 @@
 // The uuvtrack command line: parse, load and validate, call the library, write.
 // Exit codes: 0 ok, 2 bad input, 3 a run diverged (its results are still written).
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <filesystem>
 #include <string>
@@ -28,7 +28,8 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitDiverged = 3;
 
 /// The scenario's controllers, or only those named (in the order named).
-std::vector<ControllerConfig> selected_controllers(const Scenario& s, const std::vector<std::string>& names) {
+std::vector<ControllerConfig> selected_controllers(const Scenario& s,
+                                                   const std::vector<std::string>& names) {
   if (names.empty()) return s.controllers;
   std::vector<ControllerConfig> out;
   for (const std::string& name : names) {
@@ -36,8 +37,8 @@ std::vector<ControllerConfig> selected_controllers(const Scenario& s, const std:
     if (!c) {
       std::string known;
       for (const ControllerConfig& k : s.controllers) known += (known.empty() ? "" : ", ") + k.name;
-      throw InputError(fmt::format("--controller '{}': no such controller in {}: expected one of: {}",
-                                   name, s.file, known));
+      throw InputError(fmt::format(
+          "--controller '{}': no such controller in {}: expected one of: {}", name, s.file, known));
     }
     out.push_back(*c);
   }
@@ -56,7 +57,8 @@ std::vector<RunResult> run_all(const Scenario& s, const std::vector<ControllerCo
     progress.done(label, diverged ? "DIVERGED" : "ok", r.wall_time_s);
     if (diverged) {
       any_diverged = true;
-      fmt::print(stderr, "{}: controller '{}' diverged at t = {:.3f} s: {}; what it computed is written\n",
+      fmt::print(stderr,
+                 "{}: controller '{}' diverged at t = {:.3f} s: {}; what it computed is written\n",
                  s.file, c.name, r.diverged_at_s, r.divergence_cause);
     }
     results.push_back(std::move(r));
@@ -70,7 +72,9 @@ void check_output_dir(const fs::path& dir) {
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw InputError(fmt::format("--out {}: exists and is not a directory", dir.string()));
   fs::create_directories(dir, ec);
-  if (ec) throw InputError(fmt::format("--out {}: cannot create the directory: {}", dir.string(), ec.message()));
+  if (ec)
+    throw InputError(
+        fmt::format("--out {}: cannot create the directory: {}", dir.string(), ec.message()));
   const fs::path probe = dir / ".uuvtrack-write-test";
   try {
     write_file_atomic(probe, "");
@@ -82,11 +86,12 @@ void check_output_dir(const fs::path& dir) {
 
 void print_summary(const std::vector<RunResult>& results) {
   for (const RunResult& r : results) {
-    fmt::print("  {:<10} {:<8} IAE [{:.4f} {:.4f} {:.4f} {:.4f} {:.4f}]  ITAE [{:.4f} {:.4f} {:.4f} {:.4f} {:.4f}]\n",
-               r.controller, r.status == RunStatus::Ok ? "ok" : "DIVERGED", r.metrics.IAE[0],
-               r.metrics.IAE[1], r.metrics.IAE[2], r.metrics.IAE[3], r.metrics.IAE[4],
-               r.metrics.ITAE[0], r.metrics.ITAE[1], r.metrics.ITAE[2], r.metrics.ITAE[3],
-               r.metrics.ITAE[4]);
+    fmt::print(
+        "  {:<10} {:<8} IAE [{:.4f} {:.4f} {:.4f} {:.4f} {:.4f}]  ITAE [{:.4f} {:.4f} {:.4f} "
+        "{:.4f} {:.4f}]\n",
+        r.controller, r.status == RunStatus::Ok ? "ok" : "DIVERGED", r.metrics.IAE[0],
+        r.metrics.IAE[1], r.metrics.IAE[2], r.metrics.IAE[3], r.metrics.IAE[4], r.metrics.ITAE[0],
+        r.metrics.ITAE[1], r.metrics.ITAE[2], r.metrics.ITAE[3], r.metrics.ITAE[4]);
   }
 }
 
@@ -108,9 +113,10 @@ int command_run(const fs::path& scenario_file, const fs::path& out,
 int command_paper(const fs::path& out, const fs::path& scenarios_dir, bool plots) {
   std::vector<Scenario> scenarios;
   for (int n = 1; n <= 3; ++n)
-    scenarios.push_back(scenarios_dir.empty()
-                            ? builtin_paper_scenario(n)
-                            : load_scenario_file(scenarios_dir / fmt::format("condition{}.yaml", n)));
+    scenarios.push_back(
+        scenarios_dir.empty()
+            ? builtin_paper_scenario(n)
+            : load_scenario_file(scenarios_dir / fmt::format("condition{}.yaml", n)));
   check_output_dir(out);
   cli::Progress progress;
   bool any_diverged = false;
@@ -142,9 +148,10 @@ int command_validate(const std::vector<fs::path>& files) {
       } else {
         const Scenario s = load_scenario_file(file);
         std::string names;
-        for (const ControllerConfig& c : s.controllers) names += (names.empty() ? "" : ", ") + c.name;
-        fmt::print("{}: ok (scenario '{}': vehicle '{}', T = {} s, controllers {})\n", file.string(),
-                   s.name, s.vehicle.name, s.simulation.horizon_s, names);
+        for (const ControllerConfig& c : s.controllers)
+          names += (names.empty() ? "" : ", ") + c.name;
+        fmt::print("{}: ok (scenario '{}': vehicle '{}', T = {} s, controllers {})\n",
+                   file.string(), s.name, s.vehicle.name, s.simulation.horizon_s, names);
       }
     } catch (const InputError& e) {
       fmt::print(stderr, "error: {}\n", e.what());
@@ -157,9 +164,10 @@ int command_validate(const std::vector<fs::path>& files) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"uuvtrack: trajectory-tracking control of underwater vehicles under disturbances.\n"
-               "Reproduces FDO-NTSMC vs NTSMC vs BSMC (see README.md).\n"
-               "Exit codes: 0 ok, 2 bad input, 3 a run diverged (its results are still written)."};
+  CLI::App app{
+      "uuvtrack: trajectory-tracking control of underwater vehicles under disturbances.\n"
+      "Reproduces FDO-NTSMC vs NTSMC vs BSMC (see README.md).\n"
+      "Exit codes: 0 ok, 2 bad input, 3 a run diverged (its results are still written)."};
   app.set_version_flag("--version", fmt::format("uuvtrack {} (git {})", version(),
                                                 git_commit().empty() ? "unknown" : git_commit()));
   app.require_subcommand(1);
@@ -167,7 +175,8 @@ int main(int argc, char** argv) {
   fs::path scenario_file, run_out;
   std::vector<std::string> controller_names;
   bool run_no_plots = false;
-  CLI::App* run = app.add_subcommand("run", "Run a scenario's controllers; write CSV, metrics.json, metrics.md (and figures)");
+  CLI::App* run = app.add_subcommand(
+      "run", "Run a scenario's controllers; write CSV, metrics.json, metrics.md (and figures)");
   run->add_option("scenario", scenario_file, "Scenario YAML file")->required();
   run->add_option("--out", run_out, "Output folder (created if missing)")->required();
   run->add_option("--controller", controller_names, "Run only this controller (repeatable)");
@@ -175,15 +184,20 @@ int main(int argc, char** argv) {
 
   fs::path paper_out, paper_scenarios;
   bool paper_no_plots = false;
-  CLI::App* paper = app.add_subcommand("paper", "Reproduce the paper: conditions 1-3 and Tables 1-3 beside the paper's");
-  paper->add_option("--out", paper_out, "Output folder (condition1/, condition2/, condition3/, tables.md, tables.csv)")
+  CLI::App* paper = app.add_subcommand(
+      "paper", "Reproduce the paper: conditions 1-3 and Tables 1-3 beside the paper's");
+  paper
+      ->add_option("--out", paper_out,
+                   "Output folder (condition1/, condition2/, condition3/, tables.md, tables.csv)")
       ->required();
-  paper->add_option("--scenarios", paper_scenarios,
-                    "Folder with condition1.yaml..condition3.yaml to use instead of the built-in ones");
+  paper->add_option(
+      "--scenarios", paper_scenarios,
+      "Folder with condition1.yaml..condition3.yaml to use instead of the built-in ones");
   paper->add_flag("--no-plots", paper_no_plots, "Do not draw figures or report.html");
 
   std::vector<fs::path> validate_files;
-  CLI::App* validate = app.add_subcommand("validate", "Check scenario or vehicle files and say what is wrong");
+  CLI::App* validate =
+      app.add_subcommand("validate", "Check scenario or vehicle files and say what is wrong");
   validate->add_option("files", validate_files, "Scenario or vehicle YAML files")->required();
 
   try {

@@ -57,7 +57,8 @@ void BM_DisturbanceAndReferenceInputAsExpressions(benchmark::State& state) {
   replace("- cos: {a: 0.2, w: 0.2*pi, phi: -pi/2}", "- 0.2*cos(0.2*pi*t - pi/2)");
   replace("- cos: {a: 0.3, w: 0.4*pi, phi: -pi/3}", "- 0.3*cos(0.4*pi*t - pi/3)");
   for (const char* a : {"30", "20", "-12", "12"})
-    replace(std::string("- cos2: {a: ") + a + ", w: 0.1*pi}", std::string("- ") + a + "*cos(0.1*pi*t)^2");
+    replace(std::string("- cos2: {a: ") + a + ", w: 0.1*pi}",
+            std::string("- ") + a + "*cos(0.1*pi*t)^2");
   const FileReader reader = [](const std::filesystem::path& p) -> std::optional<std::string> {
     const auto f = builtin_file(p.lexically_normal().generic_string());
     return f ? std::optional<std::string>(std::string(*f)) : std::nullopt;

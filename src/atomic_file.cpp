@@ -15,7 +15,9 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
       path.parent_path() / fmt::format(".{}.tmp{}", path.filename().string(), ::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(fmt::format("cannot write {}: {}", tmp.string(), std::strerror(errno)));
+    if (!out)
+      throw std::runtime_error(
+          fmt::format("cannot write {}: {}", tmp.string(), std::strerror(errno)));
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
     if (!out) {
@@ -29,7 +31,8 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   if (ec) {
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);
-    throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", tmp.string(), path.string(), ec.message()));
+    throw std::runtime_error(
+        fmt::format("cannot rename {} to {}: {}", tmp.string(), path.string(), ec.message()));
   }
 }
 

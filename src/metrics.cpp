@@ -10,7 +10,8 @@ MetricsAccumulator::MetricsAccumulator(double settling_time_s, const std::option
 
 void MetricsAccumulator::add_error(double t, const Vec5& e) {
   const Vec5 abs_e = e.cwiseAbs();
-  if (t >= settling_time_s_) m_.max_abs_error_after_settling = m_.max_abs_error_after_settling.cwiseMax(abs_e);
+  if (t >= settling_time_s_)
+    m_.max_abs_error_after_settling = m_.max_abs_error_after_settling.cwiseMax(abs_e);
   if (!first_error_) {
     const double dt = t - t_prev_;
     const Vec5 abs_prev = e_prev_.cwiseAbs();
@@ -46,7 +47,8 @@ Metrics MetricsAccumulator::finish() const {
   Metrics m = m_;
   m.duration_s = first_error_ ? 0.0 : t_prev_ - t_last_;
   if (m.duration_s > 0) m.RMS_error = (m.ISE / m.duration_s).cwiseSqrt();
-  if (control_count_ > 0) m.fraction_at_limit = at_limit_count_ / static_cast<double>(control_count_);
+  if (control_count_ > 0)
+    m.fraction_at_limit = at_limit_count_ / static_cast<double>(control_count_);
   if (has_fdo_ && observer_count_ > 0)
     m.fdo_rms_error = (observer_sq_sum_ / static_cast<double>(observer_count_)).cwiseSqrt();
   return m;

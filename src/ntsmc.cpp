@@ -32,7 +32,7 @@ Vec5 NtsmcController::compute(const TrackingError& e) {
     s_[i] = e.eta_e[i] + gains_.k[i] * sig_r;  // Eq. 19
     const double z1 = fdo_ ? fdo_->z1()[i] : 0.0;
     const double equivalent = sig_2_minus_r / (r * gains_.k[i]) + z1 + e.Theta_e[i];  // Eq. 22
-    const double reaching = gains_.kappa[i] * sig(s_[i], gains_.alpha[i]);                // Eq. 23
+    const double reaching = gains_.kappa[i] * sig(s_[i], gains_.alpha[i]);            // Eq. 23
     a[i] = -(equivalent + reaching);
   }
   return e.force_for(a);

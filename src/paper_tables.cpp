@@ -48,9 +48,11 @@ std::string status(const ConditionResults& results, int table, const std::string
   return fmt::format("diverged at {:.3f} s", r->diverged_at_s);
 }
 
-double paper(int table, const std::string& metric, const std::string& dof, const std::string& controller) {
+double paper(int table, const std::string& metric, const std::string& dof,
+             const std::string& controller) {
   for (const PaperValue& v : paper_table_values())
-    if (v.table == table && v.metric == metric && v.dof == dof && v.controller == controller) return v.value;
+    if (v.table == table && v.metric == metric && v.dof == dof && v.controller == controller)
+      return v.value;
   throw std::logic_error("paper table value missing");
 }
 
@@ -102,7 +104,8 @@ std::string tables_csv(const ConditionResults& results) {
 std::string tables_markdown(const ConditionResults& results) {
   std::string out =
       "# Tables 1-3: ours beside the paper's\n\n"
-      "IAE = int |e| dt, ITAE = int t |e| dt over 0-60 s (Eqs. 38-39), e = eta - eta_d; x, y, z in m, "
+      "IAE = int |e| dt, ITAE = int t |e| dt over 0-60 s (Eqs. 38-39), e = eta - eta_d; x, y, z in "
+      "m, "
       "theta and psi in rad. Each cell: **ours** / paper. Ratio = ours / paper.\n\n"
       "Exact agreement is not expected: the paper does not print its vehicle's parameters, "
       "the initial desired pose, the BSMC law or gains, the step sizes or the limits of "
@@ -114,16 +117,19 @@ std::string tables_markdown(const ConditionResults& results) {
       "value in deg beside it: FDO-NTSMC's condition-1 IAE in deg ({:.2f}, {:.2f}) against the "
       "paper's ({:.2f}, {:.2f}) suggests deg, but the paper's other angle values do not follow "
       "one unit consistently.\n",
-      ours(results, 1, "IAE", "theta", "fdo-ntsmc") * deg, ours(results, 1, "IAE", "psi", "fdo-ntsmc") * deg,
-      paper(1, "IAE", "theta", "fdo-ntsmc"), paper(1, "IAE", "psi", "fdo-ntsmc"));
+      ours(results, 1, "IAE", "theta", "fdo-ntsmc") * deg,
+      ours(results, 1, "IAE", "psi", "fdo-ntsmc") * deg, paper(1, "IAE", "theta", "fdo-ntsmc"),
+      paper(1, "IAE", "psi", "fdo-ntsmc"));
   for (int table = 1; table <= 3; ++table) {
     out += fmt::format("\n## {}\n\n", kTableNames[static_cast<size_t>(table - 1)]);
     for (const std::string& c : kTableControllers) {
       const std::string s = status(results, table, c);
       if (s != "ok") out += fmt::format("- **{}: {}** (its values are left out)\n", c, s);
     }
-    out += "\n| index | DOF | FDO-NTSMC ours / paper | ratio | BSMC ours / paper | ratio | NTSMC ours / paper | ratio |\n"
-           "|---|---|---|---|---|---|---|---|\n";
+    out +=
+        "\n| index | DOF | FDO-NTSMC ours / paper | ratio | BSMC ours / paper | ratio | NTSMC ours "
+        "/ paper | ratio |\n"
+        "|---|---|---|---|---|---|---|---|\n";
     for (const std::string metric : {"IAE", "ITAE"})
       for (const std::string_view dof_view : kPoseNames) {
         const std::string dof(dof_view);
@@ -135,7 +141,8 @@ std::string tables_markdown(const ConditionResults& results) {
           if (std::isnan(o))
             out += fmt::format(" - / {:.4f} | - |", p);
           else if (angle)  // ours in rad, and in deg in case the paper's angle rows are in deg
-            out += fmt::format(" **{:.4f}** ({:.4f} in deg) / {:.4f} | {:.2f} |", o, o * 180.0 / M_PI, p, o / p);
+            out += fmt::format(" **{:.4f}** ({:.4f} in deg) / {:.4f} | {:.2f} |", o,
+                               o * 180.0 / M_PI, p, o / p);
           else
             out += fmt::format(" **{:.4f}** / {:.4f} | {:.2f} |", o, p, o / p);
         }

@@ -29,27 +29,33 @@ ordered_json strings(const std::array<std::string, kDofs>& s) {
 }
 
 ordered_json vehicle_json(const VehicleParameters& p) {
-  return ordered_json{{"m", p.m},         {"I_y", p.I_y},       {"I_z", p.I_z},
+  return ordered_json{{"m", p.m},           {"I_y", p.I_y},       {"I_z", p.I_z},
                       {"X_udot", p.X_udot}, {"Y_vdot", p.Y_vdot}, {"Z_wdot", p.Z_wdot},
                       {"M_qdot", p.M_qdot}, {"N_rdot", p.N_rdot}, {"X_u", p.X_u},
-                      {"Y_v", p.Y_v},     {"Z_w", p.Z_w},       {"M_q", p.M_q},
-                      {"N_r", p.N_r},     {"X_uu", p.X_uu},     {"Y_vv", p.Y_vv},
-                      {"Z_ww", p.Z_ww},   {"M_qq", p.M_qq},     {"N_rr", p.N_rr},
-                      {"W", p.W},         {"B", p.B},           {"z_B", p.z_B}};
+                      {"Y_v", p.Y_v},       {"Z_w", p.Z_w},       {"M_q", p.M_q},
+                      {"N_r", p.N_r},       {"X_uu", p.X_uu},     {"Y_vv", p.Y_vv},
+                      {"Z_ww", p.Z_ww},     {"M_qq", p.M_qq},     {"N_rr", p.N_rr},
+                      {"W", p.W},           {"B", p.B},           {"z_B", p.z_B}};
 }
 
 ordered_json gains_json(const ControllerConfig& c) {
   ordered_json g;
   if (c.type == "ntsmc" || c.type == "fdo-ntsmc")
-    g["ntsmc"] = {{"p", to_json(c.ntsmc.p)},         {"q", to_json(c.ntsmc.q)},
-                  {"k", to_json(c.ntsmc.k)},         {"alpha", to_json(c.ntsmc.alpha)},
+    g["ntsmc"] = {{"p", to_json(c.ntsmc.p)},
+                  {"q", to_json(c.ntsmc.q)},
+                  {"k", to_json(c.ntsmc.k)},
+                  {"alpha", to_json(c.ntsmc.alpha)},
                   {"kappa", to_json(c.ntsmc.kappa)}};
   if (c.type == "fdo-ntsmc")
-    g["fdo"] = {{"beta1", to_json(c.fdo.beta1)}, {"beta2", to_json(c.fdo.beta2)},
-                {"beta3", to_json(c.fdo.beta3)}, {"L", to_json(c.fdo.L)}};
+    g["fdo"] = {{"beta1", to_json(c.fdo.beta1)},
+                {"beta2", to_json(c.fdo.beta2)},
+                {"beta3", to_json(c.fdo.beta3)},
+                {"L", to_json(c.fdo.L)}};
   if (c.type == "bsmc")
-    g["bsmc"] = {{"c1", to_json(c.bsmc.c1)}, {"c2", to_json(c.bsmc.c2)},
-                 {"eps", to_json(c.bsmc.eps)}, {"phi", to_json(c.bsmc.phi)}};
+    g["bsmc"] = {{"c1", to_json(c.bsmc.c1)},
+                 {"c2", to_json(c.bsmc.c2)},
+                 {"eps", to_json(c.bsmc.eps)},
+                 {"phi", to_json(c.bsmc.phi)}};
   return g;
 }
 
@@ -61,27 +67,28 @@ ordered_json scenario_json(const Scenario& s) {
   for (const ControllerConfig& c : s.controllers)
     controllers[c.name] = {{"type", c.type}, {"gains", gains_json(c)}};
   const SimulationOptions& o = s.simulation;
-  return ordered_json{
-      {"name", s.name},
-      {"description", s.description},
-      {"file", s.file},
-      {"vehicle",
-       {{"name", s.vehicle.name}, {"file", s.vehicle_file}, {"source", s.vehicle.source},
-        {"parameters", vehicle_json(s.vehicle)}}},
-      {"horizon_s", o.horizon_s},
-      {"plant_step_s", o.plant_step_s},
-      {"control_period_s", o.control_period_s},
-      {"log_decimation", o.log_decimation},
-      {"settling_time_s", o.settling_time_s},
-      {"eta0", to_json(s.initial.eta)},
-      {"nu0", to_json(s.initial.nu)},
-      {"eta_d0", to_json(s.initial.eta_d)},
-      {"nu_d0", to_json(s.initial.nu_d)},
-      {"tau_d", strings(s.tau_d.describe())},
-      {"delta", strings(s.disturbance.delta.describe())},
-      {"step_disturbances", steps},
-      {"tau_limits", s.tau_max ? to_json(*s.tau_max) : ordered_json(nullptr)},
-      {"controllers", controllers}};
+  return ordered_json{{"name", s.name},
+                      {"description", s.description},
+                      {"file", s.file},
+                      {"vehicle",
+                       {{"name", s.vehicle.name},
+                        {"file", s.vehicle_file},
+                        {"source", s.vehicle.source},
+                        {"parameters", vehicle_json(s.vehicle)}}},
+                      {"horizon_s", o.horizon_s},
+                      {"plant_step_s", o.plant_step_s},
+                      {"control_period_s", o.control_period_s},
+                      {"log_decimation", o.log_decimation},
+                      {"settling_time_s", o.settling_time_s},
+                      {"eta0", to_json(s.initial.eta)},
+                      {"nu0", to_json(s.initial.nu)},
+                      {"eta_d0", to_json(s.initial.eta_d)},
+                      {"nu_d0", to_json(s.initial.nu_d)},
+                      {"tau_d", strings(s.tau_d.describe())},
+                      {"delta", strings(s.disturbance.delta.describe())},
+                      {"step_disturbances", steps},
+                      {"tau_limits", s.tau_max ? to_json(*s.tau_max) : ordered_json(nullptr)},
+                      {"controllers", controllers}};
 }
 
 const char* status_name(RunStatus s) { return s == RunStatus::Ok ? "ok" : "diverged"; }
@@ -118,8 +125,8 @@ void append_number(std::string& out, double x) {
 
 void append_row(std::string& out, const LogRow& r) {
   append_number(out, r.t);
-  for (const Vec5* v : {&r.eta, &r.eta_d, &r.nu, &r.nu_d, &r.eta_e, &r.omega_e, &r.tau,
-                        &r.tau_cmd, &r.delta, &r.z1, &r.s})
+  for (const Vec5* v : {&r.eta, &r.eta_d, &r.nu, &r.nu_d, &r.eta_e, &r.omega_e, &r.tau, &r.tau_cmd,
+                        &r.delta, &r.z1, &r.s})
     for (int i = 0; i < kDofs; ++i) {
       out += ',';
       append_number(out, (*v)[i]);
@@ -131,24 +138,30 @@ void append_row(std::string& out, const LogRow& r) {
 
 std::string log_csv(const Scenario& scenario, const RunResult& result) {
   std::string out;
-  out += fmt::format("# uuvtrack {} (git {}) time series; scenario '{}' ({}), controller '{}', status {}\n",
-                     version(), git_commit().empty() ? "unknown" : git_commit(), scenario.name,
-                     scenario.file, result.controller, status_name(result.status));
+  out += fmt::format(
+      "# uuvtrack {} (git {}) time series; scenario '{}' ({}), controller '{}', status {}\n",
+      version(), git_commit().empty() ? "unknown" : git_commit(), scenario.name, scenario.file,
+      result.controller, status_name(result.status));
   if (result.status == RunStatus::Diverged)
-    out += fmt::format("# diverged at t = {} s: {}\n", result.diverged_at_s, result.divergence_cause);
-  out += "# units: t s; x y z m; theta psi rad; u v w m/s; q r rad/s; e_* as the pose; we_* as the "
-         "velocity (inertial frame); tau_* and tau_cmd_* N (x y z), N m (theta psi); delta_* and "
-         "z1_* m/s^2, rad/s^2; s_* m, rad (NTSMC) or m/s, rad/s (BSMC). See docs/output-format.md\n";
+    out +=
+        fmt::format("# diverged at t = {} s: {}\n", result.diverged_at_s, result.divergence_cause);
+  out +=
+      "# units: t s; x y z m; theta psi rad; u v w m/s; q r rad/s; e_* as the pose; we_* as the "
+      "velocity (inertial frame); tau_* and tau_cmd_* N (x y z), N m (theta psi); delta_* and "
+      "z1_* m/s^2, rad/s^2; s_* m, rad (NTSMC) or m/s, rad/s (BSMC). See docs/output-format.md\n";
   std::string header = "t";
-  const std::array<std::string, 11> groups{"", "_d", "", "_d", "e_", "we_", "tau_", "tau_cmd_",
-                                           "delta_", "z1_", "s_"};
+  const std::array<std::string, 11> groups{"",     "_d",       "",       "_d",  "e_", "we_",
+                                           "tau_", "tau_cmd_", "delta_", "z1_", "s_"};
   for (size_t g = 0; g < groups.size(); ++g)
     for (int i = 0; i < kDofs; ++i) {
       const std::string pose(kPoseNames[static_cast<size_t>(i)]);
       const std::string vel(kVelocityNames[static_cast<size_t>(i)]);
-      if (g == 0 || g == 1) header += "," + pose + groups[g];
-      else if (g == 2 || g == 3) header += "," + vel + groups[g];
-      else header += "," + groups[g] + pose;
+      if (g == 0 || g == 1)
+        header += "," + pose + groups[g];
+      else if (g == 2 || g == 3)
+        header += "," + vel + groups[g];
+      else
+        header += "," + groups[g] + pose;
     }
   out += header + '\n';
   out.reserve(out.size() + result.log.size() * 56 * 12);
@@ -159,7 +172,8 @@ std::string log_csv(const Scenario& scenario, const RunResult& result) {
 std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>& results) {
   ordered_json root;
   root["uuvtrack_version"] = std::string(version());
-  root["git_commit"] = git_commit().empty() ? ordered_json(nullptr) : ordered_json(std::string(git_commit()));
+  root["git_commit"] =
+      git_commit().empty() ? ordered_json(nullptr) : ordered_json(std::string(git_commit()));
   root["created_utc"] = utc_now();
   root["scenario"] = scenario_json(scenario);
   root["dofs"] = {"x", "y", "z", "theta", "psi"};
@@ -167,7 +181,8 @@ std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>&
   for (const RunResult& r : results) {
     ordered_json c;
     c["status"] = status_name(r.status);
-    c["diverged_at_s"] = r.status == RunStatus::Diverged ? ordered_json(r.diverged_at_s) : ordered_json(nullptr);
+    c["diverged_at_s"] =
+        r.status == RunStatus::Diverged ? ordered_json(r.diverged_at_s) : ordered_json(nullptr);
     c["divergence_cause"] =
         r.status == RunStatus::Diverged ? ordered_json(r.divergence_cause) : ordered_json(nullptr);
     c["csv"] = r.controller + ".csv";
@@ -182,12 +197,12 @@ std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>&
 }
 
 std::string metrics_markdown(const Scenario& scenario, const std::vector<RunResult>& results) {
-  std::string out = fmt::format("# Metrics: {}\n\n{}\n\nScenario `{}`, vehicle `{}`, T = {} s, "
-                                "plant step {} s, control period {} s.\n\n",
-                                scenario.name, scenario.description, scenario.file,
-                                scenario.vehicle.name, scenario.simulation.horizon_s,
-                                scenario.simulation.plant_step_s,
-                                scenario.simulation.control_period_s);
+  std::string out = fmt::format(
+      "# Metrics: {}\n\n{}\n\nScenario `{}`, vehicle `{}`, T = {} s, "
+      "plant step {} s, control period {} s.\n\n",
+      scenario.name, scenario.description, scenario.file, scenario.vehicle.name,
+      scenario.simulation.horizon_s, scenario.simulation.plant_step_s,
+      scenario.simulation.control_period_s);
   for (const RunResult& r : results) {
     out += fmt::format("- `{}`: {}", r.controller, status_name(r.status));
     if (r.status == RunStatus::Diverged)
@@ -198,7 +213,8 @@ std::string metrics_markdown(const Scenario& scenario, const std::vector<RunResu
   if (results.empty()) return out;
   for (const auto& [name, unused] : metric_fields(results.front().metrics)) {
     (void)unused;
-    out += fmt::format("\n## {}\n\n| controller | x | y | z | theta | psi |\n|---|---|---|---|---|---|\n", name);
+    out += fmt::format(
+        "\n## {}\n\n| controller | x | y | z | theta | psi |\n|---|---|---|---|---|---|\n", name);
     for (const RunResult& r : results) {
       const auto fields = metric_fields(r.metrics);
       const Vec5* v = nullptr;
@@ -218,7 +234,8 @@ std::string metrics_markdown(const Scenario& scenario, const std::vector<RunResu
 void write_run_folder(const std::filesystem::path& dir, const Scenario& scenario,
                       const std::vector<RunResult>& results) {
   std::filesystem::create_directories(dir);
-  for (const RunResult& r : results) write_file_atomic(dir / (r.controller + ".csv"), log_csv(scenario, r));
+  for (const RunResult& r : results)
+    write_file_atomic(dir / (r.controller + ".csv"), log_csv(scenario, r));
   write_file_atomic(dir / "scenario.yaml", scenario.source_text);
   write_file_atomic(dir / "metrics.md", metrics_markdown(scenario, results));
   write_file_atomic(dir / "metrics.json", metrics_json(scenario, results));

@@ -19,7 +19,9 @@ struct Where {
   std::string file;
   std::string key;  // dotted path from the root, e.g. "controllers.bsmc.c1"
 
-  Where child(const std::string& name) const { return {file, key.empty() ? name : key + "." + name}; }
+  Where child(const std::string& name) const {
+    return {file, key.empty() ? name : key + "." + name};
+  }
   Where index(size_t i) const { return {file, fmt::format("{}[{}]", key, i)}; }
 };
 
@@ -47,8 +49,8 @@ std::string shown(const YAML::Node& node) {
 [[noreturn]] void fail_missing(const Where& parent, const YAML::Node& parent_node,
                                const std::string& name, const std::string& expected) {
   const Where w = parent.child(name);
-  throw InputError(fmt::format("{}: key '{}' is missing: expected {}", location(parent, parent_node),
-                               w.key, expected));
+  throw InputError(fmt::format("{}: key '{}' is missing: expected {}",
+                               location(parent, parent_node), w.key, expected));
 }
 
 void require_map(const Where& w, const YAML::Node& node) {
@@ -105,7 +107,8 @@ Vec5 vec5(const Where& w, const YAML::Node& node, const Check& ok = kAny,
   if (!node.IsSequence() || node.size() != kDofs)
     fail(w, node, fmt::format("a list of 5 {} (x, y, z, theta, psi)", expected));
   Vec5 v;
-  for (size_t i = 0; i < kDofs; ++i) v[static_cast<int>(i)] = checked_number(w.index(i), node[i], ok, expected);
+  for (size_t i = 0; i < kDofs; ++i)
+    v[static_cast<int>(i)] = checked_number(w.index(i), node[i], ok, expected);
   return v;
 }
 
@@ -133,8 +136,9 @@ SignalTerm periodic_term(const Where& w, const YAML::Node& node, bool squared) {
   const double omega = number(w.child("w"), node["w"]);
   const double phi = node["phi"] ? number(w.child("phi"), node["phi"]) : 0.0;
   const std::string phi_text = node["phi"] ? scalar_text(node["phi"]) : "0";
-  return squared ? cos2_term(a, omega, phi, scalar_text(node["a"]), scalar_text(node["w"]), phi_text)
-                 : cos_term(a, omega, phi, scalar_text(node["a"]), scalar_text(node["w"]), phi_text);
+  return squared
+             ? cos2_term(a, omega, phi, scalar_text(node["a"]), scalar_text(node["w"]), phi_text)
+             : cos_term(a, omega, phi, scalar_text(node["a"]), scalar_text(node["w"]), phi_text);
 }
 
 SignalTerm expression(const Where& w, const YAML::Node& node) {
@@ -198,9 +202,11 @@ VectorSignal vector_signal(const Where& w, const YAML::Node& node) {
 SimulationOptions simulation_options(const Where& w, const YAML::Node& node) {
   SimulationOptions o;
   if (!node) return o;  // the spec's defaults, on purpose
-  check_keys(w, node, {"horizon", "plant_step", "control_period", "log_decimation", "settling_time"});
+  check_keys(w, node,
+             {"horizon", "plant_step", "control_period", "log_decimation", "settling_time"});
   if (node["horizon"])
-    o.horizon_s = checked_number(w.child("horizon"), node["horizon"], kPositive, "a positive time in s");
+    o.horizon_s =
+        checked_number(w.child("horizon"), node["horizon"], kPositive, "a positive time in s");
   if (node["plant_step"])
     o.plant_step_s = checked_number(w.child("plant_step"), node["plant_step"], kPositive,
                                     "a positive step in s");
@@ -210,7 +216,8 @@ SimulationOptions simulation_options(const Where& w, const YAML::Node& node) {
   if (node["log_decimation"]) {
     const Where wl = w.child("log_decimation");
     const double n = number(wl, node["log_decimation"]);
-    if (n < 1 || n != std::floor(n) || n > 1e9) fail(wl, node["log_decimation"], "a whole number >= 1");
+    if (n < 1 || n != std::floor(n) || n > 1e9)
+      fail(wl, node["log_decimation"], "a whole number >= 1");
     o.log_decimation = static_cast<int>(n);
   }
   if (node["settling_time"])
@@ -219,8 +226,9 @@ SimulationOptions simulation_options(const Where& w, const YAML::Node& node) {
   const double ratio = o.control_period_s / o.plant_step_s;
   if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
     const YAML::Node at = node["control_period"] ? node["control_period"] : node;
-    fail(w.child("control_period"), at,
-         fmt::format("a whole multiple of plant_step = {} s (got {} steps)", o.plant_step_s, ratio));
+    fail(
+        w.child("control_period"), at,
+        fmt::format("a whole multiple of plant_step = {} s (got {} steps)", o.plant_step_s, ratio));
   }
   if (o.horizon_s < o.control_period_s)
     fail(w.child("horizon"), node["horizon"] ? node["horizon"] : node,
@@ -233,7 +241,8 @@ InitialState initial_state(const Where& w, const YAML::Node& node) {
   const Where wi = w.child("initial");
   check_keys(wi, node, {"eta", "nu", "eta_d", "nu_d"});
   InitialState s;
-  if (!node["eta"]) fail_missing(wi, node, "eta", "the initial pose [x, y, z, theta, psi] in m, rad");
+  if (!node["eta"])
+    fail_missing(wi, node, "eta", "the initial pose [x, y, z, theta, psi] in m, rad");
   if (!node["eta_d"]) fail_missing(wi, node, "eta_d", "the initial desired pose in m, rad");
   s.eta = vec5(wi.child("eta"), node["eta"]);
   s.eta_d = vec5(wi.child("eta_d"), node["eta_d"]);
@@ -260,7 +269,8 @@ Disturbance disturbance(const Where& w, const YAML::Node& node) {
       for (const char* k : {"start", "end", "value"})
         if (!s[k]) fail_missing(wi, s, k, "start and end in s, value a list of 5");
       StepWindow step;
-      step.start_s = checked_number(wi.child("start"), s["start"], kNonNegative, "a time >= 0 in s");
+      step.start_s =
+          checked_number(wi.child("start"), s["start"], kNonNegative, "a time >= 0 in s");
       step.end_s = number(wi.child("end"), s["end"]);
       if (step.end_s <= step.start_s) fail(wi.child("end"), s["end"], "a time after start");
       step.value = vec5(wi.child("value"), s["value"]);
@@ -278,7 +288,9 @@ std::optional<Vec5> actuator_limits(const Where& w, const YAML::Node& node) {
 }
 
 const std::string kOddInteger = "an odd positive integer";
-bool odd_positive_integer(double v) { return v > 0 && v == std::floor(v) && std::fmod(v, 2.0) == 1.0; }
+bool odd_positive_integer(double v) {
+  return v > 0 && v == std::floor(v) && std::fmod(v, 2.0) == 1.0;
+}
 
 NtsmcGains ntsmc_gains(const Where& w, const YAML::Node& node) {
   NtsmcGains g;
@@ -287,15 +299,16 @@ NtsmcGains ntsmc_gains(const Where& w, const YAML::Node& node) {
   optional_gain(w, node, "p", g.p, odd_positive_integer, kOddInteger);
   optional_gain(w, node, "q", g.q, odd_positive_integer, kOddInteger);
   optional_gain(w, node, "k", g.k, kPositive, "a positive gain");
-  optional_gain(w, node, "alpha", g.alpha, [](double v) { return v > 0 && v < 1; },
-                "a number in (0, 1)");
+  optional_gain(
+      w, node, "alpha", g.alpha, [](double v) { return v > 0 && v < 1; }, "a number in (0, 1)");
   optional_gain(w, node, "kappa", g.kappa, kPositive, "a positive gain");
   for (int i = 0; i < kDofs; ++i) {
     const double r = g.q[i] / g.p[i];
     if (!(r > 1 && r < 2)) {
       const YAML::Node at = node["q"] ? node["q"] : node;
-      fail(w.child("q"), at, fmt::format("q/p in (1, 2) (got q/p = {}/{} = {} for {})", g.q[i],
-                                         g.p[i], r, kPoseNames[static_cast<size_t>(i)]));
+      fail(w.child("q"), at,
+           fmt::format("q/p in (1, 2) (got q/p = {}/{} = {} for {})", g.q[i], g.p[i], r,
+                       kPoseNames[static_cast<size_t>(i)]));
     }
   }
   return g;
@@ -330,8 +343,9 @@ std::string known_types() {
 }
 
 std::vector<ControllerConfig> controllers(const Where& w, const YAML::Node& node) {
-  if (!node) fail_missing(Where{w.file, ""}, YAML::Node(), "controllers",
-                          "a map of controllers to compare, e.g. fdo-ntsmc, ntsmc, bsmc");
+  if (!node)
+    fail_missing(Where{w.file, ""}, YAML::Node(), "controllers",
+                 "a map of controllers to compare, e.g. fdo-ntsmc, ntsmc, bsmc");
   if (!node.IsMap() || node.size() == 0) fail(w, node, "a map of controller names to their gains");
   std::vector<ControllerConfig> out;
   for (const auto& item : node) {
@@ -369,8 +383,8 @@ YAML::Node parse_yaml(const std::string& text, const std::string& origin) {
   try {
     YAML::Node root = YAML::Load(text);
     if (!root.IsMap())
-      throw InputError(fmt::format("{}: expected a YAML map of keys at the top level, got {}", origin,
-                                   root.IsNull() ? "an empty file" : shown(root)));
+      throw InputError(fmt::format("{}: expected a YAML map of keys at the top level, got {}",
+                                   origin, root.IsNull() ? "an empty file" : shown(root)));
     return root;
   } catch (const YAML::ParserException& e) {
     throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", origin, e.mark.line + 1,
@@ -385,25 +399,26 @@ std::string read_or_fail(const std::filesystem::path& path, const FileReader& re
     throw InputError(fmt::format("{}: cannot read the {}: it is a directory", path.string(), what));
   std::optional<std::string> text = reader(path);
   if (!text)
-    throw InputError(fmt::format("{}: cannot read the {}: {}", path.string(), what,
-                                 std::filesystem::exists(path, ec) ? "permission denied or unreadable"
-                                                                   : "no such file"));
+    throw InputError(fmt::format(
+        "{}: cannot read the {}: {}", path.string(), what,
+        std::filesystem::exists(path, ec) ? "permission denied or unreadable" : "no such file"));
   return *text;
 }
 
 VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& origin) {
   const Where w{origin, ""};
   const std::vector<std::string> fields{
-      "m",    "I_y",  "I_z",  "X_udot", "Y_vdot", "Z_wdot", "M_qdot", "N_rdot", "X_u",
-      "Y_v",  "Z_w",  "M_q",  "N_r",    "X_uu",   "Y_vv",   "Z_ww",   "M_qq",   "N_rr",
-      "W",    "B",    "z_B"};
+      "m",   "I_y", "I_z",  "X_udot", "Y_vdot", "Z_wdot", "M_qdot", "N_rdot", "X_u", "Y_v", "Z_w",
+      "M_q", "N_r", "X_uu", "Y_vv",   "Z_ww",   "M_qq",   "N_rr",   "W",      "B",   "z_B"};
   std::vector<std::string> allowed = fields;
   allowed.insert(allowed.end(), {"name", "source"});
   check_keys(w, root, allowed);
   for (const std::string& f : fields)
-    if (!root[f]) fail_missing(w, root, f, "every parameter of the vehicle (see README, Vehicle files)");
+    if (!root[f])
+      fail_missing(w, root, f, "every parameter of the vehicle (see README, Vehicle files)");
   VehicleParameters p;
-  p.name = root["name"] ? root["name"].as<std::string>() : std::filesystem::path(origin).stem().string();
+  p.name =
+      root["name"] ? root["name"].as<std::string>() : std::filesystem::path(origin).stem().string();
   p.source = root["source"] ? root["source"].as<std::string>() : "";
   auto get = [&](const std::string& k, const Check& ok, const std::string& expected) {
     return checked_number(w.child(k), root[k], ok, expected);
@@ -467,12 +482,14 @@ Scenario load_scenario_text(const std::string& text, const std::string& origin,
                             const std::filesystem::path& base_dir, const FileReader& reader) {
   const YAML::Node root = parse_yaml(text, origin);
   const Where w{origin, ""};
-  check_keys(w, root, {"name", "description", "vehicle", "simulation", "initial", "reference",
-                       "disturbance", "actuator", "controllers"});
+  check_keys(w, root,
+             {"name", "description", "vehicle", "simulation", "initial", "reference", "disturbance",
+              "actuator", "controllers"});
   Scenario s;
   s.file = origin;
   s.source_text = text;
-  s.name = root["name"] ? root["name"].as<std::string>() : std::filesystem::path(origin).stem().string();
+  s.name =
+      root["name"] ? root["name"].as<std::string>() : std::filesystem::path(origin).stem().string();
   s.description = root["description"] ? root["description"].as<std::string>() : "";
 
   const YAML::Node vehicle = root["vehicle"];
@@ -483,7 +500,8 @@ Scenario load_scenario_text(const std::string& text, const std::string& origin,
     try {
       s.vehicle = load_vehicle_text(read_or_fail(path, reader, "vehicle file"), path.string());
     } catch (const InputError& e) {
-      throw InputError(fmt::format("{} (vehicle of {}:{})", e.what(), origin, vehicle.Mark().line + 1));
+      throw InputError(
+          fmt::format("{} (vehicle of {}:{})", e.what(), origin, vehicle.Mark().line + 1));
     }
   } else if (vehicle.IsMap()) {
     s.vehicle_file = origin;

@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
 #include <muParser.h>
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
 
@@ -97,9 +97,7 @@ SignalTerm expression_term(const std::string& text) {
   return term;
 }
 
-double evaluate_constant(const std::string& text) {
-  return Expression(text, false)(0.0);
-}
+double evaluate_constant(const std::string& text) { return Expression(text, false)(0.0); }
 
 double Signal::operator()(double t) const {
   double sum = 0.0;

@@ -16,8 +16,8 @@ Vec10 stack(const Vec5& a, const Vec5& b) {
 
 /// Plant (Eq. 5) with tau held, or reference (Eq. 11) with delta = 0: [eta_dot; nu_dot].
 /// `base` is the attitude at the step's start state x_base (RK stages are near it).
-Vec10 vehicle_rhs(const VehicleModel& model, const Attitude& base, const Vec10& x_base, const Vec10& x,
-                  const Vec5& tau, const Vec5& delta) {
+Vec10 vehicle_rhs(const VehicleModel& model, const Attitude& base, const Vec10& x_base,
+                  const Vec10& x, const Vec5& tau, const Vec5& delta) {
   const Attitude a(base, x_base.head<kDofs>(), x.head<kDofs>());
   const Vec5 nu = x.tail<kDofs>();
   return stack(J_times(a, nu), model.nu_dot(a, nu, tau, delta));
@@ -62,7 +62,8 @@ bool Simulation::step() {
   if (scenario_.tau_max) tau = tau_cmd.cwiseMax(-*scenario_.tau_max).cwiseMin(*scenario_.tau_max);
   const Vec5 delta_now = delta_now_;
   if (k_ % decimation_ == 0) log_row(t, e, tau_cmd, tau, delta_now);
-  if (const Vec5* z1 = controller_->disturbance_estimate()) metrics_.add_observer_error(*z1 - delta_now);
+  if (const Vec5* z1 = controller_->disturbance_estimate())
+    metrics_.add_observer_error(*z1 - delta_now);
   controller_->applied(e, tau, period_);
   metrics_.add_control(tau_cmd, tau, period_);
   last_tau_ = tau;

@@ -36,7 +36,8 @@ void expect_no_allocation_in_loop(const Scenario& s, const std::string& controll
 
 TEST(Allocation, TheStepLoopDoesNotAllocate) {
   for (int condition : {2, 3})
-    for (const char* c : {"fdo-ntsmc", "ntsmc", "bsmc"}) expect_no_allocation_in_loop(builtin_paper_scenario(condition), c);
+    for (const char* c : {"fdo-ntsmc", "ntsmc", "bsmc"})
+      expect_no_allocation_in_loop(builtin_paper_scenario(condition), c);
 }
 
 TEST(Allocation, TheCounterSeesAllocations) {

@@ -13,9 +13,9 @@ TEST(Metrics, IntegralsOfALinearErrorAreExact) {
   const double h = 1e-3;
   for (int k = 0; k <= 3000; ++k) acc.add_error(k * h, Vec5::Constant(2.0 * k * h));
   const Metrics m = acc.finish();
-  EXPECT_NEAR(m.IAE[0], 9.0, 1e-9);                 // int 2t = t^2
-  EXPECT_NEAR(m.ITAE[0], 18.0, 1e-5);               // int 2t^2 = 2t^3/3
-  EXPECT_NEAR(m.ISE[0], 36.0, 1e-4);                // int 4t^2 = 4t^3/3
+  EXPECT_NEAR(m.IAE[0], 9.0, 1e-9);    // int 2t = t^2
+  EXPECT_NEAR(m.ITAE[0], 18.0, 1e-5);  // int 2t^2 = 2t^3/3
+  EXPECT_NEAR(m.ISE[0], 36.0, 1e-4);   // int 4t^2 = 4t^3/3
   EXPECT_NEAR(m.RMS_error[0], std::sqrt(12.0), 1e-5);
   EXPECT_NEAR(m.max_abs_error_after_settling[0], 6.0, 1e-12);
   EXPECT_NEAR(m.duration_s, 3.0, 1e-12);

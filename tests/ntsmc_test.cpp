@@ -52,8 +52,9 @@ TEST(Ntsmc, ReachesZeroErrorInFiniteTimeWithoutDisturbance) {
   for (const LogRow& row : r.log)
     if (row.t > 50) tail = std::max(tail, row.eta_e.cwiseAbs().maxCoeff());
   EXPECT_LT(tail, 1e-7);
-  std::cout << "NTSMC reaching: |s| < 1e-6 from t = " << t_s << " s, |eta_e| < 1e-6 from t = " << t_e
-            << " s (|eta_e| < 1e-3 from " << t_e_milli << " s)\n";
+  std::cout << "NTSMC reaching: |s| < 1e-6 from t = " << t_s
+            << " s, |eta_e| < 1e-6 from t = " << t_e << " s (|eta_e| < 1e-3 from " << t_e_milli
+            << " s)\n";
 }
 
 TEST(Ntsmc, SlidingVariableFollowsEq19) {

@@ -31,7 +31,8 @@ double max_pose_error(const RunResult& r, double from, double to) {
 
 TEST(PaperClaims, Condition1FdoNtsmcHasTheLowestItaeInEveryDof) {
   const auto& r = runs(1);
-  for (const char* name : {"fdo-ntsmc", "ntsmc", "bsmc"}) ASSERT_EQ(r.at(name).status, RunStatus::Ok) << name;
+  for (const char* name : {"fdo-ntsmc", "ntsmc", "bsmc"})
+    ASSERT_EQ(r.at(name).status, RunStatus::Ok) << name;
   const Vec5& fdo = r.at("fdo-ntsmc").metrics.ITAE;
   for (int i = 0; i < kDofs; ++i) {
     EXPECT_LT(fdo[i], r.at("ntsmc").metrics.ITAE[i]) << kPoseNames[static_cast<size_t>(i)];
@@ -47,7 +48,8 @@ TEST(PaperClaims, Condition2FdoNtsmcHasTheLowestItaeInEveryDof) {
     const RunResult& other = r.at(name);
     // A diverged baseline is worse than any finite ITAE; its partial ITAE is compared anyway.
     for (int i = 0; i < kDofs; ++i)
-      EXPECT_TRUE(other.status == RunStatus::Diverged || fdo.metrics.ITAE[i] < other.metrics.ITAE[i])
+      EXPECT_TRUE(other.status == RunStatus::Diverged ||
+                  fdo.metrics.ITAE[i] < other.metrics.ITAE[i])
           << name << " " << kPoseNames[static_cast<size_t>(i)];
   }
 }
@@ -78,12 +80,14 @@ TEST(PaperClaims, Condition3NeverExceedsTheLimitsAndBsmcChattersMore) {
     ASSERT_EQ(run.status, RunStatus::Ok) << name;
     for (int i = 0; i < kDofs; ++i) EXPECT_LE(run.metrics.max_abs_tau[i], (*s.tau_max)[i]) << name;
     for (const LogRow& row : run.log)
-      ASSERT_TRUE(((row.tau.cwiseAbs() - *s.tau_max).array() <= 0.0).all()) << name << " t = " << row.t;
+      ASSERT_TRUE(((row.tau.cwiseAbs() - *s.tau_max).array() <= 0.0).all())
+          << name << " t = " << row.t;
   }
   // The limits bite: the initial transient asks for more than the limit.
   EXPECT_GT(r.at("fdo-ntsmc").metrics.fraction_at_limit.maxCoeff(), 0.0);
   for (int i = 0; i < kDofs; ++i)
-    EXPECT_GT(r.at("bsmc").metrics.tau_total_variation[i], r.at("fdo-ntsmc").metrics.tau_total_variation[i])
+    EXPECT_GT(r.at("bsmc").metrics.tau_total_variation[i],
+              r.at("fdo-ntsmc").metrics.tau_total_variation[i])
         << kPoseNames[static_cast<size_t>(i)];
 }
 

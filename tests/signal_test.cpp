@@ -35,7 +35,8 @@ TEST(Signal, ExpressionsAgreeWithTheVocabulary) {
 
 TEST(Signal, VectorSignalSumsTermsPerDof) {
   const Signal s({constant_term(50, "50"), cos_term(1, 2, 0, "1", "2", "0")});
-  const VectorSignal v({s, Signal{}, Signal{}, Signal{}, Signal({cos2_term(2, 2, 0, "2", "2", "0")})});
+  const VectorSignal v(
+      {s, Signal{}, Signal{}, Signal{}, Signal({cos2_term(2, 2, 0, "2", "2", "0")})});
   const Vec5 at = v(0.4);
   EXPECT_DOUBLE_EQ(at[0], 50 + std::cos(0.8));
   EXPECT_DOUBLE_EQ(at[1], 0.0);

@@ -17,16 +17,19 @@ TEST(TrackingError, FiniteDifferencesOfOmegaEMatchEq15) {
   const Vec5 tau = (Vec5() << 80, -40, 30, 6, -9).finished();  // held, N and N m
   const auto plant = [&](double t, const Vec10& x) {
     Vec10 dx;
-    dx << J_times(x.head<5>(), x.tail<5>()), model.nu_dot(x.head<5>(), x.tail<5>(), tau, s.disturbance(t));
+    dx << J_times(x.head<5>(), x.tail<5>()),
+        model.nu_dot(x.head<5>(), x.tail<5>(), tau, s.disturbance(t));
     return dx;
   };
   const auto reference = [&](double t, const Vec10& x) {
     Vec10 dx;
-    dx << J_times(x.head<5>(), x.tail<5>()), model.nu_dot(x.head<5>(), x.tail<5>(), s.tau_d(t), Vec5::Zero());
+    dx << J_times(x.head<5>(), x.tail<5>()),
+        model.nu_dot(x.head<5>(), x.tail<5>(), s.tau_d(t), Vec5::Zero());
     return dx;
   };
   const auto omega_e = [&](const Vec10& x, const Vec10& xd) {
-    return tracking_error(model, x.head<5>(), x.tail<5>(), xd.head<5>(), xd.tail<5>(), Vec5::Zero()).omega_e;
+    return tracking_error(model, x.head<5>(), x.tail<5>(), xd.head<5>(), xd.tail<5>(), Vec5::Zero())
+        .omega_e;
   };
   Vec10 x, xd;
   x << 15.2, 7.1, 2.8, 0.3, -0.6, 0.5, -0.2, 0.1, 0.08, -0.15;
@@ -39,9 +42,9 @@ TEST(TrackingError, FiniteDifferencesOfOmegaEMatchEq15) {
     const TrackingError e =
         tracking_error(model, x.head<5>(), x.tail<5>(), xd.head<5>(), xd.tail<5>(), s.tau_d(t));
     const Vec5 analytic = omega_e_dot(e, tau, s.disturbance(t));
-    EXPECT_LT((numeric - analytic).cwiseAbs().maxCoeff(), 1e-6) << "t = " << t << "\nnumeric "
-                                                                 << numeric.transpose() << "\nanalytic "
-                                                                 << analytic.transpose();
+    EXPECT_LT((numeric - analytic).cwiseAbs().maxCoeff(), 1e-6)
+        << "t = " << t << "\nnumeric " << numeric.transpose() << "\nanalytic "
+        << analytic.transpose();
   }
 }
 

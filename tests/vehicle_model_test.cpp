@@ -17,14 +17,16 @@ Vec5 eta_of(double t) {
       .finished();
 }
 Vec5 eta_dot_of(double t) {
-  return (Vec5() << 0.5, std::cos(t), 0.6 * t, 0.42 * std::cos(0.7 * t), -0.6 * std::sin(0.4 * t) + 0.2)
+  return (Vec5() << 0.5, std::cos(t), 0.6 * t, 0.42 * std::cos(0.7 * t),
+          -0.6 * std::sin(0.4 * t) + 0.2)
       .finished();
 }
 
 TEST(VehicleModel, JDotMatchesCentralDifferencesOfJAlongATrajectory) {
   const double h = 1e-5;
   for (double t = 0.0; t < 10.0; t += 0.37) {
-    const Mat5 numeric = (VehicleModel::J(eta_of(t + h)) - VehicleModel::J(eta_of(t - h))) / (2 * h);
+    const Mat5 numeric =
+        (VehicleModel::J(eta_of(t + h)) - VehicleModel::J(eta_of(t - h))) / (2 * h);
     const Mat5 analytic = VehicleModel::J_dot(eta_of(t), eta_dot_of(t));
     EXPECT_LT((numeric - analytic).cwiseAbs().maxCoeff(), 1e-8) << "t = " << t;
   }
@@ -75,7 +77,8 @@ TEST(VehicleModel, RestoringForcesFollowEq9) {
   const VehicleModel model(test::paper_vehicle());
   const Vec5 eta = (Vec5() << 0, 0, 0, 0.3, 1.0).finished();
   const Vec5 g = model.g(eta);
-  // Neutral buoyancy: only the pitch moment -z_B B sin(theta) remains; it restores (> 0 for theta > 0).
+  // Neutral buoyancy: only the pitch moment -z_B B sin(theta) remains; it restores (> 0 for theta >
+  // 0).
   EXPECT_DOUBLE_EQ(g[0], 0.0);
   EXPECT_DOUBLE_EQ(g[2], 0.0);
   EXPECT_NEAR(g[3], 0.05 * 1813.0 * std::sin(0.3), 1e-12);
@@ -90,7 +93,8 @@ double kinetic_energy(const VehicleModel& m, const Vec5& nu) {
 Vec10 free_motion_step(const VehicleModel& model, const Vec10& x, double h) {
   const auto f = [&](double, const Vec10& s) {
     Vec10 dx;
-    dx << J_times(s.head<5>(), s.tail<5>()), model.nu_dot(s.head<5>(), s.tail<5>(), Vec5::Zero(), Vec5::Zero());
+    dx << J_times(s.head<5>(), s.tail<5>()),
+        model.nu_dot(s.head<5>(), s.tail<5>(), Vec5::Zero(), Vec5::Zero());
     return dx;
   };
   return rk4_step(f, 0.0, x, h);

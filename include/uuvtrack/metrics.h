@@ -10,17 +10,17 @@
 namespace uuvtrack {
 
 struct Metrics {
-  Vec5 IAE = Vec5::Zero();        ///< int |e| dt (Eq. 38), m s and rad s
-  Vec5 ITAE = Vec5::Zero();       ///< int t |e| dt (Eq. 39), m s^2 and rad s^2
-  Vec5 ISE = Vec5::Zero();        ///< int e^2 dt, m^2 s and rad^2 s
-  Vec5 RMS_error = Vec5::Zero();  ///< sqrt(ISE / T), m and rad
+  Vec5 IAE = Vec5::Zero();                           ///< int |e| dt (Eq. 38), m s and rad s
+  Vec5 ITAE = Vec5::Zero();                          ///< int t |e| dt (Eq. 39), m s^2 and rad s^2
+  Vec5 ISE = Vec5::Zero();                           ///< int e^2 dt, m^2 s and rad^2 s
+  Vec5 RMS_error = Vec5::Zero();                     ///< sqrt(ISE / T), m and rad
   Vec5 max_abs_error_after_settling = Vec5::Zero();  ///< m and rad
-  Vec5 control_effort = Vec5::Zero();       ///< int |tau| dt, N s and N m s
-  Vec5 tau_total_variation = Vec5::Zero();  ///< sum |tau(k) - tau(k-1)|, N and N m
-  Vec5 max_abs_tau = Vec5::Zero();          ///< N and N m
-  Vec5 fraction_at_limit = Vec5::Zero();    ///< share of control periods with |tau_cmd| >= limit
-  std::optional<Vec5> fdo_rms_error;        ///< RMS of z1 - delta at control instants
-  double duration_s = 0;                    ///< time the metrics cover (shorter if diverged)
+  Vec5 control_effort = Vec5::Zero();                ///< int |tau| dt, N s and N m s
+  Vec5 tau_total_variation = Vec5::Zero();           ///< sum |tau(k) - tau(k-1)|, N and N m
+  Vec5 max_abs_tau = Vec5::Zero();                   ///< N and N m
+  Vec5 fraction_at_limit = Vec5::Zero();  ///< share of control periods with |tau_cmd| >= limit
+  std::optional<Vec5> fdo_rms_error;      ///< RMS of z1 - delta at control instants
+  double duration_s = 0;                  ///< time the metrics cover (shorter if diverged)
 };
 
 class MetricsAccumulator {

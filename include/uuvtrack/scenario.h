@@ -41,11 +41,11 @@ struct Scenario {
   VehicleParameters vehicle;
   SimulationOptions simulation;
   InitialState initial;
-  VectorSignal tau_d;        ///< reference input of Eq. 11, N and N m
-  Disturbance disturbance;   ///< delta(t) and step windows
+  VectorSignal tau_d;           ///< reference input of Eq. 11, N and N m
+  Disturbance disturbance;      ///< delta(t) and step windows
   std::optional<Vec5> tau_max;  ///< actuator limits |tau_i| <= tau_max_i (condition 3)
   std::vector<ControllerConfig> controllers;
-  std::string source_text;   ///< the file's text as loaded (copied into output folders)
+  std::string source_text;  ///< the file's text as loaded (copied into output folders)
 
   /// The controller config of that name, or nullptr.
   const ControllerConfig* find_controller(const std::string& controller_name) const;

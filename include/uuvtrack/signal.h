@@ -18,9 +18,9 @@ class Expression;  // a compiled muParser expression in the variable t
 struct SignalTerm {
   enum class Kind { Constant, Cos, Cos2, Expression };
   Kind kind = Kind::Constant;
-  double a = 0;    ///< amplitude (unit of the signal)
-  double w = 0;    ///< angular frequency, rad/s
-  double phi = 0;  ///< phase, rad
+  double a = 0;                                  ///< amplitude (unit of the signal)
+  double w = 0;                                  ///< angular frequency, rad/s
+  double phi = 0;                                ///< phase, rad
   std::shared_ptr<const Expression> expression;  ///< Kind::Expression only
   std::string text;  ///< as the user wrote it, for reports: "0.3*cos(0.2*pi*t - pi/3)"
 

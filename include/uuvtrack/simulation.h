@@ -65,8 +65,8 @@ class Simulation {
   long control_steps_;
   int decimation_;
   long k_ = 0;
-  Vec10 x_;    ///< plant state [eta; nu]
-  Vec10 x_d_;  ///< reference state [eta_d; nu_d]
+  Vec10 x_;         ///< plant state [eta; nu]
+  Vec10 x_d_;       ///< reference state [eta_d; nu_d]
   Vec5 delta_now_;  ///< delta at the current control instant
   Vec5 tau_d_now_;  ///< tau_d at the current control instant
   Vec5 last_tau_ = Vec5::Zero(), last_tau_cmd_ = Vec5::Zero();

@@ -21,8 +21,7 @@ struct TrackingError {
     return J_times(attitude, tau.cwiseQuotient(M_diagonal));
   }
   /// M J(eta)^-1 a: the force that produces inertial acceleration a (inverse of the above).
-  Vec5 force_for(const Vec5& a) const { return M_diagonal.cwiseProduct(J_inv_times(attitude, a));
-  }
+  Vec5 force_for(const Vec5& a) const { return M_diagonal.cwiseProduct(J_inv_times(attitude, a)); }
 };
 
 /// Eqs. 12-15 with the paper's J(eta_e) typo corrected to J(eta):
