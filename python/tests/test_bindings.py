@@ -342,3 +342,15 @@ def test_import_and_plots_work_without_the_extension(tmp_path):
                           capture_output=True, text=True, timeout=120, check=False)
     assert done.returncode == 0, done.stderr
     assert "missing: uuvtrack's C++ extension" in done.stdout and "cmake --build" in done.stdout
+
+
+def test_quickstart_example_writes_its_figure(tmp_path):
+    pytest.importorskip("matplotlib")
+    import sys
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path),
+               UUVTRACK_EXTENSION_DIR=os.path.dirname(bindings_support.extension().__file__))
+    done = subprocess.run([sys.executable, str(REPO / "examples" / "python_quickstart.py"), str(tmp_path / "q.png")],
+                          cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300, check=False)
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "q.png").stat().st_size > 10000
+    assert "fdo-ntsmc" in done.stdout and "IAE" in done.stdout

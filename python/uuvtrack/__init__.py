@@ -23,7 +23,6 @@ numpy load on first use of a name above. See python/README-python.md.
 """
 import importlib as _importlib
 import os as _os
-from pathlib import Path as _Path
 
 # The names core.py provides; each is loaded on first access (PEP 562).
 _CORE_NAMES = (
@@ -49,11 +48,11 @@ def _extension_dirs():
     env = _os.environ.get("UUVTRACK_EXTENSION_DIR")
     if env:
         dirs.append(_os.path.abspath(env))
-    here = _Path(__file__).resolve().parent
-    if (here.parent / "CMakeLists.txt").is_file():  # python/uuvtrack in a checkout
-        build = here.parent.parent / "build" / "python" / "uuvtrack"
-        if build.is_dir():
-            dirs.append(str(build))
+    python_dir = _os.path.dirname(_os.path.dirname(_os.path.realpath(__file__)))
+    if _os.path.isfile(_os.path.join(python_dir, "CMakeLists.txt")):  # python/uuvtrack in a checkout
+        build = _os.path.join(_os.path.dirname(python_dir), "build", "python", "uuvtrack")
+        if _os.path.isdir(build):
+            dirs.append(build)
     return dirs
 
 
