@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -33,6 +34,8 @@ std::vector<ControllerConfig> selected_controllers(const Scenario& s,
   if (names.empty()) return s.controllers;
   std::vector<ControllerConfig> out;
   for (const std::string& name : names) {
+    if (std::count(names.begin(), names.end(), name) > 1)
+      throw InputError(fmt::format("--controller '{}': named more than once", name));
     const ControllerConfig* c = s.find_controller(name);
     if (!c) {
       std::string known;

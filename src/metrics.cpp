@@ -10,8 +10,10 @@ MetricsAccumulator::MetricsAccumulator(double settling_time_s, const std::option
 
 void MetricsAccumulator::add_error(double t, const Vec5& e) {
   const Vec5 abs_e = e.cwiseAbs();
-  if (t >= settling_time_s_)
+  if (t >= settling_time_s_) {
     m_.max_abs_error_after_settling = m_.max_abs_error_after_settling.cwiseMax(abs_e);
+    m_.reached_settling_time = true;
+  }
   if (!first_error_) {
     const double dt = t - t_prev_;
     const Vec5 abs_prev = e_prev_.cwiseAbs();

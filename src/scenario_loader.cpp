@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -57,11 +58,25 @@ void require_map(const Where& w, const YAML::Node& node) {
   if (!node.IsMap()) fail(w, node, "a map of keys");
 }
 
+/// A map key, which must be a plain name (not a list or a map).
+std::string key_name(const Where& w, const YAML::Node& key) {
+  if (!key.IsScalar())
+    throw InputError(fmt::format("{}: under '{}': key {}: expected a plain name", location(w, key),
+                                 w.key.empty() ? "(top level)" : w.key, shown(key)));
+  return key.Scalar();
+}
+
+/// A text value (a scalar; numbers are taken as written).
+std::string text_value(const Where& w, const YAML::Node& node) {
+  if (!node.IsScalar()) fail(w, node, "a text");
+  return node.Scalar();
+}
+
 /// Rejects keys outside `allowed` (typos must not be silently ignored).
 void check_keys(const Where& w, const YAML::Node& node, const std::vector<std::string>& allowed) {
   require_map(w, node);
   for (const auto& item : node) {
-    const std::string key = item.first.as<std::string>();
+    const std::string key = item.first.IsScalar() ? item.first.Scalar() : shown(item.first);
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string list;
       for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -74,13 +89,18 @@ void check_keys(const Where& w, const YAML::Node& node, const std::vector<std::s
 /// A finite number, written as a number or a constant expression such as "0.2*pi".
 double number(const Where& w, const YAML::Node& node) {
   if (!node.IsScalar()) fail(w, node, "a number");
-  const std::string& text = node.Scalar();
+  const std::string& written = node.Scalar();
   double value = 0;
   try {
     value = node.as<double>();
   } catch (const YAML::Exception&) {
+    // A literal beyond the double range (1e999) is a number, just not a finite one.
+    char* end = nullptr;
+    const double literal = std::strtod(written.c_str(), &end);
+    if (end != written.c_str() && *end == '\0' && !std::isfinite(literal))
+      fail(w, node, "a finite number");
     try {
-      value = evaluate_constant(text);
+      value = evaluate_constant(written);
     } catch (const std::invalid_argument&) {
       fail(w, node, "a number (or a constant expression such as 0.2*pi)");
     }
@@ -167,7 +187,7 @@ SignalTerm term(const Where& w, const YAML::Node& node) {
       "a number, an expression in t, or one of {constant: a}, {cos: {a, w, phi}}, "
       "{cos2: {a, w, phi}}, {expr: \"...\"}";
   if (!node.IsMap() || node.size() != 1) fail(w, node, expected);
-  const std::string kind = node.begin()->first.as<std::string>();
+  const std::string kind = key_name(w, node.begin()->first);
   const YAML::Node body = node.begin()->second;
   const Where wk = w.child(kind);
   if (kind == "constant") return constant_term(number(wk, body), scalar_text(body));
@@ -349,7 +369,7 @@ std::vector<ControllerConfig> controllers(const Where& w, const YAML::Node& node
   if (!node.IsMap() || node.size() == 0) fail(w, node, "a map of controller names to their gains");
   std::vector<ControllerConfig> out;
   for (const auto& item : node) {
-    const std::string name = item.first.as<std::string>();
+    const std::string name = key_name(w, item.first);
     const Where wc = w.child(name);
     const YAML::Node body = item.second;
     ControllerConfig c;
@@ -357,7 +377,7 @@ std::vector<ControllerConfig> controllers(const Where& w, const YAML::Node& node
     c.type = name;
     if (!body.IsNull()) {
       require_map(wc, body);
-      if (body["type"]) c.type = body["type"].as<std::string>();
+      if (body["type"]) c.type = text_value(wc.child("type"), body["type"]);
     }
     if (!is_controller_type(c.type)) {
       const YAML::Node at = (!body.IsNull() && body["type"]) ? body["type"] : item.first;
@@ -418,8 +438,8 @@ VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& o
       fail_missing(w, root, f, "every parameter of the vehicle (see README, Vehicle files)");
   VehicleParameters p;
   p.name =
-      root["name"] ? root["name"].as<std::string>() : std::filesystem::path(origin).stem().string();
-  p.source = root["source"] ? root["source"].as<std::string>() : "";
+      root["name"] ? text_value(w.child("name"), root["name"]) : std::filesystem::path(origin).stem().string();
+  p.source = root["source"] ? text_value(w.child("source"), root["source"]) : "";
   auto get = [&](const std::string& k, const Check& ok, const std::string& expected) {
     return checked_number(w.child(k), root[k], ok, expected);
   };
@@ -489,8 +509,8 @@ Scenario load_scenario_text(const std::string& text, const std::string& origin,
   s.file = origin;
   s.source_text = text;
   s.name =
-      root["name"] ? root["name"].as<std::string>() : std::filesystem::path(origin).stem().string();
-  s.description = root["description"] ? root["description"].as<std::string>() : "";
+      root["name"] ? text_value(w.child("name"), root["name"]) : std::filesystem::path(origin).stem().string();
+  s.description = root["description"] ? text_value(w.child("description"), root["description"]) : "";
 
   const YAML::Node vehicle = root["vehicle"];
   if (!vehicle) fail_missing(w, root, "vehicle", "a vehicle file path, or a map of its parameters");

@@ -39,10 +39,12 @@ Names documented_columns() {
   return cols;
 }
 
-/// condition1 with a 5 s horizon, and optionally one more edit, written to `name` in `tmp`.
+/// condition1 with a 5 s horizon (settling time 2 s), and optionally one more edit, written to
+/// `name` in `tmp`.
 fs::path short_condition1(const TempDir& tmp, const std::string& name, const std::string& from = "",
                           const std::string& to = "") {
   std::string text = replaced(condition1_text(), "horizon: 60", "horizon: 5");
+  text = replaced(text, "settling_time: 10", "settling_time: 2");
   if (!from.empty()) text = replaced(text, from, to);
   return tmp.write(name, text);
 }
@@ -145,6 +147,15 @@ TEST(CliOutput, MetricsJsonHasEveryDocumentedMetric) {
     }
     EXPECT_TRUE(r["wall_time_s"].is_number()) << c;
   }
+}
+
+TEST(CliOutput, MaxErrorAfterSettlingIsNullWhenTheRunEndsBeforeTheSettlingTime) {
+  TempDir tmp;
+  const fs::path scenario = short_condition1(tmp, "late.yaml", "settling_time: 2", "settling_time: 10");
+  ASSERT_EQ(run(scenario, tmp / "out").exit_code, 0);
+  json m = read_json(tmp / "out/metrics.json");
+  for (const std::string& c : kControllers)
+    EXPECT_TRUE(m["controllers"][c]["max_abs_error_after_settling"].is_null()) << c;
 }
 
 TEST(CliOutput, ControllerOptionRunsOnlyThatOne) {

@@ -15,6 +15,7 @@ struct Metrics {
   Vec5 ISE = Vec5::Zero();                           ///< int e^2 dt, m^2 s and rad^2 s
   Vec5 RMS_error = Vec5::Zero();                     ///< sqrt(ISE / T), m and rad
   Vec5 max_abs_error_after_settling = Vec5::Zero();  ///< m and rad
+  bool reached_settling_time = false;  ///< false: the run ended before it (the above is empty)
   Vec5 control_effort = Vec5::Zero();                ///< int |tau| dt, N s and N m s
   Vec5 tau_total_variation = Vec5::Zero();           ///< sum |tau(k) - tau(k-1)|, N and N m
   Vec5 max_abs_tau = Vec5::Zero();                   ///< N and N m
