@@ -17,6 +17,21 @@ namespace uuvtrack::python {
 
 namespace py = pybind11;
 
+/// An argument taken as it comes (any Python object) and checked by the helpers below, which
+/// know its name for the message. The kinds differ only in how help() shows their type.
+enum class ArgKind { ArrayLike, Real, OptionalArray, TauApplied };
+template <ArgKind K>
+struct Arg {
+  py::handle obj;
+  operator py::handle() const { return obj; }  // NOLINT: used where a handle is expected
+  bool is_none() const { return obj.is_none(); }
+  PyObject* ptr() const { return obj.ptr(); }
+};
+using ArrayLike = Arg<ArgKind::ArrayLike>;          ///< a (5,) vector, or a gain (1 or 5 numbers)
+using Real = Arg<ArgKind::Real>;                    ///< a number
+using OptionalArray = Arg<ArgKind::OptionalArray>;  ///< a (5,) vector or None
+using TauApplied = Arg<ArgKind::TauApplied>;        ///< a (5,) vector, a callable or None
+
 /// numpy's way of writing a shape: "(4,)", "(5, 5)", "()".
 inline std::string shape_text(const py::array& a) {
   std::string out = "(";
@@ -126,3 +141,26 @@ inline py::array_t<double> to_array(const Mat5& m) {
 }
 
 }  // namespace uuvtrack::python
+
+namespace pybind11::detail {
+
+template <uuvtrack::python::ArgKind K>
+struct type_caster<uuvtrack::python::Arg<K>> {
+  static constexpr auto type_name() {
+    using uuvtrack::python::ArgKind;
+    if constexpr (K == ArgKind::ArrayLike) return const_name("ArrayLike");
+    else if constexpr (K == ArgKind::Real) return const_name("float");
+    else if constexpr (K == ArgKind::OptionalArray) return const_name("Optional[ArrayLike]");
+    else return const_name("Union[ArrayLike, Callable[[numpy.ndarray], ArrayLike], None]");
+  }
+  PYBIND11_TYPE_CASTER(uuvtrack::python::Arg<K>, type_name());
+  bool load(handle src, bool) {
+    value.obj = src;
+    return true;
+  }
+  static handle cast(const uuvtrack::python::Arg<K>& src, return_value_policy, handle) {
+    return src.obj.inc_ref();
+  }
+};
+
+}  // namespace pybind11::detail

@@ -51,7 +51,13 @@ std::shared_ptr<VehicleModel> make_vehicle(py::object source) {
   if (source.is_none()) return std::make_shared<VehicleModel>(paper_vehicle_parameters());
   if (py::isinstance<py::dict>(source)) {
     // A mapping of parameters: JSON is YAML, so the file loader validates it.
-    const std::string text = py::module_::import("json").attr("dumps")(source, "indent"_a = 2).cast<std::string>();
+    // numpy values: arrays and scalars both have tolist().
+    const py::cpp_function plain([](py::handle v) -> py::object {
+      if (py::hasattr(v, "tolist")) return v.attr("tolist")();
+      return py::str(v);
+    });
+    const std::string text =
+        py::module_::import("json").attr("dumps")(source, "indent"_a = 2, "default"_a = plain).cast<std::string>();
     return std::make_shared<VehicleModel>(load_vehicle_text(text, "<dict>"));
   }
   const py::object fspath = py::module_::import("os").attr("fspath");
@@ -250,6 +256,17 @@ struct PyScenario {
   explicit PyScenario(Scenario s)
       : scenario(std::make_shared<const Scenario>(std::move(s))),
         model(std::make_shared<VehicleModel>(scenario->vehicle)) {}
+
+  /// The lock, taken with the GIL held; when another thread has it (running this scenario),
+  /// waits with the GIL released so other Python threads go on.
+  std::unique_lock<std::mutex> acquire() const {
+    std::unique_lock<std::mutex> held(*lock, std::try_to_lock);
+    if (!held.owns_lock()) {
+      py::gil_scoped_release release;
+      held.lock();
+    }
+    return held;
+  }
 };
 
 /// One controller's run, with the scenario it ran (for writing it out).
@@ -394,32 +411,32 @@ nu = [u, v, w, q, r], force tau = [X, Y, Z, M, N].)doc");
                              "Eq. 6: the (5, 5) inertia matrix incl. added mass, diagonal (kg, kg m^2).")
       .def_property_readonly("M_diagonal", [](const VehicleModel& v) { return to_array(v.M_diagonal()); },
                              "The diagonal of M, (5,).")
-      .def("C", [](const VehicleModel& v, py::handle nu) { return to_array(v.C(vec5_arg(nu, "nu"))); },
+      .def("C", [](const VehicleModel& v, ArrayLike nu) { return to_array(v.C(vec5_arg(nu, "nu"))); },
            "nu"_a, "Eq. 7: the (5, 5) Coriolis-centripetal matrix C(nu), skew-symmetric.")
-      .def("D", [](const VehicleModel& v, py::handle nu) { return to_array(v.D(vec5_arg(nu, "nu"))); },
+      .def("D", [](const VehicleModel& v, ArrayLike nu) { return to_array(v.D(vec5_arg(nu, "nu"))); },
            "nu"_a, "Eq. 8: the (5, 5) damping matrix D(nu), diagonal, positive definite.")
-      .def("g", [](const VehicleModel& v, py::handle eta) { return to_array(v.g(vec5_arg(eta, "eta"))); },
+      .def("g", [](const VehicleModel& v, ArrayLike eta) { return to_array(v.g(vec5_arg(eta, "eta"))); },
            "eta"_a, "Eq. 9: restoring forces g(eta), (5,), N and N m.")
-      .def_static("J", [](py::handle eta) { return to_array(VehicleModel::J(vec5_arg(eta, "eta"))); },
+      .def_static("J", [](ArrayLike eta) { return to_array(VehicleModel::J(vec5_arg(eta, "eta"))); },
                   "eta"_a, "Eq. 10: the (5, 5) kinematic matrix J(eta): eta_dot = J(eta) nu. Singular at theta = +-pi/2.")
-      .def_static("J_inv", [](py::handle eta) { return to_array(VehicleModel::J_inv(vec5_arg(eta, "eta"))); },
+      .def_static("J_inv", [](ArrayLike eta) { return to_array(VehicleModel::J_inv(vec5_arg(eta, "eta"))); },
                   "eta"_a, "The analytic inverse of J(eta): blockdiag(R^T, diag(1, cos(theta))).")
       .def_static("J_dot",
-                  [](py::handle eta, py::handle eta_dot) {
+                  [](ArrayLike eta, ArrayLike eta_dot) {
                     return to_array(VehicleModel::J_dot(vec5_arg(eta, "eta"), vec5_arg(eta_dot, "eta_dot")));
                   },
                   "eta"_a, "eta_dot"_a,
                   "dJ/dt along a motion with pose rate eta_dot (only theta_dot and psi_dot matter), (5, 5).")
       .def("coriolis_damping_force",
-           [](const VehicleModel& v, py::handle nu) { return to_array(v.coriolis_damping_force(vec5_arg(nu, "nu"))); },
+           [](const VehicleModel& v, ArrayLike nu) { return to_array(v.coriolis_damping_force(vec5_arg(nu, "nu"))); },
            "nu"_a, "C(nu) nu + D(nu) nu, (5,), N and N m.")
       .def("eta_dot",
-           [](const VehicleModel&, py::handle eta, py::handle nu) {
+           [](const VehicleModel&, ArrayLike eta, ArrayLike nu) {
              return to_array(J_times(vec5_arg(eta, "eta"), vec5_arg(nu, "nu")));
            },
            "eta"_a, "nu"_a, "Eq. 10 kinematics: eta_dot = J(eta) nu, (5,) (computed as the simulator does).")
       .def("nu_dot",
-           [](const VehicleModel& v, py::handle eta, py::handle nu, py::handle tau, py::handle delta) {
+           [](const VehicleModel& v, ArrayLike eta, ArrayLike nu, ArrayLike tau, OptionalArray delta) {
              const Vec5 d = delta.is_none() ? Vec5::Zero() : vec5_arg(delta, "delta");
              return to_array(v.nu_dot(vec5_arg(eta, "eta"), vec5_arg(nu, "nu"), vec5_arg(tau, "tau"), d));
            },
@@ -427,13 +444,13 @@ nu = [u, v, w, q, r], force tau = [X, Y, Z, M, N].)doc");
            "Eq. 5 kinetics: nu_dot = M^-1 (tau + M J^-1 delta - C nu - D nu - g), (5,). delta is the "
            "disturbance as an inertial-frame acceleration (m/s^2, rad/s^2); None means zero.")
       .def("dynamics",
-           [](const VehicleModel& v, py::handle eta, py::handle nu, py::handle tau, py::handle delta) {
+           [](const VehicleModel& v, ArrayLike eta, ArrayLike nu, ArrayLike tau, OptionalArray delta) {
              const Vec5 d = delta.is_none() ? Vec5::Zero() : vec5_arg(delta, "delta");
              return to_array(v.nu_dot(vec5_arg(eta, "eta"), vec5_arg(nu, "nu"), vec5_arg(tau, "tau"), d));
            },
            "eta"_a, "nu"_a, "tau"_a, "delta"_a = py::none(), "The same as nu_dot().")
       .def("Theta",
-           [](const VehicleModel& v, py::handle eta, py::handle nu) {
+           [](const VehicleModel& v, ArrayLike eta, ArrayLike nu) {
              return to_array(v.Theta(vec5_arg(eta, "eta"), vec5_arg(nu, "nu")));
            },
            "eta"_a, "nu"_a, "Eq. 13: Theta(eta, nu) = -J M^-1 [(C + D) nu + g] + J_dot nu, (5,).")
@@ -449,7 +466,7 @@ z2 its derivative. Explicit Euler steps.
 
 FiniteTimeDisturbanceObserver(beta1=2.2, beta2=2.6, beta3=0.8, L=30)
     Each gain is one number for all five DOF or five numbers; all positive.)doc")
-      .def(py::init([](py::handle beta1, py::handle beta2, py::handle beta3, py::handle L) {
+      .def(py::init([](ArrayLike beta1, ArrayLike beta2, ArrayLike beta3, ArrayLike L) {
              FdoGains g;
              g.beta1 = gain_arg(beta1, "beta1", kPositive, "a positive gain");
              g.beta2 = gain_arg(beta2, "beta2", kPositive, "a positive gain");
@@ -460,10 +477,10 @@ FiniteTimeDisturbanceObserver(beta1=2.2, beta2=2.6, beta3=0.8, L=30)
            "beta1"_a = FdoGains{}.beta1[0], "beta2"_a = FdoGains{}.beta2[0],
            "beta3"_a = FdoGains{}.beta3[0], "L"_a = FdoGains{}.L[0],
            "An observer with these gains, in the state z0 = z1 = z2 = 0.")
-      .def("reset", [](FiniteTimeDisturbanceObserver& o, py::handle omega_e) { o.reset(vec5_arg(omega_e, "omega_e")); },
+      .def("reset", [](FiniteTimeDisturbanceObserver& o, ArrayLike omega_e) { o.reset(vec5_arg(omega_e, "omega_e")); },
            "omega_e"_a, "Starts knowing the measured velocity error and nothing of the disturbance: z0 = omega_e, z1 = z2 = 0.")
       .def("update",
-           [](FiniteTimeDisturbanceObserver& o, py::handle omega_e, py::handle input, py::handle dt) {
+           [](FiniteTimeDisturbanceObserver& o, ArrayLike omega_e, ArrayLike input, Real dt) {
              o.update(vec5_arg(omega_e, "omega_e"), vec5_arg(input, "input"), positive_arg(dt, "dt"));
            },
            "omega_e"_a, "input"_a, "dt"_a,
@@ -497,12 +514,12 @@ Made by tracking_error(model, eta, nu, eta_d, nu_d, tau_d).)doc")
                              "The drift of Eq. 15, (5,), m/s^2 and rad/s^2.")
       .def_property_readonly("M_diagonal", [](const TrackingError& e) { return to_array(e.M_diagonal); },
                              "The diagonal of the vehicle's M, (5,).")
-      .def("acceleration_of", [](const TrackingError& e, py::handle tau) { return to_array(e.acceleration_of(vec5_arg(tau, "tau"))); },
+      .def("acceleration_of", [](const TrackingError& e, ArrayLike tau) { return to_array(e.acceleration_of(vec5_arg(tau, "tau"))); },
            "tau"_a, "J(eta) M^-1 tau: the inertial acceleration a force tau produces, (5,).")
-      .def("force_for", [](const TrackingError& e, py::handle a) { return to_array(e.force_for(vec5_arg(a, "a"))); },
+      .def("force_for", [](const TrackingError& e, ArrayLike a) { return to_array(e.force_for(vec5_arg(a, "a"))); },
            "a"_a, "M J(eta)^-1 a: the force that produces inertial acceleration a, (5,).")
       .def("omega_e_dot",
-           [](const TrackingError& e, py::handle tau, py::handle delta) {
+           [](const TrackingError& e, ArrayLike tau, ArrayLike delta) {
              return to_array(omega_e_dot(e, vec5_arg(tau, "tau"), vec5_arg(delta, "delta")));
            },
            "tau"_a, "delta"_a, "Right-hand side of Eq. 15 given the applied tau and the disturbance delta, (5,).")
@@ -518,7 +535,7 @@ Made by tracking_error(model, eta, nu, eta_d, nu_d, tau_d).)doc")
       });
 
   m.def("tracking_error",
-        [](const VehicleModel& model, py::handle eta, py::handle nu, py::handle eta_d, py::handle nu_d, py::handle tau_d) {
+        [](const VehicleModel& model, ArrayLike eta, ArrayLike nu, ArrayLike eta_d, ArrayLike nu_d, ArrayLike tau_d) {
           return tracking_error(model, vec5_arg(eta, "eta"), vec5_arg(nu, "nu"), vec5_arg(eta_d, "eta_d"),
                                 vec5_arg(nu_d, "nu_d"), vec5_arg(tau_d, "tau_d"));
         },
@@ -540,7 +557,7 @@ Controller(type, model=None, control_period=0.001, **gains)
 Use step() once per control instant (it computes tau and then tells the controller what was
 applied), or compute() followed by applied() when something (a limit) changes tau between.)doc");
   controller
-      .def(py::init([](const std::string& type, py::object model, py::handle control_period, py::kwargs gains) {
+      .def(py::init([](const std::string& type, py::object model, Real control_period, py::kwargs gains) {
              return make_py_controller(config_from_gains(type, gains), model_arg(model),
                                        positive_arg(control_period, "control_period"));
            }),
@@ -549,8 +566,8 @@ applied), or compute() followed by applied() when something (a limit) changes ta
       .def("reset", &PyController::reset,
            "Forgets all internal state (observer, first-call flag): the next step() starts a run.")
       .def("compute",
-           [](PyController& c, py::handle t, py::handle eta, py::handle nu, py::handle eta_d, py::handle nu_d,
-              py::handle tau_d) {
+           [](PyController& c, Real t, ArrayLike eta, ArrayLike nu, ArrayLike eta_d, ArrayLike nu_d,
+              ArrayLike tau_d) {
              const double tt = scalar_arg(t, "t");
              return to_array(c.compute(tt, vec5_arg(eta, "eta"), vec5_arg(nu, "nu"), vec5_arg(eta_d, "eta_d"),
                                        vec5_arg(nu_d, "nu_d"), vec5_arg(tau_d, "tau_d")));
@@ -560,15 +577,15 @@ applied), or compute() followed by applied() when something (a limit) changes ta
            "(eta, nu), the desired state (eta_d, nu_d) and the reference input tau_d. Must be followed by "
            "applied() before the next compute().")
       .def("applied",
-           [](PyController& c, py::handle tau) {
+           [](PyController& c, OptionalArray tau) {
              c.applied(tau.is_none() ? std::nullopt : std::optional<Vec5>(vec5_arg(tau, "tau")));
            },
            "tau"_a = py::none(),
            "Tells the controller the force actually applied until the next control instant (after any "
            "limit; None: the computed tau). The observer updates here, over control_period.")
       .def("step",
-           [](PyController& c, py::handle t, py::handle eta, py::handle nu, py::handle eta_d, py::handle nu_d,
-              py::handle tau_d, py::handle tau_applied) {
+           [](PyController& c, Real t, ArrayLike eta, ArrayLike nu, ArrayLike eta_d, ArrayLike nu_d,
+              ArrayLike tau_d, TauApplied tau_applied) {
              const double tt = scalar_arg(t, "t");
              const Vec5 tau = c.compute(tt, vec5_arg(eta, "eta"), vec5_arg(nu, "nu"), vec5_arg(eta_d, "eta_d"),
                                         vec5_arg(nu_d, "nu_d"), vec5_arg(tau_d, "tau_d"));
@@ -576,7 +593,7 @@ applied), or compute() followed by applied() when something (a limit) changes ta
              std::optional<Vec5> applied;
              try {
                if (PyCallable_Check(tau_applied.ptr()))
-                 applied = vec5_arg(tau_applied(out), "tau_applied(tau)");
+                 applied = vec5_arg(tau_applied.obj(to_array(tau)), "tau_applied(tau)");  // a copy: it may write
                else if (!tau_applied.is_none())
                  applied = vec5_arg(tau_applied, "tau_applied");
              } catch (...) {
@@ -592,7 +609,8 @@ applied(tau_applied), and returns tau (the commanded force, (5,), N and N m).
 tau_applied: None (the plant gets tau), the (5,) force the plant actually gets, or a
 callable f(tau) -> applied force (e.g. lambda tau: numpy.clip(tau, -lim, lim)).
 Arrays are float64 (5,) (lists accepted); a wrong shape or a non-finite value is a ValueError
-naming the argument.)doc")
+naming the argument. When tau_applied fails (raises, or returns a bad array), the controller
+is told the computed tau was applied and the error propagates.)doc")
       .def_property_readonly("type", [](const PyController& c) { return c.config().type; },
                              "'fdo-ntsmc', 'ntsmc' or 'bsmc'.")
       .def_property_readonly("name", [](const PyController& c) { return c.config().name; },
@@ -629,9 +647,9 @@ FdoNtsmc(model=None, control_period=0.001, *, p=5, q=7, k=2, alpha=0.7, kappa=3.
          beta1=2.2, beta2=2.6, beta3=0.8, L=30)
     p, q odd positive integers with 1 < q/p < 2; 0 < alpha < 1; the rest positive. Each
     gain is one number for all five DOF or five numbers.)doc")
-      .def(py::init([](py::object model, py::handle period, py::handle p, py::handle q, py::handle k,
-                       py::handle alpha, py::handle kappa, py::handle beta1, py::handle beta2,
-                       py::handle beta3, py::handle L) {
+      .def(py::init([](py::object model, Real period, ArrayLike p, ArrayLike q, ArrayLike k,
+                       ArrayLike alpha, ArrayLike kappa, ArrayLike beta1, ArrayLike beta2,
+                       ArrayLike beta3, ArrayLike L) {
              const py::dict g("p"_a = p, "q"_a = q, "k"_a = k, "alpha"_a = alpha, "kappa"_a = kappa,
                               "beta1"_a = beta1, "beta2"_a = beta2, "beta3"_a = beta3, "L"_a = L);
              return std::make_unique<PyFdoNtsmc>(config_from_gains("fdo-ntsmc", g), model_arg(model),
@@ -645,8 +663,8 @@ FdoNtsmc(model=None, control_period=0.001, *, p=5, q=7, k=2, alpha=0.7, kappa=3.
 NTSMC, the paper's first baseline: the FDO-NTSMC law without the observer (z1 = 0).
 
 Ntsmc(model=None, control_period=0.001, *, p=5, q=7, k=2, alpha=0.7, kappa=3.6))doc")
-      .def(py::init([](py::object model, py::handle period, py::handle p, py::handle q, py::handle k,
-                       py::handle alpha, py::handle kappa) {
+      .def(py::init([](py::object model, Real period, ArrayLike p, ArrayLike q, ArrayLike k,
+                       ArrayLike alpha, ArrayLike kappa) {
              const py::dict g("p"_a = p, "q"_a = q, "k"_a = k, "alpha"_a = alpha, "kappa"_a = kappa);
              return std::make_unique<PyNtsmc>(config_from_gains("ntsmc", g), model_arg(model),
                                               positive_arg(period, "control_period"));
@@ -660,8 +678,8 @@ section 5): J M^-1 tau = -Theta_e - c1 omega_e - z1 - c2 z2 - eps sign(z2), z1 =
 z2 = omega_e + c1 z1 (sign replaced by sat(z2/phi) when phi > 0).
 
 Bsmc(model=None, control_period=0.001, *, c1=1, c2=2, eps=1, phi=0))doc")
-      .def(py::init([](py::object model, py::handle period, py::handle c1, py::handle c2, py::handle eps,
-                       py::handle phi) {
+      .def(py::init([](py::object model, Real period, ArrayLike c1, ArrayLike c2, ArrayLike eps,
+                       ArrayLike phi) {
              const py::dict g("c1"_a = c1, "c2"_a = c2, "eps"_a = eps, "phi"_a = phi);
              return std::make_unique<PyBsmc>(config_from_gains("bsmc", g), model_arg(model),
                                              positive_arg(period, "control_period"));
@@ -744,16 +762,16 @@ uuvtrack.load_scenario() (a path, YAML text or a dict) or Scenario.paper(n).)doc
            "A new controller object (FdoNtsmc, Ntsmc or Bsmc) with this scenario controller's gains, the "
            "scenario's vehicle and control period.")
       .def("tau_d",
-           [](const PyScenario& s, py::handle t) {
+           [](const PyScenario& s, Real t) {
              const double tt = scalar_arg(t, "t");
-             const std::lock_guard<std::mutex> lock(*s.lock);
+             const auto lock = s.acquire();
              return to_array(s.scenario->tau_d(tt));
            },
            "t"_a, "The reference input tau_d(t) of Eq. 11, (5,), N and N m.")
       .def("delta",
-           [](const PyScenario& s, py::handle t) {
+           [](const PyScenario& s, Real t) {
              const double tt = scalar_arg(t, "t");
-             const std::lock_guard<std::mutex> lock(*s.lock);
+             const auto lock = s.acquire();
              return to_array(s.scenario->disturbance(tt));
            },
            "t"_a, "The disturbance delta(t) incl. step windows, (5,), m/s^2 and rad/s^2 (inertial frame).")
