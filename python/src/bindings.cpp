@@ -790,6 +790,14 @@ uuvtrack.load_scenario() (a path, YAML text or a dict) or Scenario.paper(n).)doc
            "controllers"_a = py::none(),
            "Runs its controllers (or those named, in that order) one after the other, as `uuvtrack run` "
            "does; returns a list of RunData. The GIL is released while they run.")
+      .def("__repr__",
+           [](const PyScenario& s) {
+             std::string names;
+             for (const ControllerConfig& c : s.scenario->controllers) names += (names.empty() ? "" : ", ") + c.name;
+             return "<Scenario '" + s.scenario->name + "' (" + s.scenario->file + "), vehicle '" +
+                    s.scenario->vehicle.name + "', T = " + py::repr(py::float_(s.scenario->simulation.horizon_s)).cast<std::string>() +
+                    " s, controllers " + names + ">";
+           })
       .def("info_json",
            [](const PyScenario& s) { return metrics_json(*s.scenario, {}); },
            "metrics.json for no results: its 'scenario' entry is the scenario as run.");
