@@ -18,7 +18,7 @@ Vec10 stack(const Vec5& a, const Vec5& b) {
 /// `base` is the attitude at the step's start state x_base (RK stages are near it).
 Vec10 vehicle_rhs(const VehicleModel& model, const Attitude& base, const Vec10& x_base,
                   const Vec10& x, const Vec5& tau, const Vec5& delta) {
-  const Attitude a(base, x_base.head<kDofs>(), x.head<kDofs>());
+  const Attitude a(base, x[3] - x_base[3], x[4] - x_base[4], x[3], x[4]);
   const Vec5 nu = x.tail<kDofs>();
   return stack(J_times(a, nu), model.nu_dot(a, nu, tau, delta));
 }

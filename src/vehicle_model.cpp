@@ -15,18 +15,19 @@ namespace {
 /// precision there (the first omitted terms are below 3e-21).
 void rotate_small(double s, double c, double d, double& s_out, double& c_out) {
   const double d2 = d * d;
-  const double cos_d = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0));
-  const double sin_d = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
+  const double cos_d = 1.0 - d2 * (1.0 / 2) * (1.0 - d2 * (1.0 / 12) * (1.0 - d2 * (1.0 / 30)));
+  const double sin_d =
+      d * (1.0 - d2 * (1.0 / 6) * (1.0 - d2 * (1.0 / 20) * (1.0 - d2 * (1.0 / 42))));
   s_out = s * cos_d + c * sin_d;
   c_out = c * cos_d - s * sin_d;
 }
 
 }  // namespace
 
-Attitude::Attitude(const Attitude& base, const Vec5& eta_base, const Vec5& eta) {
-  const double d_theta = eta[3] - eta_base[3], d_psi = eta[4] - eta_base[4];
+Attitude::Attitude(const Attitude& base, double d_theta, double d_psi, double theta, double psi) {
   if (std::abs(d_theta) > 0.01 || std::abs(d_psi) > 0.01) {
-    *this = Attitude(eta);
+    ::sincos(theta, &st, &ct);
+    ::sincos(psi, &sp, &cp);
     return;
   }
   rotate_small(base.st, base.ct, d_theta, st, ct);

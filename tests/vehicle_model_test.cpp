@@ -147,7 +147,7 @@ TEST(VehicleModel, NearbyAttitudeMatchesSinAndCos) {
     Vec5 eta = base;
     eta[3] += d;
     eta[4] -= 0.7 * d;
-    const Attitude nearby(a0, base, eta), direct(eta);
+    const Attitude nearby(a0, eta[3] - base[3], eta[4] - base[4], eta[3], eta[4]), direct(eta);
     EXPECT_NEAR(nearby.st, direct.st, 4e-16) << d;
     EXPECT_NEAR(nearby.ct, direct.ct, 4e-16) << d;
     EXPECT_NEAR(nearby.sp, direct.sp, 4e-16) << d;

@@ -33,10 +33,10 @@ struct Attitude {
   double sp, cp;  ///< sin(psi), cos(psi)
   Attitude() : st(0.0), ct(1.0), sp(0.0), cp(1.0) {}
   explicit Attitude(const Vec5& eta);
-  /// The attitude of eta from that of a nearby pose eta_base (RK stages move the angles by
-  /// ~1e-4 rad): angle-addition formulas with short Taylor series, no trigonometric calls.
-  /// Falls back to sin/cos when an angle moved by more than 0.01 rad.
-  Attitude(const Attitude& base, const Vec5& eta_base, const Vec5& eta);
+  /// The attitude after pitch and yaw moved by d_theta and d_psi from `base` (RK stages move
+  /// them by ~1e-4 rad): angle-addition formulas with short Taylor series, no trigonometric
+  /// calls. Falls back to sin/cos of theta and psi when an angle moved by more than 0.01 rad.
+  Attitude(const Attitude& base, double d_theta, double d_psi, double theta, double psi);
 };
 
 /// A const model: holds parameters only; state is always passed in (no hidden state).
