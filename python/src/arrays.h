@@ -51,16 +51,18 @@ inline std::string type_name(py::handle obj) {
 inline py::array_t<double> float_array(py::handle obj, const std::string& name) {
   if (py::isinstance<py::array>(obj)) {
     const char kind = py::reinterpret_borrow<py::array>(obj).dtype().kind();
-    if (kind == 'c')
-      throw py::value_error(name + ": expected real numbers, got a complex array");
+    if (kind == 'c') throw py::value_error(name + ": expected real numbers, got a complex array");
     if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b')
-      throw py::value_error(name + ": expected an array of numbers, got dtype " +
-                            py::str(py::reinterpret_borrow<py::array>(obj).dtype()).cast<std::string>());
+      throw py::value_error(
+          name + ": expected an array of numbers, got dtype " +
+          py::str(py::reinterpret_borrow<py::array>(obj).dtype()).cast<std::string>());
   } else if (py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj) || obj.is_none()) {
     throw py::value_error(name + ": expected numbers, got " + type_name(obj));
   }
   auto a = py::array_t<double, py::array::forcecast>::ensure(obj);
-  if (!a) throw py::value_error(name + ": expected numbers, got " + type_name(obj) + " that numpy cannot read as float64");
+  if (!a)
+    throw py::value_error(name + ": expected numbers, got " + type_name(obj) +
+                          " that numpy cannot read as float64");
   return a;
 }
 
@@ -90,14 +92,16 @@ inline double scalar_arg(py::handle obj, const std::string& name) {
   if (a.ndim() != 0 && !(a.ndim() == 1 && a.shape(0) == 1))
     throw py::value_error(name + ": expected a number, got shape " + shape_text(a));
   const double v = *a.data();
-  if (!std::isfinite(v)) throw py::value_error(name + ": expected a finite number, got " + std::to_string(v));
+  if (!std::isfinite(v))
+    throw py::value_error(name + ": expected a finite number, got " + std::to_string(v));
   return v;
 }
 
 /// A finite, strictly positive scalar (a time step, a period).
 inline double positive_arg(py::handle obj, const std::string& name) {
   const double v = scalar_arg(obj, name);
-  if (!(v > 0)) throw py::value_error(name + ": expected a positive number, got " + std::to_string(v));
+  if (!(v > 0))
+    throw py::value_error(name + ": expected a positive number, got " + std::to_string(v));
   return v;
 }
 
@@ -113,14 +117,15 @@ inline Vec5 gain_arg(py::handle obj, const std::string& name, const std::functio
     const auto r = a.unchecked<1>();
     for (int i = 0; i < kDofs; ++i) v[i] = r(i);
   } else {
-    throw py::value_error(name + ": expected a number or 5 numbers (x, y, z, theta, psi), got shape " +
+    throw py::value_error(name +
+                          ": expected a number or 5 numbers (x, y, z, theta, psi), got shape " +
                           shape_text(a));
   }
   for (int i = 0; i < kDofs; ++i)
     if (!std::isfinite(v[i]) || !ok(v[i]))
       throw py::value_error(name + ": value " + py::repr(py::float_(v[i])).cast<std::string>() +
-                            " (" + std::string(kPoseNames[static_cast<size_t>(i)]) + "): expected " +
-                            expected);
+                            " (" + std::string(kPoseNames[static_cast<size_t>(i)]) +
+                            "): expected " + expected);
   return v;
 }
 
@@ -148,10 +153,14 @@ template <uuvtrack::python::ArgKind K>
 struct type_caster<uuvtrack::python::Arg<K>> {
   static constexpr auto type_name() {
     using uuvtrack::python::ArgKind;
-    if constexpr (K == ArgKind::ArrayLike) return const_name("ArrayLike");
-    else if constexpr (K == ArgKind::Real) return const_name("float");
-    else if constexpr (K == ArgKind::OptionalArray) return const_name("Optional[ArrayLike]");
-    else return const_name("Union[ArrayLike, Callable[[numpy.ndarray], ArrayLike], None]");
+    if constexpr (K == ArgKind::ArrayLike)
+      return const_name("ArrayLike");
+    else if constexpr (K == ArgKind::Real)
+      return const_name("float");
+    else if constexpr (K == ArgKind::OptionalArray)
+      return const_name("Optional[ArrayLike]");
+    else
+      return const_name("Union[ArrayLike, Callable[[numpy.ndarray], ArrayLike], None]");
   }
   PYBIND11_TYPE_CASTER(uuvtrack::python::Arg<K>, type_name());
   bool load(handle src, bool) {

@@ -3,7 +3,6 @@ their result objects, and how bad input and divergence are reported."""
 import json
 import os
 import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
