@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -32,6 +33,7 @@ int run_shell(const std::string& command) {
 }  // namespace
 
 bool render_figures(const std::filesystem::path& dir) {
+  std::fflush(stdout);  // our lines first, then the child's
   const std::string env = "PYTHONPATH=" + quoted(UUVTRACK_PYTHON_DIR) + " ";
   const std::string render = env + quoted(python()) + " -m uuvtrack.render " + quoted(dir.string());
   if (run_shell(quoted(python()) + " -c 'import matplotlib, numpy' >/dev/null 2>&1") != 0) {

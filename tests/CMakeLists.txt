@@ -15,5 +15,13 @@ endfunction()
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source IN LISTS test_sources)
   get_filename_component(name ${source} NAME_WE)
+  # The sanitizers replace operator new themselves: the counting allocator cannot run there.
+  if(UUVTRACK_SANITIZE AND name STREQUAL "allocation_test")
+    continue()
+  endif()
   uuvtrack_test(${name})
 endforeach()
+if(TARGET allocation_test)
+  # GCC 12 misreads malloc/free inside a replaced operator new/delete as a mismatch.
+  target_compile_options(allocation_test PRIVATE -Wno-mismatched-new-delete)
+endif()
