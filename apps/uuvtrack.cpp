@@ -69,24 +69,6 @@ std::vector<RunResult> run_all(const Scenario& s, const std::vector<ControllerCo
   return results;
 }
 
-/// Makes sure an output folder can be created and written before any run starts.
-void check_output_dir(const fs::path& dir) {
-  std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    throw InputError(fmt::format("--out {}: exists and is not a directory", dir.string()));
-  fs::create_directories(dir, ec);
-  if (ec)
-    throw InputError(
-        fmt::format("--out {}: cannot create the directory: {}", dir.string(), ec.message()));
-  const fs::path probe = dir / ".uuvtrack-write-test";
-  try {
-    write_file_atomic(probe, "");
-    fs::remove(probe, ec);
-  } catch (const std::exception& e) {
-    throw InputError(fmt::format("--out {}: not writable ({})", dir.string(), e.what()));
-  }
-}
-
 void print_summary(const std::vector<RunResult>& results) {
   for (const RunResult& r : results) {
     fmt::print(
@@ -102,7 +84,7 @@ int command_run(const fs::path& scenario_file, const fs::path& out,
                 const std::vector<std::string>& names, bool plots) {
   const Scenario s = load_scenario_file(scenario_file);
   const std::vector<ControllerConfig> controllers = selected_controllers(s, names);
-  check_output_dir(out);
+  prepare_output_dir(out, "--out");
   cli::Progress progress;
   bool any_diverged = false;
   const std::vector<RunResult> results = run_all(s, controllers, progress, any_diverged);
@@ -120,7 +102,7 @@ int command_paper(const fs::path& out, const fs::path& scenarios_dir, bool plots
         scenarios_dir.empty()
             ? builtin_paper_scenario(n)
             : load_scenario_file(scenarios_dir / fmt::format("condition{}.yaml", n)));
-  check_output_dir(out);
+  prepare_output_dir(out, "--out");
   cli::Progress progress;
   bool any_diverged = false;
   ConditionResults all;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "uuvtrack/atomic_file.h"
+#include "uuvtrack/input_error.h"
 #include "uuvtrack/version.h"
 
 namespace uuvtrack {
@@ -230,6 +231,24 @@ std::string metrics_markdown(const Scenario& scenario, const std::vector<RunResu
     }
   }
   return out;
+}
+
+void prepare_output_dir(const std::filesystem::path& dir, const std::string& label) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError(fmt::format("{} {}: exists and is not a directory", label, dir.string()));
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw InputError(
+        fmt::format("{} {}: cannot create the directory: {}", label, dir.string(), ec.message()));
+  const fs::path probe = dir / ".uuvtrack-write-test";
+  try {
+    write_file_atomic(probe, "");
+    fs::remove(probe, ec);
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{} {}: not writable ({})", label, dir.string(), e.what()));
+  }
 }
 
 void write_run_folder(const std::filesystem::path& dir, const Scenario& scenario,

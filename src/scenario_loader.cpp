@@ -4,8 +4,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -18,17 +18,18 @@ namespace {
 /// Where we are in a file, for messages: "file:line: key 'a.b' ...".
 struct Where {
   std::string file;
-  std::string key;  // dotted path from the root, e.g. "controllers.bsmc.c1"
+  std::string key;    // dotted path from the root, e.g. "controllers.bsmc.c1"
+  bool lines = true;  // whether messages give line numbers (not for one-line texts)
 
   Where child(const std::string& name) const {
-    return {file, key.empty() ? name : key + "." + name};
+    return {file, key.empty() ? name : key + "." + name, lines};
   }
-  Where index(size_t i) const { return {file, fmt::format("{}[{}]", key, i)}; }
+  Where index(size_t i) const { return {file, fmt::format("{}[{}]", key, i), lines}; }
 };
 
 std::string location(const Where& w, const YAML::Node& node) {
   const YAML::Mark mark = node.Mark();
-  if (mark.line >= 0) return fmt::format("{}:{}", w.file, mark.line + 1);
+  if (w.lines && mark.line >= 0) return fmt::format("{}:{}", w.file, mark.line + 1);
   return w.file;
 }
 
@@ -307,6 +308,11 @@ std::optional<Vec5> actuator_limits(const Where& w, const YAML::Node& node) {
   return vec5(w.child("tau_max"), node["tau_max"], kPositive, "positive limits (N, N m)");
 }
 
+// The keys of each gain section of a controller's body, in the order the README gives them.
+const std::vector<std::string> kNtsmcKeys{"p", "q", "k", "alpha", "kappa"};
+const std::vector<std::string> kFdoKeys{"beta1", "beta2", "beta3", "L"};
+const std::vector<std::string> kBsmcKeys{"c1", "c2", "eps", "phi"};
+
 const std::string kOddInteger = "an odd positive integer";
 bool odd_positive_integer(double v) {
   return v > 0 && v == std::floor(v) && std::fmod(v, 2.0) == 1.0;
@@ -315,7 +321,7 @@ bool odd_positive_integer(double v) {
 NtsmcGains ntsmc_gains(const Where& w, const YAML::Node& node) {
   NtsmcGains g;
   if (!node || node.IsNull()) return g;
-  check_keys(w, node, {"p", "q", "k", "alpha", "kappa"});
+  check_keys(w, node, kNtsmcKeys);
   optional_gain(w, node, "p", g.p, odd_positive_integer, kOddInteger);
   optional_gain(w, node, "q", g.q, odd_positive_integer, kOddInteger);
   optional_gain(w, node, "k", g.k, kPositive, "a positive gain");
@@ -337,7 +343,7 @@ NtsmcGains ntsmc_gains(const Where& w, const YAML::Node& node) {
 FdoGains fdo_gains(const Where& w, const YAML::Node& node) {
   FdoGains g;
   if (!node || node.IsNull()) return g;
-  check_keys(w, node, {"beta1", "beta2", "beta3", "L"});
+  check_keys(w, node, kFdoKeys);
   optional_gain(w, node, "beta1", g.beta1, kPositive, "a positive gain");
   optional_gain(w, node, "beta2", g.beta2, kPositive, "a positive gain");
   optional_gain(w, node, "beta3", g.beta3, kPositive, "a positive gain");
@@ -348,7 +354,7 @@ FdoGains fdo_gains(const Where& w, const YAML::Node& node) {
 BsmcGains bsmc_gains(const Where& w, const YAML::Node& node) {
   BsmcGains g;
   if (!node || node.IsNull()) return g;
-  check_keys(w, node, {"c1", "c2", "eps", "phi"});
+  check_keys(w, node, kBsmcKeys);
   optional_gain(w, node, "c1", g.c1, kPositive, "a positive gain");
   optional_gain(w, node, "c2", g.c2, kPositive, "a positive gain");
   optional_gain(w, node, "eps", g.eps, kNonNegative, "a gain >= 0");
@@ -362,6 +368,36 @@ std::string known_types() {
   return list;
 }
 
+/// One controller: `name` (written at `name_node`, which may be undefined) with the body
+/// `body` (a map, or null for the defaults of the type `name`), at `wc`.
+ControllerConfig controller_config(const Where& wc, const std::string& name,
+                                   const YAML::Node& name_node, const YAML::Node& body) {
+  ControllerConfig c;
+  c.name = name;
+  c.type = name;
+  const bool has_body = body.IsDefined() && !body.IsNull();
+  if (has_body) {
+    require_map(wc, body);
+    if (body["type"]) c.type = text_value(wc.child("type"), body["type"]);
+  }
+  if (!is_controller_type(c.type)) {
+    const YAML::Node at = (has_body && body["type"]) ? body["type"] : name_node;
+    throw InputError(fmt::format("{}: key '{}': unknown controller '{}': expected one of: {}",
+                                 location(wc, at), wc.key.empty() ? "type" : wc.key, c.type,
+                                 known_types()));
+  }
+  if (has_body) {
+    std::vector<std::string> allowed{"type"};
+    for (const ControllerGainSection& section : controller_gain_sections(c.type))
+      allowed.push_back(section.name);
+    check_keys(wc, body, allowed);
+    c.ntsmc = ntsmc_gains(wc.child("ntsmc"), body["ntsmc"]);
+    c.fdo = fdo_gains(wc.child("fdo"), body["fdo"]);
+    c.bsmc = bsmc_gains(wc.child("bsmc"), body["bsmc"]);
+  }
+  return c;
+}
+
 std::vector<ControllerConfig> controllers(const Where& w, const YAML::Node& node) {
   if (!node)
     fail_missing(Where{w.file, ""}, YAML::Node(), "controllers",
@@ -370,46 +406,27 @@ std::vector<ControllerConfig> controllers(const Where& w, const YAML::Node& node
   std::vector<ControllerConfig> out;
   for (const auto& item : node) {
     const std::string name = key_name(w, item.first);
-    const Where wc = w.child(name);
-    const YAML::Node body = item.second;
-    ControllerConfig c;
-    c.name = name;
-    c.type = name;
-    if (!body.IsNull()) {
-      require_map(wc, body);
-      if (body["type"]) c.type = text_value(wc.child("type"), body["type"]);
-    }
-    if (!is_controller_type(c.type)) {
-      const YAML::Node at = (!body.IsNull() && body["type"]) ? body["type"] : item.first;
-      throw InputError(fmt::format("{}: key '{}': unknown controller '{}': expected one of: {}",
-                                   location(wc, at), wc.key, c.type, known_types()));
-    }
-    if (!body.IsNull()) {
-      std::vector<std::string> allowed{"type"};
-      if (c.type == "bsmc") allowed.push_back("bsmc");
-      if (c.type == "ntsmc" || c.type == "fdo-ntsmc") allowed.push_back("ntsmc");
-      if (c.type == "fdo-ntsmc") allowed.push_back("fdo");
-      check_keys(wc, body, allowed);
-      c.ntsmc = ntsmc_gains(wc.child("ntsmc"), body["ntsmc"]);
-      c.fdo = fdo_gains(wc.child("fdo"), body["fdo"]);
-      c.bsmc = bsmc_gains(wc.child("bsmc"), body["bsmc"]);
-    }
-    out.push_back(c);
+    out.push_back(controller_config(w.child(name), name, item.first, item.second));
   }
   return out;
 }
 
-YAML::Node parse_yaml(const std::string& text, const std::string& origin) {
+/// YAML (or JSON) text as a node of any kind; a syntax error is an InputError.
+YAML::Node parse_yaml_node(const std::string& text, const std::string& origin) {
   try {
-    YAML::Node root = YAML::Load(text);
-    if (!root.IsMap())
-      throw InputError(fmt::format("{}: expected a YAML map of keys at the top level, got {}",
-                                   origin, root.IsNull() ? "an empty file" : shown(root)));
-    return root;
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", origin, e.mark.line + 1,
                                  e.mark.column + 1, e.msg));
   }
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::string& origin) {
+  YAML::Node root = parse_yaml_node(text, origin);
+  if (!root.IsMap())
+    throw InputError(fmt::format("{}: expected a YAML map of keys at the top level, got {}", origin,
+                                 root.IsNull() ? "an empty file" : shown(root)));
+  return root;
 }
 
 std::string read_or_fail(const std::filesystem::path& path, const FileReader& reader,
@@ -437,8 +454,8 @@ VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& o
     if (!root[f])
       fail_missing(w, root, f, "every parameter of the vehicle (see README, Vehicle files)");
   VehicleParameters p;
-  p.name =
-      root["name"] ? text_value(w.child("name"), root["name"]) : std::filesystem::path(origin).stem().string();
+  p.name = root["name"] ? text_value(w.child("name"), root["name"])
+                        : std::filesystem::path(origin).stem().string();
   p.source = root["source"] ? text_value(w.child("source"), root["source"]) : "";
   auto get = [&](const std::string& k, const Check& ok, const std::string& expected) {
     return checked_number(w.child(k), root[k], ok, expected);
@@ -481,6 +498,25 @@ VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& o
 
 }  // namespace
 
+std::vector<ControllerGainSection> controller_gain_sections(const std::string& type) {
+  if (type == "fdo-ntsmc") return {{"ntsmc", kNtsmcKeys}, {"fdo", kFdoKeys}};
+  if (type == "ntsmc") return {{"ntsmc", kNtsmcKeys}};
+  if (type == "bsmc") return {{"bsmc", kBsmcKeys}};
+  return {};
+}
+
+ControllerConfig load_controller_config_text(const std::string& name, const std::string& text,
+                                             const std::string& origin) {
+  const YAML::Node body = parse_yaml_node(text, origin);
+  if (!body.IsNull() && !body.IsMap())
+    throw InputError(fmt::format("{}: expected a map of keys (type, gain sections), got {}", origin,
+                                 shown(body)));
+  // Line numbers say nothing in a one-line text (a JSON object made by a program).
+  const size_t last = text.find_last_not_of(" \t\r\n");
+  const bool lines = last != std::string::npos && text.find('\n') < last;
+  return controller_config(Where{origin, "", lines}, name, YAML::Node(), body);
+}
+
 std::optional<std::string> read_text_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
@@ -508,9 +544,10 @@ Scenario load_scenario_text(const std::string& text, const std::string& origin,
   Scenario s;
   s.file = origin;
   s.source_text = text;
-  s.name =
-      root["name"] ? text_value(w.child("name"), root["name"]) : std::filesystem::path(origin).stem().string();
-  s.description = root["description"] ? text_value(w.child("description"), root["description"]) : "";
+  s.name = root["name"] ? text_value(w.child("name"), root["name"])
+                        : std::filesystem::path(origin).stem().string();
+  s.description =
+      root["description"] ? text_value(w.child("description"), root["description"]) : "";
 
   const YAML::Node vehicle = root["vehicle"];
   if (!vehicle) fail_missing(w, root, "vehicle", "a vehicle file path, or a map of its parameters");

@@ -168,6 +168,20 @@ TEST(CliBadInput, UnreadableScenarioFile) {
   EXPECT_EQ(run_cli({"validate", file}).exit_code, kBadInput);
 }
 
+TEST(CliBadInput, OutIsAFile) {
+  TempDir tmp;
+  const fs::path file = tmp.write("file", "");
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"run", kCondition1.string()}, std::vector<std::string>{"paper"}}) {
+    std::vector<std::string> all = args;
+    all.insert(all.end(), {"--out", file.string(), "--no-plots"});
+    const CliResult run = run_cli(all);
+    EXPECT_EQ(run.exit_code, kBadInput);
+    EXPECT_THAT(run.err,
+                HasSubstr("error: --out " + file.string() + ": exists and is not a directory"));
+  }
+}
+
 TEST(CliBadInput, UnknownControllerOnTheCommandLine) {
   TempDir tmp;
   const CliResult run = run_cli({"run", kCondition1, "--out", tmp / "out", "--no-plots", "--controller", "foo"});

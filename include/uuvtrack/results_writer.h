@@ -19,6 +19,13 @@ std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>&
 /// metrics.md: the same as Markdown tables.
 std::string metrics_markdown(const Scenario& scenario, const std::vector<RunResult>& results);
 
+/// Makes `dir` ready to be an output folder before anything runs: creates it (and its parents)
+/// when missing and checks it is writable. Otherwise an InputError "<label> DIR: exists and is
+/// not a directory" (or "cannot create the directory: ...", "not writable (...)"); the CLI
+/// passes the label "--out".
+void prepare_output_dir(const std::filesystem::path& dir,
+                        const std::string& label = "output folder");
+
 /// Writes DIR/NAME.csv per result, metrics.json, metrics.md and scenario.yaml, each atomically
 /// (metrics.json last). Creates DIR if needed.
 void write_run_folder(const std::filesystem::path& dir, const Scenario& scenario,

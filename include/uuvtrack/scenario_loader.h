@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "uuvtrack/input_error.h"
 #include "uuvtrack/scenario.h"
@@ -27,6 +28,26 @@ Scenario load_scenario_file(const std::filesystem::path& path);
 Scenario load_scenario_text(const std::string& text, const std::string& origin,
                             const std::filesystem::path& base_dir,
                             const FileReader& reader = read_text_file);
+
+/// One controller from the text of its body in a scenario's `controllers:` map, YAML or JSON,
+/// e.g. `{"type": "fdo-ntsmc", "ntsmc": {"kappa": 3.6}, "fdo": {"L": [30, 30, 30, 30, 30]}}`
+/// (empty text: the defaults). `name` is its name, and its type unless the body has `type:`.
+/// Checked by the code that checks a scenario's controllers, with the same messages, except
+/// that keys are relative to the body ("<origin>: key 'ntsmc.q': value ...: expected ...")
+/// and a one-line text gets no line numbers.
+ControllerConfig load_controller_config_text(const std::string& name, const std::string& text,
+                                             const std::string& origin);
+
+/// A gain section of a controller's body (e.g. "ntsmc") and the gains it holds.
+struct ControllerGainSection {
+  std::string name;
+  std::vector<std::string> keys;
+};
+
+/// The gain sections a controller of `type` takes, in order: fdo-ntsmc: ntsmc {p, q, k,
+/// alpha, kappa} and fdo {beta1, beta2, beta3, L}; ntsmc: ntsmc; bsmc: bsmc {c1, c2, eps,
+/// phi}. Empty for an unknown type.
+std::vector<ControllerGainSection> controller_gain_sections(const std::string& type);
 
 VehicleParameters load_vehicle_file(const std::filesystem::path& path);
 VehicleParameters load_vehicle_text(const std::string& text, const std::string& origin);

@@ -8,7 +8,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <functional>
 #include <string>
 
 #include "uuvtrack/types.h"
@@ -102,30 +101,6 @@ inline double positive_arg(py::handle obj, const std::string& name) {
   const double v = scalar_arg(obj, name);
   if (!(v > 0))
     throw py::value_error(name + ": expected a positive number, got " + std::to_string(v));
-  return v;
-}
-
-/// A per-DOF gain: one number for all five DOF, or five numbers. `ok` checks each value;
-/// `expected` says what it should be ("a positive gain").
-inline Vec5 gain_arg(py::handle obj, const std::string& name, const std::function<bool(double)>& ok,
-                     const std::string& expected) {
-  const py::array_t<double> a = float_array(obj, name);
-  Vec5 v;
-  if (a.ndim() == 0) {
-    v.setConstant(*a.data());
-  } else if (a.ndim() == 1 && a.shape(0) == kDofs) {
-    const auto r = a.unchecked<1>();
-    for (int i = 0; i < kDofs; ++i) v[i] = r(i);
-  } else {
-    throw py::value_error(name +
-                          ": expected a number or 5 numbers (x, y, z, theta, psi), got shape " +
-                          shape_text(a));
-  }
-  for (int i = 0; i < kDofs; ++i)
-    if (!std::isfinite(v[i]) || !ok(v[i]))
-      throw py::value_error(name + ": value " + py::repr(py::float_(v[i])).cast<std::string>() +
-                            " (" + std::string(kPoseNames[static_cast<size_t>(i)]) +
-                            "): expected " + expected);
   return v;
 }
 

@@ -8,6 +8,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -77,77 +78,43 @@ py::dict parameters_dict(const VehicleParameters& p) {
 
 // ---- gains -----------------------------------------------------------------------------
 
-const auto kPositive = [](double v) { return v > 0; };
-const auto kNonNegative = [](double v) { return v >= 0; };
-const auto kOddPositiveInteger = [](double v) {
-  return v > 0 && v == std::floor(v) && std::fmod(v, 2.0) == 1.0;
-};
-const auto kOpenUnit = [](double v) { return v > 0 && v < 1; };
-
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
 }
 
-std::vector<std::string> gain_names(const std::string& type) {
-  if (type == "fdo-ntsmc") return {"p", "q", "k", "alpha", "kappa", "beta1", "beta2", "beta3", "L"};
-  if (type == "ntsmc") return {"p", "q", "k", "alpha", "kappa"};
-  return {"c1", "c2", "eps", "phi"};
-}
-
 /// A controller config of `type` with the spec's defaults, changed by `gains` (name -> number
-/// or 5 numbers; None keeps the default). Checks what the scenario loader checks.
-ControllerConfig config_from_gains(const std::string& type, const py::dict& gains) {
-  if (!is_controller_type(type))
-    throw py::value_error("unknown controller type '" + type +
-                          "': expected one of: " + joined(controller_types()));
-  ControllerConfig c = default_controller_config(type);
-  const std::vector<std::string> allowed = gain_names(type);
-  for (const auto& item : gains) {
-    const std::string key = py::str(item.first).cast<std::string>();
-    const py::handle v = item.second;
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-      throw py::value_error("unknown gain '" + key + "' for a " + type +
-                            " controller: expected one of: " + joined(allowed));
-    if (v.is_none()) continue;
-    if (key == "p")
-      c.ntsmc.p = gain_arg(v, key, kOddPositiveInteger, "an odd positive integer");
-    else if (key == "q")
-      c.ntsmc.q = gain_arg(v, key, kOddPositiveInteger, "an odd positive integer");
-    else if (key == "k")
-      c.ntsmc.k = gain_arg(v, key, kPositive, "a positive gain");
-    else if (key == "alpha")
-      c.ntsmc.alpha = gain_arg(v, key, kOpenUnit, "a number in (0, 1)");
-    else if (key == "kappa")
-      c.ntsmc.kappa = gain_arg(v, key, kPositive, "a positive gain");
-    else if (key == "beta1")
-      c.fdo.beta1 = gain_arg(v, key, kPositive, "a positive gain");
-    else if (key == "beta2")
-      c.fdo.beta2 = gain_arg(v, key, kPositive, "a positive gain");
-    else if (key == "beta3")
-      c.fdo.beta3 = gain_arg(v, key, kPositive, "a positive gain");
-    else if (key == "L")
-      c.fdo.L = gain_arg(v, key, kPositive, "a positive gain");
-    else if (key == "c1")
-      c.bsmc.c1 = gain_arg(v, key, kPositive, "a positive gain");
-    else if (key == "c2")
-      c.bsmc.c2 = gain_arg(v, key, kPositive, "a positive gain");
-    else if (key == "eps")
-      c.bsmc.eps = gain_arg(v, key, kNonNegative, "a gain >= 0");
-    else if (key == "phi")
-      c.bsmc.phi = gain_arg(v, key, kNonNegative, "a boundary layer >= 0 (0: pure sign)");
-  }
-  if (type != "bsmc")
-    for (int i = 0; i < kDofs; ++i) {
-      const double r = c.ntsmc.q[i] / c.ntsmc.p[i];
-      if (!(r > 1 && r < 2))
-        throw py::value_error("q: expected q/p in (1, 2), got q/p = " +
-                              py::repr(py::float_(c.ntsmc.q[i])).cast<std::string>() + "/" +
-                              py::repr(py::float_(c.ntsmc.p[i])).cast<std::string>() + " for " +
-                              std::string(kPoseNames[static_cast<size_t>(i)]));
+/// or 5 numbers; None keeps the default). The gains are written as the JSON body of a
+/// scenario's controller, each in its section (ntsmc, fdo, bsmc), and checked by the library
+/// as a scenario's controllers are: one set of rules, InputError (a ValueError) naming
+/// `origin` and the key. Here only the keyword names and that the values are numbers.
+ControllerConfig config_from_gains(const std::string& type, const py::dict& gains,
+                                   const std::string& origin) {
+  const std::vector<ControllerGainSection> sections = controller_gain_sections(type);
+  py::dict body;
+  body["type"] = type;
+  if (!sections.empty()) {  // an unknown type: the library says which are known
+    std::vector<std::string> allowed;
+    for (const ControllerGainSection& section : sections)
+      allowed.insert(allowed.end(), section.keys.begin(), section.keys.end());
+    for (const auto& item : gains) {
+      const std::string key = py::str(item.first).cast<std::string>();
+      const auto section =
+          std::find_if(sections.begin(), sections.end(), [&](const ControllerGainSection& s) {
+            return std::find(s.keys.begin(), s.keys.end(), key) != s.keys.end();
+          });
+      if (section == sections.end())
+        throw py::value_error("unknown gain '" + key + "' for a " + type +
+                              " controller: expected one of: " + joined(allowed));
+      if (item.second.is_none()) continue;
+      if (!body.contains(section->name)) body[py::str(section->name)] = py::dict();
+      // numbers (a list of them for an array): tolist() of float64 gives Python floats
+      body[py::str(section->name)][py::str(key)] = float_array(item.second, key).attr("tolist")();
     }
-  return c;
+  }
+  const std::string text = py::module_::import("json").attr("dumps")(body).cast<std::string>();
+  return load_controller_config_text(type, text, origin);
 }
 
 py::dict gains_dict(const ControllerConfig& c) {
@@ -526,12 +493,9 @@ z2 its derivative. Explicit Euler steps.
 FiniteTimeDisturbanceObserver(beta1=2.2, beta2=2.6, beta3=0.8, L=30)
     Each gain is one number for all five DOF or five numbers; all positive.)doc")
       .def(py::init([](ArrayLike beta1, ArrayLike beta2, ArrayLike beta3, ArrayLike L) {
-             FdoGains g;
-             g.beta1 = gain_arg(beta1, "beta1", kPositive, "a positive gain");
-             g.beta2 = gain_arg(beta2, "beta2", kPositive, "a positive gain");
-             g.beta3 = gain_arg(beta3, "beta3", kPositive, "a positive gain");
-             g.L = gain_arg(L, "L", kPositive, "a positive gain");
-             return FiniteTimeDisturbanceObserver(g);
+             const py::dict g("beta1"_a = beta1, "beta2"_a = beta2, "beta3"_a = beta3, "L"_a = L);
+             return FiniteTimeDisturbanceObserver(
+                 config_from_gains("fdo-ntsmc", g, "FiniteTimeDisturbanceObserver()").fdo);
            }),
            "beta1"_a = FdoGains{}.beta1[0], "beta2"_a = FdoGains{}.beta2[0],
            "beta3"_a = FdoGains{}.beta3[0], "L"_a = FdoGains{}.L[0],
@@ -651,7 +615,9 @@ applied), or compute() followed by applied() when something (a limit) changes ta
   controller
       .def(py::init([](const std::string& type, py::object model, Real control_period,
                        py::kwargs gains) {
-             return make_py_controller(config_from_gains(type, gains), model_arg(model),
+             const std::string origin =
+                 "Controller(" + py::repr(py::str(type)).cast<std::string>() + ")";
+             return make_py_controller(config_from_gains(type, gains, origin), model_arg(model),
                                        positive_arg(control_period, "control_period"));
            }),
            "type"_a, "model"_a = py::none(), "control_period"_a = 1e-3,
@@ -762,7 +728,7 @@ FdoNtsmc(model=None, control_period=0.001, *, p=5, q=7, k=2, alpha=0.7, kappa=3.
                        ArrayLike beta3, ArrayLike L) {
              const py::dict g("p"_a = p, "q"_a = q, "k"_a = k, "alpha"_a = alpha, "kappa"_a = kappa,
                               "beta1"_a = beta1, "beta2"_a = beta2, "beta3"_a = beta3, "L"_a = L);
-             return std::make_unique<PyFdoNtsmc>(config_from_gains("fdo-ntsmc", g),
+             return std::make_unique<PyFdoNtsmc>(config_from_gains("fdo-ntsmc", g, "FdoNtsmc()"),
                                                  model_arg(model),
                                                  positive_arg(period, "control_period"));
            }),
@@ -778,7 +744,8 @@ Ntsmc(model=None, control_period=0.001, *, p=5, q=7, k=2, alpha=0.7, kappa=3.6))
                        ArrayLike alpha, ArrayLike kappa) {
              const py::dict g("p"_a = p, "q"_a = q, "k"_a = k, "alpha"_a = alpha,
                               "kappa"_a = kappa);
-             return std::make_unique<PyNtsmc>(config_from_gains("ntsmc", g), model_arg(model),
+             return std::make_unique<PyNtsmc>(config_from_gains("ntsmc", g, "Ntsmc()"),
+                                              model_arg(model),
                                               positive_arg(period, "control_period"));
            }),
            "model"_a = py::none(), "control_period"_a = 1e-3, py::kw_only(), "p"_a = nd.p[0],
@@ -793,7 +760,8 @@ Bsmc(model=None, control_period=0.001, *, c1=1, c2=2, eps=1, phi=0))doc")
       .def(py::init([](py::object model, Real period, ArrayLike c1, ArrayLike c2, ArrayLike eps,
                        ArrayLike phi) {
              const py::dict g("c1"_a = c1, "c2"_a = c2, "eps"_a = eps, "phi"_a = phi);
-             return std::make_unique<PyBsmc>(config_from_gains("bsmc", g), model_arg(model),
+             return std::make_unique<PyBsmc>(config_from_gains("bsmc", g, "Bsmc()"),
+                                             model_arg(model),
                                              positive_arg(period, "control_period"));
            }),
            "model"_a = py::none(), "control_period"_a = 1e-3, py::kw_only(), "c1"_a = bd.c1[0],
@@ -989,6 +957,17 @@ uuvtrack.load_scenario() (a path, YAML text or a dict) or Scenario.paper(n).)doc
         return metrics_json(*s.scenario, results_of(runs));
       },
       "scenario"_a, "runs"_a, "The text of metrics.json for these runs (the CLI's format).");
+  m.def(
+      "prepare_output_dir",
+      [](const fs::path& dir, const std::string& label) {
+        with_os_errors([&] {
+          prepare_output_dir(dir, label);
+          return 0;
+        });
+      },
+      "dir"_a, "label"_a = "output folder",
+      "Creates the output folder dir (and its parents) when missing and checks it is writable, "
+      "as the CLI does for --out before anything runs; InputError '<label> DIR: ...' otherwise.");
   m.def(
       "write_run_folder",
       [](const fs::path& dir, const PyScenario& s,

@@ -146,7 +146,7 @@ def test_fdo_gain_forms():
     fdo = uuvtrack.FiniteTimeDisturbanceObserver(beta1=[1, 2, 3, 4, 5], L=np.float32(10))
     np.testing.assert_array_equal(fdo.gains["beta1"], [1, 2, 3, 4, 5])
     np.testing.assert_array_equal(fdo.gains["L"], np.full(5, 10.0))
-    with pytest.raises(ValueError, match=r"beta2: value -1.0 \(x\): expected a positive gain"):
+    with pytest.raises(ValueError, match=r"FiniteTimeDisturbanceObserver\(\): key 'fdo\.beta2': value '-1\.0': expected a positive gain"):
         uuvtrack.FiniteTimeDisturbanceObserver(beta2=-1)
     with pytest.raises(ValueError, match=r"dt: expected a positive number"):
         uuvtrack.FiniteTimeDisturbanceObserver().update(np.zeros(5), np.zeros(5), 0.0)
@@ -239,19 +239,19 @@ def test_controller_state_accessors(condition1):
 
 
 def test_bad_gains():
-    with pytest.raises(ValueError, match=r"p: value 4.0 \(x\): expected an odd positive integer"):
+    with pytest.raises(ValueError, match=r"FdoNtsmc\(\): key 'ntsmc\.p': value '4\.0': expected an odd positive integer"):
         uuvtrack.FdoNtsmc(p=4)
-    with pytest.raises(ValueError, match=r"q: expected q/p in \(1, 2\), got q/p = 11.0/5.0 for x"):
+    with pytest.raises(ValueError, match=r"key 'ntsmc\.q': value '11\.0': expected q/p in \(1, 2\) \(got q/p = 11/5 = 2\.2 for x\)"):
         uuvtrack.Ntsmc(q=11)
-    with pytest.raises(ValueError, match=r"alpha: value 1.5 \(theta\): expected a number in \(0, 1\)"):
+    with pytest.raises(ValueError, match=r"key 'ntsmc\.alpha\[3\]': value '1\.5': expected a number in \(0, 1\)"):
         uuvtrack.Ntsmc(alpha=[0.7, 0.7, 0.7, 1.5, 0.7])
-    with pytest.raises(ValueError, match=r"kappa: expected a number or 5 numbers .* got shape \(3,\)"):
+    with pytest.raises(ValueError, match=r"key 'ntsmc\.kappa': value a list \[1\.0, 2\.0, 3\.0\]: expected a list of 5 .*\(x, y, z, theta, psi\)"):
         uuvtrack.Ntsmc(kappa=[1, 2, 3])
-    with pytest.raises(ValueError, match=r"eps: value nan \(x\)"):
+    with pytest.raises(ValueError, match=r"key 'bsmc\.eps': value 'NaN': expected a finite number"):
         uuvtrack.Bsmc(eps=float("nan"))
     with pytest.raises(ValueError, match=r"unknown gain 'beta1' for a bsmc controller: expected one of: c1, c2, eps, phi"):
         uuvtrack.Controller("bsmc", beta1=2)
-    with pytest.raises(ValueError, match=r"unknown controller type 'pid': expected one of: fdo-ntsmc, ntsmc, bsmc"):
+    with pytest.raises(ValueError, match=r"Controller\('pid'\): key 'type': unknown controller 'pid': expected one of: fdo-ntsmc, ntsmc, bsmc"):
         uuvtrack.Controller("pid")
     with pytest.raises(ValueError, match=r"control_period: expected a positive number"):
         uuvtrack.Bsmc(control_period=-1e-3)

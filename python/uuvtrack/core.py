@@ -342,18 +342,10 @@ class PaperResults(Mapping):
 
 
 def _output_dir(path):
-    """The output folder, created and checked writable before anything runs (as the CLI
-    does); InputError naming it otherwise."""
+    """The output folder, created and checked writable before anything runs (the library's
+    check, the CLI's for --out); InputError naming it otherwise."""
     out = Path(path)
-    if out.exists() and not out.is_dir():
-        raise InputError(f"out {out}: exists and is not a directory")
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-        probe = out / ".uuvtrack-write-test"
-        probe.write_text("")
-        probe.unlink()
-    except OSError as e:
-        raise InputError(f"out {out}: cannot create or write the directory: {e}") from e
+    _ext.prepare_output_dir(os.fspath(out))
     return out
 
 
