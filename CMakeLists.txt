@@ -86,7 +86,7 @@ if(UUVTRACK_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# The Python package (pybind11 extension + python/uuvtrack), see python/README-python.md.
+# The Python package (pybind11 extension + python/uuvtrack), see README.md, section "Python".
 option(UUVTRACK_BUILD_PYTHON "Build the Python extension uuvtrack._uuvtrack (needs pybind11-dev, python3-dev)" ON)
 if(UUVTRACK_BUILD_PYTHON)
   add_subdirectory(python)
