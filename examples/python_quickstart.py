@@ -4,7 +4,7 @@ tracking errors of the three controllers and the FDO's disturbance estimate.
     PYTHONPATH=build/python /usr/bin/python3 examples/python_quickstart.py [OUT.png]
 
 Writes OUT.png (default ./quickstart.png). Needs numpy and matplotlib (Debian:
-python3-numpy python3-matplotlib) and the built extension (python/README-python.md).
+python3-numpy python3-matplotlib) and the built extension (README.md, section "Python").
 """
 import sys
 from pathlib import Path

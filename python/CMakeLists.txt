@@ -3,7 +3,7 @@
 #   PYTHONPATH=build/python /usr/bin/python3 -c "import uuvtrack"
 # works straight after `cmake --build build`. Nothing is written into the source tree.
 # `cmake --install build --component python` copies the same package to
-# ${CMAKE_INSTALL_PREFIX}/${UUVTRACK_PYTHON_INSTALL_DIR} (see python/README-python.md).
+# ${CMAKE_INSTALL_PREFIX}/${UUVTRACK_PYTHON_INSTALL_DIR} (see README.md, section "Python").
 
 # Debian's interpreter by default: it is the one with numpy, pytest and matplotlib, and a
 # pyenv `python3` that comes first on PATH has none of them. -DPython3_EXECUTABLE=... overrides.

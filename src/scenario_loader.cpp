@@ -135,7 +135,11 @@ Vec5 vec5(const Where& w, const YAML::Node& node, const Check& ok = kAny,
 
 /// A per-DOF gain: one number for all five DOF, or a list of five.
 Vec5 gain(const Where& w, const YAML::Node& node, const Check& ok, const std::string& expected) {
-  if (node.IsSequence()) return vec5(w, node, ok, expected);
+  if (node.IsSequence()) {
+    if (node.size() != kDofs)
+      fail(w, node, fmt::format("a list of 5 gains (x, y, z, theta, psi), each {}", expected));
+    return vec5(w, node, ok, expected);
+  }
   return Vec5::Constant(checked_number(w, node, ok, expected + " (or a list of 5)"));
 }
 

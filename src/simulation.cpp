@@ -42,7 +42,7 @@ Simulation::Simulation(const Scenario& scenario, const ControllerConfig& control
       delta_now_(scenario.disturbance(0.0)),
       tau_d_now_(scenario.tau_d(0.0)),
       metrics_(scenario.simulation.settling_time_s, scenario.tau_max,
-               controller.type == "fdo-ntsmc") {
+               controller_->disturbance_estimate() != nullptr) {
   log_.reserve(static_cast<size_t>(control_steps_ / decimation_ + 2));
   metrics_.add_error(0.0, x_.head<kDofs>() - x_d_.head<kDofs>());
   check_divergence(0.0);

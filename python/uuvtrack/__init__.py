@@ -19,7 +19,7 @@ Figures and reports of output folders: ``uuvtrack.plots``, ``uuvtrack.report``,
 ``uuvtrack.render`` (they need no C++ extension).
 
 ``import uuvtrack`` itself imports nothing: the extension (``uuvtrack._uuvtrack``) and
-numpy load on first use of a name above. See python/README-python.md.
+numpy load on first use of a name above. See README.md, section "Python".
 """
 import importlib as _importlib
 import os as _os
@@ -38,7 +38,7 @@ _EXTENSION_HELP = (
     "  cmake -S . -B build && cmake --build build -j2\n"
     "and import the package from the build folder: PYTHONPATH=build/python /usr/bin/python3,\n"
     "or point UUVTRACK_EXTENSION_DIR at the folder that holds _uuvtrack*.so "
-    "(python/README-python.md).")
+    "(README.md, section \"Python\").")
 
 
 def _extension_dirs():
