@@ -53,31 +53,46 @@ bool Simulation::step() {
   const double t = time();
   const Vec5 eta = x_.head<kDofs>(), nu = x_.tail<kDofs>();
   const Vec5 eta_d = x_d_.head<kDofs>(), nu_d = x_d_.tail<kDofs>();
-  const Vec5 tau_d = tau_d_now_;
-  Attitude attitude(eta), attitude_d(eta_d);
-  const TrackingError e = tracking_error(model_, eta, attitude, nu, eta_d, attitude_d, nu_d, tau_d);
+  const Attitude attitude(eta), attitude_d(eta_d);
+  const TrackingError e =
+      tracking_error(model_, eta, attitude, nu, eta_d, attitude_d, nu_d, tau_d_now_);
 
   const Vec5 tau_cmd = controller_->compute(e);
   Vec5 tau = tau_cmd;
   if (scenario_.tau_max) tau = tau_cmd.cwiseMax(-*scenario_.tau_max).cwiseMin(*scenario_.tau_max);
-  const Vec5 delta_now = delta_now_;
-  if (k_ % decimation_ == 0) log_row(t, e, tau_cmd, tau, delta_now);
+  if (k_ % decimation_ == 0) log_row(t, e, tau_cmd, tau, delta_now_);
   if (const Vec5* z1 = controller_->disturbance_estimate())
-    metrics_.add_observer_error(*z1 - delta_now);
+    metrics_.add_observer_error(*z1 - delta_now_);
   controller_->applied(e, tau, period_);
   metrics_.add_control(tau_cmd, tau, period_);
   last_tau_ = tau;
   last_tau_cmd_ = tau_cmd;
 
-  // Plant and reference over one control period, tau held; delta and tau_d at the RK stages.
+  const bool ok = integrate_period(t, tau, attitude, attitude_d);
+  ++k_;
+  if (!ok) return false;
+  if (k_ >= control_steps_) {
+    // Final row at the horizon: the state reached, the last force held.
+    const TrackingError e_end = tracking_error(model_, x_.head<kDofs>(), x_.tail<kDofs>(),
+                                               x_d_.head<kDofs>(), x_d_.tail<kDofs>(), tau_d_now_);
+    log_row(time(), e_end, last_tau_cmd_, last_tau_, delta_now_);
+    finished_ = true;
+    return false;
+  }
+  return true;
+}
+
+bool Simulation::integrate_period(double t, const Vec5& tau, Attitude attitude,
+                                  Attitude attitude_d) {
+  // Plant and reference with RK4, tau held; delta and tau_d at the RK stages (start, middle
+  // and end of each step; the end values are the next step's start values).
   Vec10 x_start = x_, x_d_start = x_d_;
   const auto plant = [&](const Vec10& x, const Vec5& delta) {
     return vehicle_rhs(model_, attitude, x_start, x, tau, delta);
   };
-  const auto reference = [&](const Vec10& x, const Vec5& tau_d_stage) {
-    return vehicle_rhs(model_, attitude_d, x_d_start, x, tau_d_stage, Vec5::Zero());
+  const auto reference = [&](const Vec10& x, const Vec5& tau_d) {
+    return vehicle_rhs(model_, attitude_d, x_d_start, x, tau_d, Vec5::Zero());
   };
-  Vec5 delta_start = delta_now, tau_d_start = tau_d;
   for (int j = 0; j < substeps_; ++j) {
     if (j > 0) {
       x_start = x_;
@@ -85,32 +100,17 @@ bool Simulation::step() {
       attitude = Attitude(x_start.head<kDofs>());
       attitude_d = Attitude(x_d_start.head<kDofs>());
     }
-    const double tj = t + j * h_;
-    const double t_mid = tj + 0.5 * h_;
-    const double t_next = (j + 1 == substeps_) ? static_cast<double>(k_ + 1) * period_ : tj + h_;
+    const double t_j = t + j * h_;
+    const double t_mid = t_j + 0.5 * h_;
+    const double t_next = (j + 1 == substeps_) ? static_cast<double>(k_ + 1) * period_ : t_j + h_;
     const Vec5 delta_mid = scenario_.disturbance(t_mid), delta_end = scenario_.disturbance(t_next);
     const Vec5 tau_d_mid = scenario_.tau_d(t_mid), tau_d_end = scenario_.tau_d(t_next);
-    x_ = rk4_step_with_input(plant, x_, h_, delta_start, delta_mid, delta_end);
-    x_d_ = rk4_step_with_input(reference, x_d_, h_, tau_d_start, tau_d_mid, tau_d_end);
-    delta_start = delta_end;
-    tau_d_start = tau_d_end;
-    if (!check_divergence(t_next)) {
-      ++k_;
-      return false;
-    }
+    x_ = rk4_step_with_input(plant, x_, h_, delta_now_, delta_mid, delta_end);
+    x_d_ = rk4_step_with_input(reference, x_d_, h_, tau_d_now_, tau_d_mid, tau_d_end);
+    delta_now_ = delta_end;
+    tau_d_now_ = tau_d_end;
+    if (!check_divergence(t_next)) return false;
     metrics_.add_error(t_next, x_.head<kDofs>() - x_d_.head<kDofs>());
-  }
-  delta_now_ = delta_start;  // evaluated at the next control instant
-  tau_d_now_ = tau_d_start;
-  ++k_;
-  if (k_ >= control_steps_) {
-    // Final row at the horizon: the state reached, the last force held.
-    const double t_end = time();
-    const TrackingError e_end = tracking_error(model_, x_.head<kDofs>(), x_.tail<kDofs>(),
-                                               x_d_.head<kDofs>(), x_d_.tail<kDofs>(), tau_d_now_);
-    log_row(t_end, e_end, last_tau_cmd_, last_tau_, delta_now_);
-    finished_ = true;
-    return false;
   }
   return true;
 }

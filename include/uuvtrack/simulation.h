@@ -52,6 +52,9 @@ class Simulation {
  private:
   void log_row(double t, const TrackingError& e, const Vec5& tau_cmd, const Vec5& tau,
                const Vec5& delta);
+  /// Integrates plant and reference over the control period from t with tau held. Returns
+  /// false when the run diverged.
+  bool integrate_period(double t, const Vec5& tau, Attitude attitude, Attitude attitude_d);
   /// Checks the state after a plant step; on failure records why and stops the run.
   bool check_divergence(double t);
 
@@ -67,8 +70,8 @@ class Simulation {
   long k_ = 0;
   Vec10 x_;         ///< plant state [eta; nu]
   Vec10 x_d_;       ///< reference state [eta_d; nu_d]
-  Vec5 delta_now_;  ///< delta at the current control instant
-  Vec5 tau_d_now_;  ///< tau_d at the current control instant
+  Vec5 delta_now_;  ///< delta at the current time (control instant, then each plant step)
+  Vec5 tau_d_now_;  ///< tau_d at the current time
   Vec5 last_tau_ = Vec5::Zero(), last_tau_cmd_ = Vec5::Zero();
   MetricsAccumulator metrics_;
   std::vector<LogRow> log_;
