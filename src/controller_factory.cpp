@@ -29,11 +29,4 @@ std::unique_ptr<Controller> make_controller(const ControllerConfig& config) {
   return controller;
 }
 
-ControllerConfig default_controller_config(const std::string& type) {
-  ControllerConfig config;
-  config.name = type;
-  config.type = type;
-  return config;
-}
-
 }  // namespace uuvtrack

@@ -29,7 +29,4 @@ bool is_controller_type(const std::string& type);
 /// A controller in its reset state. Throws std::invalid_argument for an unknown type.
 std::unique_ptr<Controller> make_controller(const ControllerConfig& config);
 
-/// The config with the spec's default gains for a type (name = type).
-ControllerConfig default_controller_config(const std::string& type);
-
 }  // namespace uuvtrack

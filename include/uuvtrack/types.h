@@ -24,13 +24,4 @@ inline double sign(double x) { return (x > 0.0) - (x < 0.0); }
 /// sig^a(x) = |x|^a sign(x), the real odd power (defined for negative x, unlike pow).
 inline double sig(double x, double a) { return std::pow(std::abs(x), a) * sign(x); }
 
-/// Element-wise sig^a.
-inline Vec5 sig(const Vec5& x, const Vec5& a) {
-  Vec5 y;
-  for (int i = 0; i < kDofs; ++i) y[i] = sig(x[i], a[i]);
-  return y;
-}
-
-inline bool all_finite(const Vec5& x) { return x.allFinite(); }
-
 }  // namespace uuvtrack
