@@ -34,8 +34,8 @@ void BM_PlantRightHandSide(benchmark::State& state) {
 }
 BENCHMARK(BM_PlantRightHandSide);
 
-void BM_DisturbanceAndReferenceInput(benchmark::State& state) {
-  const Scenario& s = condition1();
+/// delta(t) and tau_d(t) of a scenario at successive times 1 ms apart.
+void time_signals(benchmark::State& state, const Scenario& s) {
   double t = 0;
   for (auto _ : state) {
     t += 1e-3;
@@ -43,6 +43,8 @@ void BM_DisturbanceAndReferenceInput(benchmark::State& state) {
     benchmark::DoNotOptimize(s.tau_d(t));
   }
 }
+
+void BM_DisturbanceAndReferenceInput(benchmark::State& state) { time_signals(state, condition1()); }
 BENCHMARK(BM_DisturbanceAndReferenceInput);
 
 /// The same condition-1 signals written as muParser expressions, for the cost of expressions.
@@ -59,18 +61,10 @@ void BM_DisturbanceAndReferenceInputAsExpressions(benchmark::State& state) {
   for (const char* a : {"30", "20", "-12", "12"})
     replace(std::string("- cos2: {a: ") + a + ", w: 0.1*pi}",
             std::string("- ") + a + "*cos(0.1*pi*t)^2");
-  const FileReader reader = [](const std::filesystem::path& p) -> std::optional<std::string> {
-    const auto f = builtin_file(p.lexically_normal().generic_string());
-    return f ? std::optional<std::string>(std::string(*f)) : std::nullopt;
-  };
-  const Scenario s = load_scenario_text(text, "expressions", "scenarios/paper", reader);
+  const Scenario s =
+      load_scenario_text(text, "expressions", "scenarios/paper", builtin_file_reader());
   if (!s.tau_d[1].uses_expressions()) state.SkipWithError("expressions not used");
-  double t = 0;
-  for (auto _ : state) {
-    t += 1e-3;
-    benchmark::DoNotOptimize(s.disturbance(t));
-    benchmark::DoNotOptimize(s.tau_d(t));
-  }
+  time_signals(state, s);
 }
 BENCHMARK(BM_DisturbanceAndReferenceInputAsExpressions);
 

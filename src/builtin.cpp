@@ -19,18 +19,21 @@ std::optional<std::string_view> builtin_file(const std::string& relative_path) {
   return it->second;
 }
 
+FileReader builtin_file_reader() {
+  return [](const std::filesystem::path& p) -> std::optional<std::string> {
+    const auto text = builtin_file(p.lexically_normal().generic_string());
+    if (!text) return std::nullopt;
+    return std::string(*text);
+  };
+}
+
 Scenario builtin_paper_scenario(int condition) {
   const std::string path = fmt::format("scenarios/paper/condition{}.yaml", condition);
   const std::optional<std::string_view> text = builtin_file(path);
   if (!text)
     throw InputError(fmt::format("no built-in scenario for paper condition {}", condition));
-  const FileReader reader = [](const std::filesystem::path& p) -> std::optional<std::string> {
-    const auto t = builtin_file(p.lexically_normal().generic_string());
-    if (!t) return std::nullopt;
-    return std::string(*t);
-  };
-  Scenario s =
-      load_scenario_text(std::string(*text), "(built-in) " + path, "scenarios/paper", reader);
+  Scenario s = load_scenario_text(std::string(*text), "(built-in) " + path, "scenarios/paper",
+                                  builtin_file_reader());
   s.file = path;
   return s;
 }

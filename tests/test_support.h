@@ -20,11 +20,7 @@ inline Scenario paper_scenario_with(int condition, const std::string& from, cons
   const size_t at = text.find(from);
   if (at == std::string::npos) throw std::logic_error("test edit not found: " + from);
   text.replace(at, from.size(), to);
-  const FileReader reader = [](const std::filesystem::path& p) -> std::optional<std::string> {
-    const auto f = builtin_file(p.lexically_normal().generic_string());
-    return f ? std::optional<std::string>(std::string(*f)) : std::nullopt;
-  };
-  return load_scenario_text(text, "edited " + path, "scenarios/paper", reader);
+  return load_scenario_text(text, "edited " + path, "scenarios/paper", builtin_file_reader());
 }
 
 }  // namespace uuvtrack::test
