@@ -213,21 +213,20 @@ std::string metrics_markdown(const Scenario& scenario, const std::vector<RunResu
     out += "\n";
   }
   if (results.empty()) return out;
-  for (const auto& [name, unused] : metric_fields(results.front().metrics)) {
-    (void)unused;
+  // metric_fields lists the same metrics in the same order for every result.
+  std::vector<std::vector<std::pair<std::string, const Vec5*>>> fields;
+  for (const RunResult& r : results) fields.push_back(metric_fields(r.metrics));
+  for (size_t m = 0; m < fields.front().size(); ++m) {
     out += fmt::format(
-        "\n## {}\n\n| controller | x | y | z | theta | psi |\n|---|---|---|---|---|---|\n", name);
-    for (const RunResult& r : results) {
-      const auto fields = metric_fields(r.metrics);
-      const Vec5* v = nullptr;
-      for (const auto& [n, p] : fields)
-        if (n == name) v = p;
-      if (!v) {
-        out += fmt::format("| {} | - | - | - | - | - |\n", r.controller);
-        continue;
-      }
-      out += fmt::format("| {} | {:.4f} | {:.4f} | {:.4f} | {:.4f} | {:.4f} |\n", r.controller,
-                         (*v)[0], (*v)[1], (*v)[2], (*v)[3], (*v)[4]);
+        "\n## {}\n\n| controller | x | y | z | theta | psi |\n|---|---|---|---|---|---|\n",
+        fields.front()[m].first);
+    for (size_t i = 0; i < results.size(); ++i) {
+      const Vec5* v = fields[i][m].second;
+      if (!v)
+        out += fmt::format("| {} | - | - | - | - | - |\n", results[i].controller);
+      else
+        out += fmt::format("| {} | {:.4f} | {:.4f} | {:.4f} | {:.4f} | {:.4f} |\n",
+                           results[i].controller, (*v)[0], (*v)[1], (*v)[2], (*v)[3], (*v)[4]);
     }
   }
   return out;
