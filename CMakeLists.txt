@@ -13,6 +13,8 @@ option(UUVTRACK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(UUVTRACK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(UUVTRACK_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(UUVTRACK_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang; see scripts/fuzz)" OFF)
+option(UUVTRACK_NATIVE "Optimise for this machine's processor (-march=native): faster, not portable"
+       OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -33,6 +35,16 @@ if(UUVTRACK_SANITIZE)
   # build keeps the warning as an error.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     list(APPEND UUVTRACK_WARNINGS -Wno-maybe-uninitialized)
+  endif()
+endif()
+if(UUVTRACK_NATIVE)
+  # Binaries for this processor only (AVX2, FMA, AVX-512 where it has them). FMA changes the
+  # last bits of results, not more: the paper regression holds. GCC 12 reports false
+  # array-bounds and maybe-uninitialized warnings inside Eigen's AVX-512 packets; they are
+  # kept as warnings here and as errors in the portable build.
+  add_compile_options(-march=native)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND UUVTRACK_WARNINGS -Wno-error=array-bounds -Wno-error=maybe-uninitialized)
   endif()
 endif()
 if(UUVTRACK_FUZZ)

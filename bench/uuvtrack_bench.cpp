@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "uuvtrack/builtin.h"
+#include "uuvtrack/disturbance_oscillators.h"
 #include "uuvtrack/scenario_loader.h"
 #include "uuvtrack/shared_inputs.h"
 #include "uuvtrack/simulation.h"
@@ -149,9 +150,11 @@ BENCHMARK_CAPTURE(BM_WholeCondition1Run, ntsmc, "ntsmc")->Unit(benchmark::kMilli
 BENCHMARK_CAPTURE(BM_WholeCondition1Run, bsmc, "bsmc")->Unit(benchmark::kMillisecond);
 
 /// A condition-1 run as a study runs it: metrics only (the log keeps its first and last rows),
-/// the reference precomputed once and shared, the disturbance shared too (a study that does not
-/// vary it) or computed by the run (one that varies its phases, as the shipped one does).
-void BM_StudyRun(benchmark::State& state, const char* type, bool share_disturbance) {
+/// the reference precomputed once and shared; the disturbance computed by the run, or from
+/// shared oscillators (a study that varies its phases, as the shipped one does), or shared
+/// itself (a study that does not vary it).
+enum class SharedDelta { kNone, kOscillators, kTable };
+void BM_StudyRun(benchmark::State& state, const char* type, SharedDelta delta) {
   static const Scenario metrics_only = [] {
     Scenario s = condition1();
     s.simulation.log_decimation = std::numeric_limits<int>::max();
@@ -159,16 +162,22 @@ void BM_StudyRun(benchmark::State& state, const char* type, bool share_disturban
   }();
   const ControllerConfig* config = metrics_only.find_controller(type);
   const SharedInputs all = make_shared_inputs(metrics_only);
-  const SharedInputs shared{all.reference, share_disturbance ? all.disturbance : nullptr};
+  const SharedInputs shared{
+      all.reference, delta == SharedDelta::kTable ? all.disturbance : nullptr,
+      delta == SharedDelta::kOscillators ? make_shared_oscillators(metrics_only) : nullptr};
   for (auto _ : state) {
     RunResult r = simulate(metrics_only, *config, 0, shared);
     if (r.status != RunStatus::Ok) state.SkipWithError("run diverged");
     benchmark::DoNotOptimize(r.metrics.IAE);
   }
 }
-BENCHMARK_CAPTURE(BM_StudyRun, fdo_ntsmc_shared_reference, "fdo-ntsmc", false)
+BENCHMARK_CAPTURE(BM_StudyRun, fdo_ntsmc_shared_reference, "fdo-ntsmc", SharedDelta::kNone)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_StudyRun, fdo_ntsmc_shared_reference_and_disturbance, "fdo-ntsmc", true)
+BENCHMARK_CAPTURE(BM_StudyRun, fdo_ntsmc_shared_reference_and_oscillators, "fdo-ntsmc",
+                  SharedDelta::kOscillators)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_StudyRun, fdo_ntsmc_shared_reference_and_disturbance, "fdo-ntsmc",
+                  SharedDelta::kTable)
     ->Unit(benchmark::kMillisecond);
 
 /// Precomputing condition 1's reference and disturbance (once per scenario or study).

@@ -2,11 +2,13 @@
 
 #include <cmath>
 
+#include "uuvtrack/cube_root.h"
+
 namespace uuvtrack {
 
 FiniteTimeDisturbanceObserver::FiniteTimeDisturbanceObserver(const FdoGains& gains)
     : gains_(gains),
-      gain0_(gains.beta1.cwiseProduct(gains.L.unaryExpr([](double l) { return std::cbrt(l); }))),
+      gain0_(gains.beta1.cwiseProduct(gains.L.unaryExpr([](double l) { return cube_root(l); }))),
       gain1_(gains.beta2.cwiseProduct(gains.L.cwiseSqrt())),
       gain2_(gains.beta3.cwiseProduct(gains.L)) {}
 
@@ -19,9 +21,10 @@ void FiniteTimeDisturbanceObserver::reset(const Vec6& omega_e, DofSet dofs) {
 
 void FiniteTimeDisturbanceObserver::update(const Vec6& omega_e, const Vec6& input, double dt) {
   for (int i : dofs_) {
-    // Eq. 18, with sig^(2/3)(x) = sign(x) cbrt(|x|)^2 and sig^(1/2)(x) = sign(x) sqrt(|x|)
+    // Eq. 18, with sig^(2/3)(x) = sign(x) cbrt(|x|)^2 (cube_root.h) and
+    // sig^(1/2)(x) = sign(x) sqrt(|x|)
     const double e0 = z0_[i] - omega_e[i];
-    const double cbrt_e0 = std::cbrt(e0);
+    const double cbrt_e0 = cube_root(e0);
     const double xi0 = -gain0_[i] * sign(e0) * cbrt_e0 * cbrt_e0 + z1_[i];
     const double e1 = z1_[i] - xi0;
     const double xi1 = -gain1_[i] * sign(e1) * std::sqrt(std::abs(e1)) + z2_[i];

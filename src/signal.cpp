@@ -39,10 +39,11 @@ double SignalTerm::operator()(double t) const {
     case Kind::Constant:
       return a;
     case Kind::Cos:
-      return a * std::cos(w * t + phi);
     case Kind::Cos2: {
-      const double c = std::cos(w * t + phi);
-      return a * c * c;
+      double sin_wt = 0, cos_wt = 1;
+      ::sincos(w * t, &sin_wt, &cos_wt);
+      const double c = shifted_cos(*this, cos_wt, sin_wt);
+      return kind == Kind::Cos ? a * c : a * c * c;
     }
     case Kind::Expression:
       return (*expression)(t);
@@ -77,14 +78,14 @@ SignalTerm constant_term(double a, const std::string& a_text) {
 
 SignalTerm cos_term(double a, double w, double phi, const std::string& a_text,
                     const std::string& w_text, const std::string& phi_text) {
-  SignalTerm term{SignalTerm::Kind::Cos, a, w, phi, nullptr, ""};
+  SignalTerm term{SignalTerm::Kind::Cos, a, w, phi, std::cos(phi), std::sin(phi), nullptr, ""};
   term.text = periodic_text("cos", a_text, w_text, phi_text, phi);
   return term;
 }
 
 SignalTerm cos2_term(double a, double w, double phi, const std::string& a_text,
                      const std::string& w_text, const std::string& phi_text) {
-  SignalTerm term{SignalTerm::Kind::Cos2, a, w, phi, nullptr, ""};
+  SignalTerm term{SignalTerm::Kind::Cos2, a, w, phi, std::cos(phi), std::sin(phi), nullptr, ""};
   term.text = periodic_text("cos^2", a_text, w_text, phi_text, phi);
   return term;
 }
@@ -122,33 +123,35 @@ bool Signal::uses_expressions() const {
 }
 
 Vec6 VectorSignal::operator()(double t) const {
-  // Terms of different DOF often share their argument (the paper's tau_d: four cos^2(0.1 pi t));
-  // each distinct (w, phi) is evaluated once per call.
+  // Terms often share their frequency (the paper's tau_d: four cos^2(0.1 pi t)); cos(w t) and
+  // sin(w t) of each distinct w are computed once per call.
   constexpr int kCacheSize = 8;
-  std::array<double, kCacheSize> cached_w{}, cached_phi{}, cached_cos{};
+  std::array<double, kCacheSize> cached_w{}, cached_cos{}, cached_sin{};
   int cached = 0;
-  const auto cos_of = [&](double w, double phi) {
+  const auto phase_shifted = [&](const SignalTerm& term) {
     for (int j = 0; j < cached; ++j)
-      if (cached_w[static_cast<size_t>(j)] == w && cached_phi[static_cast<size_t>(j)] == phi)
-        return cached_cos[static_cast<size_t>(j)];
-    const double c = std::cos(w * t + phi);
+      if (cached_w[static_cast<size_t>(j)] == term.w)
+        return shifted_cos(term, cached_cos[static_cast<size_t>(j)],
+                           cached_sin[static_cast<size_t>(j)]);
+    double sin_wt = 0, cos_wt = 1;
+    ::sincos(term.w * t, &sin_wt, &cos_wt);
     if (cached < kCacheSize) {
-      cached_w[static_cast<size_t>(cached)] = w;
-      cached_phi[static_cast<size_t>(cached)] = phi;
-      cached_cos[static_cast<size_t>(cached)] = c;
+      cached_w[static_cast<size_t>(cached)] = term.w;
+      cached_cos[static_cast<size_t>(cached)] = cos_wt;
+      cached_sin[static_cast<size_t>(cached)] = sin_wt;
       ++cached;
     }
-    return c;
+    return shifted_cos(term, cos_wt, sin_wt);
   };
   Vec6 out = Vec6::Zero();
   for (int i = 0; i < kMaxDofs; ++i)
     for (const SignalTerm& term : c_[static_cast<size_t>(i)].terms()) {
       switch (term.kind) {
         case SignalTerm::Kind::Cos:
-          out[i] += term.a * cos_of(term.w, term.phi);
+          out[i] += term.a * phase_shifted(term);
           break;
         case SignalTerm::Kind::Cos2: {
-          const double c = cos_of(term.w, term.phi);
+          const double c = phase_shifted(term);
           out[i] += term.a * c * c;
           break;
         }

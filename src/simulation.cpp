@@ -74,6 +74,11 @@ Simulation::Simulation(const Scenario& scenario, const ControllerConfig& control
       shared_disturbance_->delta.size() !=
           static_cast<size_t>(2 * control_steps_ * substeps_ + 1))
     throw std::invalid_argument("Simulation: shared inputs of another horizon or step");
+  if (!shared_disturbance_ && shared.oscillators) {
+    oscillator_disturbance_.emplace(scenario.disturbance, mask_, std::move(shared.oscillators));
+    if (oscillator_disturbance_->times() != static_cast<size_t>(2 * control_steps_ * substeps_ + 1))
+      throw std::invalid_argument("Simulation: shared inputs of another horizon or step");
+  }
   if (check_divergence(0, 0.0))
     metrics_.add_error(0.0, pose_error(x_.head<6>(), eta_d_at(0, 0.0)));
 }
@@ -199,6 +204,9 @@ bool Simulation::integrate_period(const Vec6& tau0, Attitude attitude) {
     if (shared_disturbance_) {
       delta_mid = shared_disturbance_->delta[static_cast<size_t>(2 * n + 1)];
       delta_end = shared_disturbance_->delta[static_cast<size_t>(2 * n + 2)];
+    } else if (oscillator_disturbance_) {
+      delta_mid = oscillator_disturbance_->at(static_cast<size_t>(2 * n + 1), times.mid);
+      delta_end = oscillator_disturbance_->at(static_cast<size_t>(2 * n + 2), times.end);
     } else {
       delta_mid = scenario_.disturbance(times.mid).cwiseProduct(mask_);
       delta_end = scenario_.disturbance(times.end).cwiseProduct(mask_);

@@ -2,6 +2,7 @@
 #include "uuvtrack/study_runner.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <atomic>
 #include <cstdio>
@@ -115,25 +116,44 @@ class SharedInputsCache {
     }
     const bool changed = disturbance_key != disturbance_key_;
     disturbance_key_ = disturbance_key;
-    if (changed) disturbance_filled_ = false;
-    // A new disturbance with one controller: computed as it goes (a table read once gains
-    // nothing); seen again in the next run, it is worth a table.
-    if (changed && s.controllers.size() < 2) return {reference_, nullptr};
+    if (changed) {
+      disturbance_filled_ = false;
+      // A disturbance that differs from the last run's (a study varying its amplitudes or
+      // phases) is evaluated from oscillators that every run of the same frequencies shares;
+      // seen again in the next run, it is worth a table of delta itself.
+      if (std::shared_ptr<const SharedOscillators> o = oscillators(s, timing))
+        return {reference_, nullptr, o};
+      // Otherwise, with one controller, computed as it goes (a table read once gains nothing).
+      if (s.controllers.size() < 2) return {reference_, nullptr, nullptr};
+    }
     if (!disturbance_filled_) {
       if (!disturbance_ || disturbance_.use_count() > 1)
         disturbance_ = std::make_shared<SharedDisturbance>();
       fill_shared_disturbance(s, *disturbance_);
       disturbance_filled_ = true;
     }
-    return {reference_, disturbance_};
+    return {reference_, disturbance_, nullptr};
   }
 
  private:
+  std::shared_ptr<const SharedOscillators> oscillators(const Scenario& s,
+                                                       const std::string& timing) {
+    const std::optional<std::vector<double>> w = oscillator_frequencies(s.disturbance);
+    if (!w || w->empty()) return nullptr;
+    const std::string key = fmt::format("{}{}", timing, fmt::join(*w, ","));
+    if (key != oscillators_key_) {
+      oscillators_ = make_shared_oscillators(s);
+      oscillators_key_ = key;
+    }
+    return oscillators_;
+  }
+
   static std::string dump(const YAML::Node& node) { return node ? YAML::Dump(node) : "~"; }
   std::shared_ptr<const SharedReference> reference_;
   std::shared_ptr<SharedDisturbance> disturbance_;  // refilled in place when no run holds it
   bool disturbance_filled_ = false;                  // holds the values of disturbance_key_
-  std::string reference_key_, disturbance_key_;
+  std::shared_ptr<const SharedOscillators> oscillators_;
+  std::string reference_key_, disturbance_key_, oscillators_key_;
 };
 
 /// The controllers of a study's run by name: the run's scenario's, or the extra ones (with the

@@ -1,4 +1,5 @@
-// The paper's three conditions give the numbers that version 0.1 gave, to 1e-9 relative.
+// The paper's three conditions give the numbers that version 0.1 gave, to 1e-9 relative (or
+// 1e-13 absolute, for a metric at the resolution of the pose it is taken from).
 // tests/data/paper_regression.json was written by version 0.1 (commit de067ee) with
 // UUVTRACK_WRITE_REGRESSION=tests/data/paper_regression.json build/paper_regression_test;
 // it holds every metric of every run, the status and divergence time, and the final state.
@@ -56,11 +57,19 @@ json all_runs() {
   return out;
 }
 
+/// The absolute floor of the comparison: the last bits of the state. A metric below it is a
+/// difference of poses of tens of metres, whose last bit is about 4e-15 m (condition 1's
+/// error after settling is 1e-7 m: 1e-9 of it is 1e-16 m, below what a double of the pose
+/// holds), and moves with the rounding of any operation (0.2's disturbance is evaluated as
+/// cos(w t) cos(phi) - sin(w t) sin(phi), 0.1's as cos(w t + phi)).
+constexpr double kResolution = 1e-13;
+
 void expect_close(const json& expected, const json& actual, const std::string& where) {
   if (expected.is_number()) {
     ASSERT_TRUE(actual.is_number()) << where;
     const double e = expected.get<double>(), a = actual.get<double>();
-    EXPECT_LE(std::abs(a - e), 1e-9 * std::abs(e) + 1e-300) << where << ": " << a << " vs " << e;
+    EXPECT_LE(std::abs(a - e), 1e-9 * std::abs(e) + kResolution)
+        << where << ": " << a << " vs " << e;
   } else if (expected.is_array()) {
     ASSERT_TRUE(actual.is_array()) << where;
     ASSERT_EQ(expected.size(), actual.size()) << where;

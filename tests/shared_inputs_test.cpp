@@ -1,7 +1,7 @@
-// Shared inputs (the precomputed reference and disturbance) change nothing: a run that reads them
-// gives the same bits as one that computes them itself, for Eq. 11 and geometric references,
-// with one or several plant steps per control period, with the real plant's noise and current,
-// and up to the same divergence.
+// Shared inputs (the precomputed reference and disturbance, or the disturbance's oscillators)
+// change nothing: a run that reads them gives the same bits as one that computes them itself,
+// for Eq. 11 and geometric references, with one or several plant steps per control period,
+// with the real plant's noise and current, and up to the same divergence.
 
 #include "uuvtrack/shared_inputs.h"
 
@@ -59,13 +59,19 @@ void expect_same_run(const RunResult& a, const RunResult& b) {
 std::vector<RunResult> expect_sharing_changes_nothing(const Scenario& s) {
   const SharedInputs shared = make_shared_inputs(s);
   EXPECT_TRUE(shared.reference && shared.disturbance);
+  // oscillators, where the disturbance has periodic terms and no expression
+  const std::shared_ptr<const SharedOscillators> oscillators = make_shared_oscillators(s);
   std::vector<RunResult> runs;
   for (const ControllerConfig& c : s.controllers) {
     SCOPED_TRACE(c.name);
     const RunResult own = simulate(s, c, 3);
     expect_same_run(own, simulate(s, c, 3, shared));
-    expect_same_run(own, simulate(s, c, 3, {shared.reference, nullptr}));
-    expect_same_run(own, simulate(s, c, 3, {nullptr, shared.disturbance}));
+    expect_same_run(own, simulate(s, c, 3, {shared.reference, nullptr, nullptr}));
+    expect_same_run(own, simulate(s, c, 3, {nullptr, shared.disturbance, nullptr}));
+    if (oscillators) {
+      expect_same_run(own, simulate(s, c, 3, {nullptr, nullptr, oscillators}));
+      expect_same_run(own, simulate(s, c, 3, {shared.reference, nullptr, oscillators}));
+    }
     runs.push_back(own);
   }
   return runs;

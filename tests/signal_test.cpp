@@ -17,7 +17,9 @@ TEST(Signal, VocabularyTermsEvaluateAsWritten) {
   const SignalTerm c = cos_term(0.3, 0.2 * pi, -pi / 3, "0.3", "0.2*pi", "-pi/3");
   const SignalTerm c2 = cos2_term(30, 0.1 * pi, 0, "30", "0.1*pi", "0");
   for (double t : {0.0, 1.7, 12.25, 59.9}) {
-    EXPECT_DOUBLE_EQ(c(t), 0.3 * std::cos(0.2 * pi * t - pi / 3));
+    // to rounding: a periodic term is cos(w t) cos(phi) - sin(w t) sin(phi) (shifted_cos),
+    // which does not round w t + phi; at phi = 0 exactly cos(w t)
+    EXPECT_NEAR(c(t), 0.3 * std::cos(0.2 * pi * t - pi / 3), 1e-15);
     EXPECT_DOUBLE_EQ(c2(t), 30 * std::pow(std::cos(0.1 * pi * t), 2));
   }
   EXPECT_EQ(c.text, "0.3*cos(0.2*pi*t - pi/3)");

@@ -17,6 +17,7 @@
 #include <memory>
 #include <vector>
 
+#include "uuvtrack/disturbance_oscillators.h"
 #include "uuvtrack/scenario.h"
 #include "uuvtrack/trajectory.h"
 
@@ -36,10 +37,12 @@ struct SharedDisturbance {
   std::vector<Vec6> delta;
 };
 
-/// Either part may be absent (nullptr): the run then computes it itself.
+/// Any part may be absent (nullptr): the run then computes it itself. Oscillators
+/// (disturbance_oscillators.h) serve a run whose delta itself is not shared.
 struct SharedInputs {
   std::shared_ptr<const SharedReference> reference;
   std::shared_ptr<const SharedDisturbance> disturbance;
+  std::shared_ptr<const SharedOscillators> oscillators;
 };
 
 /// The memory that shared inputs of these options take, bytes.

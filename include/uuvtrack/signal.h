@@ -23,11 +23,19 @@ struct SignalTerm {
   double a = 0;                                  ///< amplitude (unit of the signal)
   double w = 0;                                  ///< angular frequency, rad/s
   double phi = 0;                                ///< phase, rad
+  double cos_phi = 1, sin_phi = 0;               ///< cos(phi), sin(phi) (cos_term, cos2_term)
   std::shared_ptr<const Expression> expression;  ///< Kind::Expression only
   std::string text;  ///< as the user wrote it, for reports: "0.3*cos(0.2*pi*t - pi/3)"
 
   double operator()(double t) const;
 };
+
+/// cos(w t + phi) of a periodic term from cos(w t) and sin(w t): every periodic term is
+/// evaluated through this, so that cos(w t) and sin(w t) computed once for all phases (a
+/// study varying them, disturbance_oscillators.h) give the same bits. Exact for phi = 0.
+inline double shifted_cos(const SignalTerm& term, double cos_wt, double sin_wt) {
+  return cos_wt * term.cos_phi - sin_wt * term.sin_phi;
+}
 
 /// a, a cos(w t + phi), a cos^2(w t + phi). The strings are the user's text for a, w and phi.
 SignalTerm constant_term(double a, const std::string& a_text);
@@ -43,7 +51,7 @@ SignalTerm expression_term(const std::string& text);
 /// Throws std::invalid_argument with the reason.
 double evaluate_constant(const std::string& text);
 
-/// A scalar signal: the sum of its terms (zero when empty).
+/// A scalar signal: the sum of its terms (zero when empty), added in their order.
 class Signal {
  public:
   Signal() = default;

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -120,6 +121,7 @@ class Simulation {
   const Scenario& scenario_;
   std::shared_ptr<const SharedReference> shared_reference_;      ///< or nullptr: computed here
   std::shared_ptr<const SharedDisturbance> shared_disturbance_;  ///< or nullptr: computed here
+  std::optional<OscillatorDisturbance> oscillator_disturbance_;   ///< delta from shared oscillators
   VehicleModel plant_;            ///< the truth
   VehicleModel nominal_;          ///< the controller's own model
   VehicleModel reference_model_;  ///< the model tau_d drives (Eq. 11 references)
