@@ -38,14 +38,10 @@ if(UUVTRACK_SANITIZE)
   endif()
 endif()
 if(UUVTRACK_NATIVE)
-  # Binaries for this processor only (AVX2, FMA, AVX-512 where it has them). FMA changes the
-  # last bits of results, not more: the paper regression holds. GCC 12 reports false
-  # array-bounds and maybe-uninitialized warnings inside Eigen's AVX-512 packets; they are
-  # kept as warnings here and as errors in the portable build.
-  add_compile_options(-march=native)
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    list(APPEND UUVTRACK_WARNINGS -Wno-error=array-bounds -Wno-error=maybe-uninitialized)
-  endif()
+  # Binaries for this processor only: its AVX2 and FMA where it has them. FMA changes the last
+  # bits of results, not more (the paper regression holds). AVX-512 stays off: Eigen's 8-wide
+  # packets gain nothing on 6-vectors, and GCC 12 reports false out-of-bounds reads in them.
+  add_compile_options(-march=native -mno-avx512f)
 endif()
 if(UUVTRACK_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -87,6 +83,15 @@ target_link_libraries(uuvtrack PUBLIC Eigen3::Eigen yaml-cpp
                                PRIVATE fmt::fmt nlohmann_json::nlohmann_json PkgConfig::MUPARSER
                                        PkgConfig::NLOPT)
 target_compile_features(uuvtrack PUBLIC cxx_std_20)  # the headers need C++20: consumers get it too
+# glibc's vector math library (libmvec, part of libc6) for the controllers' fractional powers
+# (src/fractional_powers.cpp), on x86-64; elsewhere they are std::pow. Public: a static
+# library's consumers link it too.
+find_library(UUVTRACK_LIBMVEC mvec)
+if(UUVTRACK_LIBMVEC AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_link_libraries(uuvtrack PUBLIC mvec)
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/fractional_powers.cpp PROPERTIES
+                              COMPILE_DEFINITIONS UUVTRACK_HAVE_LIBMVEC=1)
+endif()
 target_compile_options(uuvtrack PRIVATE ${UUVTRACK_WARNINGS})
 
 add_executable(uuvtrack_cli apps/uuvtrack.cpp apps/progress.cpp apps/figures.cpp

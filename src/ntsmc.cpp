@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "uuvtrack/fractional_powers.h"
+
 namespace uuvtrack {
 
 NtsmcController::NtsmcController(const NtsmcGains& gains, const std::optional<FdoGains>& fdo)
@@ -23,18 +25,22 @@ Vec6 NtsmcController::compute(const TrackingError& e) {
     fdo_started_ = true;
   }
   Vec6 a = Vec6::Zero();  // the commanded J M^-1 tau, m/s^2 and rad/s^2
+  // |omega_e|^r for every DOF at once (fractional_powers.h); sig^r(we) = sign(we) |we|^r and
+  // sig^(2-r)(we) = we^2 / sig^r(we)
+  const Vec6 pow_r = abs_powers(e.omega_e, q_over_p_);
+  for (int i : e.dofs) {
+    const double we = e.omega_e[i];
+    s_[i] = e.eta_e[i] + gains_.k[i] * sign(we) * pow_r[i];  // Eq. 19
+  }
+  const Vec6 pow_alpha = abs_powers(s_, gains_.alpha);  // |s|^alpha
   for (int i : e.dofs) {
     const double r = q_over_p_[i];
     const double we = e.omega_e[i];
-    // sig^r(we) and sig^(2-r)(we) = we^2 / sig^r(we), with one pow
     const double abs_we = std::abs(we);
-    const double pow_r = std::pow(abs_we, r);
-    const double sig_r = sign(we) * pow_r;
-    const double sig_2_minus_r = abs_we > 0.0 ? we * abs_we / pow_r : 0.0;
-    s_[i] = e.eta_e[i] + gains_.k[i] * sig_r;  // Eq. 19
+    const double sig_2_minus_r = abs_we > 0.0 ? we * abs_we / pow_r[i] : 0.0;
     const double z1 = fdo_ ? fdo_->z1()[i] : 0.0;
     const double equivalent = sig_2_minus_r / (r * gains_.k[i]) + z1 + e.Theta_e[i];  // Eq. 22
-    const double reaching = gains_.kappa[i] * sig(s_[i], gains_.alpha[i]);            // Eq. 23
+    const double reaching = gains_.kappa[i] * (pow_alpha[i] * sign(s_[i]));         // Eq. 23
     a[i] = -(equivalent + reaching);
   }
   return e.force_for(a);
