@@ -451,10 +451,13 @@ VehicleParameters load_vehicle_file(const std::filesystem::path& path) {
   return load_vehicle_text(read_or_fail(path, read_text_file, "vehicle file"), path.string());
 }
 
-Scenario load_scenario_text(const std::string& text, const std::string& origin,
-                            const std::filesystem::path& base_dir, const FileReader& reader) {
-  const YAML::Node root = parse_yaml(text, origin);
-  const Where w{origin, ""};
+namespace {
+
+/// A scenario from its checked top-level map; `text` is its YAML (the source_text).
+Scenario scenario_from_root(const YAML::Node& root, const std::string& text,
+                            const std::string& origin, const std::filesystem::path& base_dir,
+                            const FileReader& reader, bool lines) {
+  const Where w{origin, "", lines};
   check_keys(w, root,
              {"name", "description", "vehicle", "simulation", "initial", "reference", "disturbance",
               "actuator", "environment", "sensors", "seed", "controllers"});
@@ -518,6 +521,23 @@ Scenario load_scenario_text(const std::string& text, const std::string& origin,
                    sizeof(LogRow));
   check_magnitudes(w, root, s);  // value_checks.h: nothing that overflows the model
   return s;
+}
+
+}  // namespace
+
+Scenario load_scenario_text(const std::string& text, const std::string& origin,
+                            const std::filesystem::path& base_dir, const FileReader& reader) {
+  return scenario_from_root(parse_yaml(text, origin), text, origin, base_dir, reader, true);
+}
+
+Scenario load_scenario_node(const YAML::Node& root, const std::string& text,
+                            const std::string& origin, const std::filesystem::path& base_dir,
+                            const FileReader& reader) {
+  check_document(root, origin, false);
+  if (!root.IsMap())
+    throw InputError(fmt::format("{}: expected a YAML map of keys at the top level, got {}", origin,
+                                 root.IsNull() ? "nothing" : shown(root)));
+  return scenario_from_root(root, text, origin, base_dir, reader, false);
 }
 
 Scenario load_scenario_file(const std::filesystem::path& path) {

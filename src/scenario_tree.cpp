@@ -66,7 +66,8 @@ Scenario scenario_from_tree(const YAML::Node& tree, const std::string& origin) {
   YAML::Emitter out;
   out << tree;
   // No file is read: the tree is self-contained (a leftover relative path fails clearly).
-  return load_scenario_text(std::string(out.c_str()) + "\n", origin, "/",
+  // The text is kept (source_text), not parsed again.
+  return load_scenario_node(tree, std::string(out.c_str()) + "\n", origin, "/",
                             [](const std::filesystem::path&) { return std::nullopt; });
 }
 

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <vector>
+#include <yaml-cpp/yaml.h>
 
 #include "uuvtrack/input_error.h"
 #include "uuvtrack/scenario.h"
@@ -28,6 +29,14 @@ Scenario load_scenario_file(const std::filesystem::path& path);
 /// paths are resolved against `base_dir` and read with `reader`.
 Scenario load_scenario_text(const std::string& text, const std::string& origin,
                             const std::filesystem::path& base_dir,
+                            const FileReader& reader = read_text_file);
+
+/// The same from a YAML tree in memory (a study's run: its base scenario's tree with values
+/// set), whose YAML is `text` (kept as source_text): checked as parsed text is (duplicate keys,
+/// nesting, UTF-8), then loaded without parsing `text` again. Messages give no line numbers:
+/// the tree has none of its own.
+Scenario load_scenario_node(const YAML::Node& root, const std::string& text,
+                            const std::string& origin, const std::filesystem::path& base_dir,
                             const FileReader& reader = read_text_file);
 
 /// One controller from the text of its body in a scenario's `controllers:` map, YAML or JSON,

@@ -26,7 +26,7 @@ YAML::Node self_contained_scenario_tree(const std::string& text, const std::stri
 /// The self-contained tree of a scenario file.
 YAML::Node scenario_tree_file(const std::filesystem::path& path);
 
-/// The scenario of a self-contained tree, loaded and validated by load_scenario_text (its
+/// The scenario of a self-contained tree, checked and loaded by load_scenario_node (its
 /// `source_text`, copied into output folders, is the tree's YAML). `origin` names it in
 /// messages.
 Scenario scenario_from_tree(const YAML::Node& tree, const std::string& origin);
