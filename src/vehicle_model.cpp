@@ -203,6 +203,48 @@ Vec6 VehicleModel::nu_dot(const Attitude& a, const Vec6& nu, const Vec6& nu_r, c
          J_inv_times(a, delta);
 }
 
+Vec12 VehicleModel::state_derivative(const Attitude& a, const Vec6& nu, const Vec6& tau,
+                                     const Vec6& delta) const {
+  Vec12 x_dot;
+  if (!(diagonal_ && roll_held_ && !output_mask_needed_)) {
+    x_dot << J_times(a, nu), nu_dot(a, nu, tau, delta);
+    return x_dot;
+  }
+  // The paper's vehicle (diagonal M and D_L, roll held, x y z theta psi): J_times, then
+  // M^-1 (tau - (C nu + D nu) - g) + J^-1 delta, each operation as those functions do it (the
+  // same bits) in one straight line that stays in registers.
+  const double st = a.st, ct = a.ct, sp = a.sp, cp = a.cp;
+  const double u = nu[0], v = nu[1], w = nu[2], p = nu[3], q = nu[4], r = nu[5];
+  x_dot[0] = cp * ct * u - sp * v + cp * st * w;
+  x_dot[1] = sp * ct * u + cp * v + sp * st * w;
+  x_dot[2] = -st * u + ct * w;
+  x_dot[3] = 0.0;
+  x_dot[4] = q;
+  x_dot[5] = r / ct;
+  double m[6];  // M nu
+  for (int i = 0; i < kMaxDofs; ++i) m[i] = m_diag_[i] * nu[i];
+  double f[6] = {q * m[2] - r * m[1],  // C(nu) nu (coriolis_force)
+                 r * m[0] - p * m[2],
+                 p * m[1] - q * m[0],
+                 (v * m[2] - w * m[1]) + (q * m[5] - r * m[4]),
+                 (w * m[0] - u * m[2]) + (r * m[3] - p * m[5]),
+                 (u * m[1] - v * m[0]) + (p * m[4] - q * m[3])};
+  for (int i = 0; i < kMaxDofs; ++i)  // + D(nu) nu (add_damping)
+    f[i] += (d_lin_diag_[i] + D_quadratic_[i] * std::abs(nu[i])) * nu[i];
+  const double net = p_.W - p_.B;  // restoring(), phi = 0
+  const double g[6] = {net * st, 0.0, -net * ct, -gm_[1] * ct, gm_[2] * st + gm_[0] * ct,
+                       -gm_[1] * st};
+  const double j_inv_delta[6] = {cp * ct * delta[0] + sp * ct * delta[1] - st * delta[2],
+                                 -sp * delta[0] + cp * delta[1],
+                                 cp * st * delta[0] + sp * st * delta[1] + ct * delta[2],
+                                 0.0,
+                                 delta[4],
+                                 delta[5] * ct};
+  for (int i = 0; i < kMaxDofs; ++i)
+    x_dot[6 + i] = m_inv_diag_[i] * ((tau[i] - f[i]) - g[i]) + j_inv_delta[i];
+  return x_dot;
+}
+
 Vec6 VehicleModel::Theta(const Attitude& a, const Vec6& nu) const {
   const Vec6 accel = -M_inv_times(coriolis_damping(nu) + restoring(a));
   return J_times(a, accel) + J_dot_times(a, J_times(a, nu), nu);

@@ -22,9 +22,8 @@ inline Vec12 stack(const Vec6& a, const Vec6& b) {
 /// start state x_base (RK stages are near it).
 inline Vec12 vehicle_rhs(const VehicleModel& model, const Attitude& base, const Vec12& x_base,
                          const Vec12& x, const Vec6& tau, const Vec6& delta) {
-  const Vec6 eta = x.head<6>(), nu = x.tail<6>();
-  const Attitude a(base, x_base.head<6>(), eta);
-  return stack(model.J_times(a, nu), model.nu_dot(a, nu, tau, delta));
+  const Attitude a(base, x_base.head<6>(), x.head<6>());
+  return model.state_derivative(a, x.tail<6>(), tau, delta);
 }
 
 /// The same in an ocean current of NED velocity v_c: C_A and D see nu_r = nu - nu_c with

@@ -211,6 +211,35 @@ TEST(VehicleModel, FiveDofPaperModelIsTheSixDofModelWithRollHeldAtZero) {
   }
 }
 
+TEST(VehicleModel, StateDerivativeIsJTimesNuAndNuDotBitForBit) {
+  // The plant's one-call derivative (a straight-line path for the paper's diagonal vehicle, the
+  // general functions otherwise) gives exactly the bits of J_times and nu_dot.
+  const Vec6 tau = (Vec6() << 80, -40, 30, 0, 6, -9).finished();
+  const Vec6 delta = (Vec6() << 0.1, -0.2, 0.3, 0, 0.05, -0.07).finished();
+  VehicleParameters heavy = test::paper_vehicle();  // W != B: restoring forces in every row
+  heavy.W += 25;
+  heavy.r_G = Vec3(0.02, 0, 0.05);
+  for (const VehicleParameters& p : {test::paper_vehicle(), heavy, paper_vehicle_in_6_dof()}) {
+    const VehicleModel model(p);
+    for (double t = 0.0; t < 10.0; t += 0.37) {
+      Vec6 eta = eta_of(t), nu = eta_dot_of(t);
+      if (!p.dofs.contains(kPhi)) eta[kPhi] = nu[kPhi] = 0;
+      const Vec6 mask = p.dofs.mask();
+      eta = eta.cwiseProduct(mask);
+      nu = nu.cwiseProduct(mask);
+      const Attitude a(eta);
+      const Vec12 x_dot = model.state_derivative(a, nu, tau.cwiseProduct(mask),
+                                                 delta.cwiseProduct(mask));
+      const Vec6 eta_dot = model.J_times(a, nu);
+      const Vec6 nu_dot = model.nu_dot(a, nu, tau.cwiseProduct(mask), delta.cwiseProduct(mask));
+      for (int i = 0; i < 6; ++i) {
+        ASSERT_EQ(x_dot[i], eta_dot[i]) << p.name << " t = " << t << " eta_dot " << i;
+        ASSERT_EQ(x_dot[6 + i], nu_dot[i]) << p.name << " t = " << t << " nu_dot " << i;
+      }
+    }
+  }
+}
+
 TEST(VehicleModel, NearbyAttitudeMatchesSinAndCos) {
   const Vec6 base = (Vec6() << 0, 0, 0, 0.4, -0.13, 2.9).finished();
   const Attitude a0(base);

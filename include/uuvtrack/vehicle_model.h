@@ -125,6 +125,11 @@ class VehicleModel {
   Vec6 nu_dot(const Attitude& attitude, const Vec6& nu, const Vec6& nu_r, const Vec6& tau,
               const Vec6& delta) const;
 
+  /// [J(eta) nu; nu_dot(attitude, nu, tau, delta)]: the state derivative the plant's RK4 takes,
+  /// in one call (the pieces inline into it); the same bits as J_times and nu_dot.
+  Vec12 state_derivative(const Attitude& attitude, const Vec6& nu, const Vec6& tau,
+                         const Vec6& delta) const;
+
   /// Eq. 13: Theta(eta, nu) = -J M^-1 [C nu + D nu + g] + J_dot nu, the inertial acceleration
   /// of a vehicle without force and disturbance.
   Vec6 Theta(const Attitude& attitude, const Vec6& nu) const;
