@@ -84,7 +84,10 @@ OscillatorDisturbance::OscillatorDisturbance(const Disturbance& d, const Vec6& m
           throw std::invalid_argument("OscillatorDisturbance: a frequency without its oscillator");
         j = static_cast<std::size_t>(found - w.begin());
       }
-      terms_.push_back({i, term.kind == SignalTerm::Kind::Cos2, j, &term});
+      SignalTerm copy = term;
+      copy.expression.reset();
+      copy.text.clear();
+      terms_.push_back({i, term.kind == SignalTerm::Kind::Cos2, j, std::move(copy)});
     }
 }
 
@@ -99,7 +102,7 @@ Vec6 OscillatorDisturbance::at(std::size_t n, double t) const {
   const double* sin_wt = oscillators_->sin_wt.data() + n * m;
   Vec6 d = Vec6::Zero();
   for (const Term& k : terms_) {
-    const SignalTerm& term = *k.term;
+    const SignalTerm& term = k.term;
     if (k.j == kConstant) {
       d[k.dof] += term.a;
     } else {

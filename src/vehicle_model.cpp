@@ -60,6 +60,10 @@ Attitude::Attitude(const Attitude& base, const Vec6& eta_base, const Vec6& eta) 
   const double d_phi = eta[kPhi] - eta_base[kPhi];
   const double d_theta = eta[kTheta] - eta_base[kTheta];
   const double d_psi = eta[kPsi] - eta_base[kPsi];
+  if (d_phi == 0.0 && d_theta == 0.0 && d_psi == 0.0) {
+    *this = base;  // RK4's first stage: what rotate_small gives for d = 0, bit for bit
+    return;
+  }
   if (std::abs(d_phi) > 0.01 || std::abs(d_theta) > 0.01 || std::abs(d_psi) > 0.01) {
     *this = Attitude(eta);
     return;
@@ -246,8 +250,45 @@ Vec12 VehicleModel::state_derivative(const Attitude& a, const Vec6& nu, const Ve
 }
 
 Vec6 VehicleModel::Theta(const Attitude& a, const Vec6& nu) const {
+  if (diagonal_ && roll_held_ && !output_mask_needed_) return paper_theta(a, nu);
   const Vec6 accel = -M_inv_times(coriolis_damping(nu) + restoring(a));
   return J_times(a, accel) + J_dot_times(a, J_times(a, nu), nu);
+}
+
+Vec6 VehicleModel::paper_theta(const Attitude& a, const Vec6& nu) const {
+  // Theta's general composition for the paper's vehicle, each operation as J_times,
+  // coriolis_damping, restoring, M_inv_times and J_dot_times do it with phi = 0 (the same
+  // bits), in one straight line.
+  const double st = a.st, ct = a.ct, sp = a.sp, cp = a.cp;
+  const double u = nu[0], v = nu[1], w = nu[2], p = nu[3], q = nu[4], r = nu[5];
+  double m[6];  // M nu
+  for (int i = 0; i < kMaxDofs; ++i) m[i] = m_diag_[i] * nu[i];
+  double f[6] = {q * m[2] - r * m[1],  // C(nu) nu
+                 r * m[0] - p * m[2],
+                 p * m[1] - q * m[0],
+                 (v * m[2] - w * m[1]) + (q * m[5] - r * m[4]),
+                 (w * m[0] - u * m[2]) + (r * m[3] - p * m[5]),
+                 (u * m[1] - v * m[0]) + (p * m[4] - q * m[3])};
+  for (int i = 0; i < kMaxDofs; ++i)  // + D(nu) nu
+    f[i] += (d_lin_diag_[i] + D_quadratic_[i] * std::abs(nu[i])) * nu[i];
+  const double net = p_.W - p_.B;
+  const double g[6] = {net * st, 0.0, -net * ct, -gm_[1] * ct, gm_[2] * st + gm_[0] * ct,
+                       -gm_[1] * st};
+  double acc[6];  // -M^-1 (C nu + D nu + g)
+  for (int i = 0; i < kMaxDofs; ++i) acc[i] = -(m_inv_diag_[i] * (f[i] + g[i]));
+  // J(eta) acc
+  const double j0 = cp * ct * acc[0] - sp * acc[1] + cp * st * acc[2];
+  const double j1 = sp * ct * acc[0] + cp * acc[1] + sp * st * acc[2];
+  const double j2 = -st * acc[0] + ct * acc[2];
+  const double j5 = acc[5] / ct;
+  // J_dot(eta, J nu) nu: the pitch and yaw rates of J nu
+  const double td = q, pd = r / ct;
+  Vec6 theta;
+  theta << j0 + ((-cp * st * td - sp * ct * pd) * u - cp * pd * v +
+                 (cp * ct * td - sp * st * pd) * w),
+      j1 + ((-sp * st * td + cp * ct * pd) * u - sp * pd * v + (sp * ct * td + cp * st * pd) * w),
+      j2 + (-ct * td * u - st * td * w), 0.0 + 0.0, acc[4] + 0.0, j5 + st / (ct * ct) * td * r;
+  return theta;
 }
 
 Vec6 VehicleModel::J_times(const Attitude& a, const Vec6& v) const {

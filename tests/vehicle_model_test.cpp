@@ -211,9 +211,9 @@ TEST(VehicleModel, FiveDofPaperModelIsTheSixDofModelWithRollHeldAtZero) {
   }
 }
 
-TEST(VehicleModel, StateDerivativeIsJTimesNuAndNuDotBitForBit) {
-  // The plant's one-call derivative (a straight-line path for the paper's diagonal vehicle, the
-  // general functions otherwise) gives exactly the bits of J_times and nu_dot.
+TEST(VehicleModel, StateDerivativeAndThetaAreTheirFormulasBitForBit) {
+  // The plant's one-call derivative and Theta (straight lines for the paper's diagonal vehicle,
+  // the general functions otherwise) give exactly the bits of the functions they compose.
   const Vec6 tau = (Vec6() << 80, -40, 30, 0, 6, -9).finished();
   const Vec6 delta = (Vec6() << 0.1, -0.2, 0.3, 0, 0.05, -0.07).finished();
   VehicleParameters heavy = test::paper_vehicle();  // W != B: restoring forces in every row
@@ -232,9 +232,15 @@ TEST(VehicleModel, StateDerivativeIsJTimesNuAndNuDotBitForBit) {
                                                  delta.cwiseProduct(mask));
       const Vec6 eta_dot = model.J_times(a, nu);
       const Vec6 nu_dot = model.nu_dot(a, nu, tau.cwiseProduct(mask), delta.cwiseProduct(mask));
+      // Theta (Eq. 13), a straight line for the paper's vehicle too, against its formula
+      const Vec6 theta = model.J_times(a, -model.M_inv_times(model.coriolis_damping_force(nu) +
+                                                             model.g(a))) +
+                         model.J_dot_times(a, model.J_times(a, nu), nu);
+      const Vec6 Theta = model.Theta(a, nu);
       for (int i = 0; i < 6; ++i) {
         ASSERT_EQ(x_dot[i], eta_dot[i]) << p.name << " t = " << t << " eta_dot " << i;
         ASSERT_EQ(x_dot[6 + i], nu_dot[i]) << p.name << " t = " << t << " nu_dot " << i;
+        ASSERT_EQ(Theta[i], theta[i]) << p.name << " t = " << t << " Theta " << i;
       }
     }
   }

@@ -50,9 +50,9 @@ class OscillatorDisturbance {
  private:
   struct Term {
     int dof;
-    bool squared;       // cos^2 rather than cos
-    std::size_t j;      // the oscillator
-    const SignalTerm* term;
+    bool squared;   // cos^2 rather than cos
+    std::size_t j;  // the oscillator (constants: none)
+    SignalTerm term;
   };
   const Disturbance* disturbance_;
   Vec6 mask_;

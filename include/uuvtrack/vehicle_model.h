@@ -152,6 +152,8 @@ class VehicleModel {
   /// C nu + D nu (no current), and g, not masked: for nu_dot and Theta, whose M^-1 masks them.
   Vec6 coriolis_damping(const Vec6& nu) const;
   Vec6 restoring(const Attitude& attitude) const;
+  /// Theta for the paper's vehicle (diagonal, roll held): the general formula's bits.
+  Vec6 paper_theta(const Attitude& attitude, const Vec6& nu) const;
   /// f += D(nu_r) nu_r.
   void add_damping(const Vec6& nu_r, Vec6& f) const;
 
