@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "uuvtrack/cube_root.h"
+#include "uuvtrack/fractional_powers.h"
 
 namespace uuvtrack {
 
@@ -20,19 +21,22 @@ void FiniteTimeDisturbanceObserver::reset(const Vec6& omega_e, DofSet dofs) {
 }
 
 void FiniteTimeDisturbanceObserver::update(const Vec6& omega_e, const Vec6& input, double dt) {
-  for (int i : dofs_) {
-    // Eq. 18, with sig^(2/3)(x) = sign(x) cbrt(|x|)^2 (cube_root.h) and
-    // sig^(1/2)(x) = sign(x) sqrt(|x|)
-    const double e0 = z0_[i] - omega_e[i];
-    const double cbrt_e0 = cube_root(e0);
-    const double xi0 = -gain0_[i] * sign(e0) * cbrt_e0 * cbrt_e0 + z1_[i];
-    const double e1 = z1_[i] - xi0;
-    const double xi1 = -gain1_[i] * sign(e1) * std::sqrt(std::abs(e1)) + z2_[i];
-    const double xi2 = -gain2_[i] * sign(z2_[i] - xi1);
-    // Eq. 17
-    z0_[i] += dt * (xi0 + input[i]);
-    z1_[i] += dt * xi1;
-    z2_[i] += dt * xi2;
+  // Eq. 18 for the six components at once (those outside the DOF set are computed and
+  // dropped), with sig^(2/3)(x) = sign(x) cbrt(x)^2 (fractional_powers.h) and
+  // sig^(1/2)(x) = sign(x) sqrt(|x|)
+  const Vec6 e0 = z0_ - omega_e;
+  const Vec6 cbrt_e0 = cube_roots(e0);
+  double xi0[6], xi1[6], xi2[6];
+  for (int i = 0; i < 6; ++i) {
+    xi0[i] = -gain0_[i] * sign(e0[i]) * cbrt_e0[i] * cbrt_e0[i] + z1_[i];
+    const double e1 = z1_[i] - xi0[i];
+    xi1[i] = -gain1_[i] * sign(e1) * std::sqrt(std::abs(e1)) + z2_[i];
+    xi2[i] = -gain2_[i] * sign(z2_[i] - xi1[i]);
+  }
+  for (int i : dofs_) {  // Eq. 17
+    z0_[i] += dt * (xi0[i] + input[i]);
+    z1_[i] += dt * xi1[i];
+    z2_[i] += dt * xi2[i];
   }
 }
 

@@ -11,7 +11,10 @@
 // dispatches at load time to the best implementation the processor runs.
 extern "C" __m128d _ZGVbN2v_exp(__m128d x);
 extern "C" __m128d _ZGVbN2v_log(__m128d x);
+extern "C" __m128d _ZGVbN2v_cbrt(__m128d x);  // GLIBC_2.35
 #endif
+
+#include "uuvtrack/cube_root.h"
 
 namespace uuvtrack {
 
@@ -53,6 +56,19 @@ Vec6 abs_powers(const Vec6& x, const Vec6& y) {
   for (int i = 0; i < 6; ++i) out[i] = std::pow(std::abs(x[i]), y[i]);
 #endif
   return Vec6(out);
+}
+
+Vec6 cube_roots(const Vec6& x) {
+#if defined(UUVTRACK_HAVE_LIBMVEC)
+  alignas(16) double in[6], out[6];
+  for (int i = 0; i < 6; ++i) in[i] = ordinary(std::abs(x[i])) ? x[i] : 1.0;  // as abs_powers
+  for (int i = 0; i < 6; i += 2) _mm_store_pd(out + i, _ZGVbN2v_cbrt(_mm_load_pd(in + i)));
+  for (int i = 0; i < 6; ++i)
+    if (!ordinary(std::abs(x[i]))) out[i] = std::cbrt(x[i]);
+  return Vec6(out);
+#else
+  return x.unaryExpr([](double v) { return cube_root(v); });
+#endif
 }
 
 }  // namespace uuvtrack

@@ -59,6 +59,30 @@ TEST(FractionalPowers, EdgesAreStdPows) {
   }
 }
 
+TEST(FractionalPowers, CubeRootsWithinTwoUlpsAndEdgesAreStdCbrts) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> decade(-300, 300);
+  double worst = 0;
+  for (int n = 0; n < 100000; ++n) {
+    Vec6 x;
+    for (int i = 0; i < 6; ++i) x[i] = (i % 2 ? -1 : 1) * std::pow(10.0, decade(rng));
+    const Vec6 c = cube_roots(x);
+    for (int i = 0; i < 6; ++i) {
+      const long double exact = std::cbrt(static_cast<long double>(x[i]));
+      const double ulp = std::nextafter(std::abs(c[i]), 2 * std::abs(c[i])) - std::abs(c[i]);
+      worst = std::max(worst, static_cast<double>(std::abs(c[i] - exact) / ulp));
+    }
+  }
+  EXPECT_LE(worst, 2.0);
+  const double inf = std::numeric_limits<double>::infinity();
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  const Vec6 edges = (Vec6() << 0.0, -0.0, tiny, -inf, inf, -8.0).finished();
+  const Vec6 c = cube_roots(edges);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(c[i], std::cbrt(edges[i])) << i;
+  EXPECT_TRUE(std::signbit(c[1]));
+  EXPECT_TRUE(std::isnan(cube_roots(Vec6::Constant(std::nan("")))[0]));
+}
+
 #if defined(__x86_64__) && defined(__GLIBC__)
 TEST(FractionalPowers, UsesTheVectorLibraryOnX8664WithGlibc) {
   // The fast path is the one tested above on this machine, not a fallback.
