@@ -64,7 +64,7 @@ Vec6 cube_roots(const Vec6& x) {
   for (int i = 0; i < 6; ++i) in[i] = ordinary(std::abs(x[i])) ? x[i] : 1.0;  // as abs_powers
   for (int i = 0; i < 6; i += 2) _mm_store_pd(out + i, _ZGVbN2v_cbrt(_mm_load_pd(in + i)));
   for (int i = 0; i < 6; ++i)
-    if (!ordinary(std::abs(x[i]))) out[i] = std::cbrt(x[i]);
+    if (!ordinary(std::abs(x[i]))) out[i] = x[i] == 0.0 ? x[i] : std::cbrt(x[i]);  // +-0: itself
   return Vec6(out);
 #else
   return x.unaryExpr([](double v) { return cube_root(v); });
