@@ -1,15 +1,18 @@
 // Benchmarks of the hot paths: the plant right-hand side and one control step of each
 // controller, in the paper's 5 DOF (diagonal M) and in 6 DOF with a full M, and one whole 60 s
 // condition-1 run of each controller (RK4, logging included), and a run as a study runs it
-// (metrics only, the reference and disturbance precomputed and shared).
+// (metrics only, the reference and disturbance precomputed and shared), and the vector math of
+// the sliding-mode laws against the scalar library.
 // Run: build/bench/uuvtrack_bench
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <limits>
 
 #include "uuvtrack/builtin.h"
 #include "uuvtrack/disturbance_oscillators.h"
+#include "uuvtrack/fractional_powers.h"
 #include "uuvtrack/scenario_loader.h"
 #include "uuvtrack/shared_inputs.h"
 #include "uuvtrack/simulation.h"
@@ -97,6 +100,47 @@ void BM_DisturbanceAndReferenceInputAsExpressions(benchmark::State& state) {
   time_signals(state, s);
 }
 BENCHMARK(BM_DisturbanceAndReferenceInputAsExpressions);
+
+/// NTSMC's six fractional powers at once (fractional_powers.h) against six calls of std::pow,
+/// and the FDO's six cube roots against std::cbrt; one component is 0 (roll, outside the set).
+const Vec6 kLawErrors = (Vec6() << 0.31, -2.2e-3, 4.1e-5, 0.0, -0.07, 1.3e-2).finished();
+void BM_FractionalPowers(benchmark::State& state) {
+  const Vec6 y = Vec6::Constant(7.0 / 5.0);
+  Vec6 x = kLawErrors;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    benchmark::DoNotOptimize(abs_powers(x, y));
+  }
+}
+BENCHMARK(BM_FractionalPowers);
+void BM_FractionalPowersWithStdPow(benchmark::State& state) {
+  Vec6 x = kLawErrors;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    Vec6 p;
+    for (int i = 0; i < 6; ++i) p[i] = std::pow(std::abs(x[i]), 7.0 / 5.0);
+    benchmark::DoNotOptimize(p);
+  }
+}
+BENCHMARK(BM_FractionalPowersWithStdPow);
+void BM_CubeRoots(benchmark::State& state) {
+  Vec6 x = kLawErrors;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    benchmark::DoNotOptimize(cube_roots(x));
+  }
+}
+BENCHMARK(BM_CubeRoots);
+void BM_CubeRootsWithStdCbrt(benchmark::State& state) {
+  Vec6 x = kLawErrors;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    Vec6 c;
+    for (int i = 0; i < 6; ++i) c[i] = std::cbrt(x[i]);
+    benchmark::DoNotOptimize(c);
+  }
+}
+BENCHMARK(BM_CubeRootsWithStdCbrt);
 
 /// One control instant as the simulator does it: the Eq. 11 reference sample, the error
 /// system in the controller's model, compute and applied.
