@@ -126,7 +126,8 @@ class VehicleModel {
               const Vec6& delta) const;
 
   /// [J(eta) nu; nu_dot(attitude, nu, tau, delta)]: the state derivative the plant's RK4 takes,
-  /// in one call (the pieces inline into it); the same bits as J_times and nu_dot.
+  /// in one call (a straight line for the paper's vehicle: diagonal, roll held); the same bits
+  /// as J_times and nu_dot.
   Vec12 state_derivative(const Attitude& attitude, const Vec6& nu, const Vec6& tau,
                          const Vec6& delta) const;
 
