@@ -104,41 +104,31 @@ BENCHMARK(BM_DisturbanceAndReferenceInputAsExpressions);
 /// NTSMC's six fractional powers at once (fractional_powers.h) against six calls of std::pow,
 /// and the FDO's six cube roots against std::cbrt; one component is 0 (roll, outside the set).
 const Vec6 kLawErrors = (Vec6() << 0.31, -2.2e-3, 4.1e-5, 0.0, -0.07, 1.3e-2).finished();
-void BM_FractionalPowers(benchmark::State& state) {
-  const Vec6 y = Vec6::Constant(7.0 / 5.0);
+template <typename F>
+void time_on_law_errors(benchmark::State& state, const F& f) {
   Vec6 x = kLawErrors;
   for (auto _ : state) {
     benchmark::DoNotOptimize(x);
-    benchmark::DoNotOptimize(abs_powers(x, y));
+    benchmark::DoNotOptimize(f(x));
   }
+}
+void BM_FractionalPowers(benchmark::State& state) {
+  const Vec6 y = Vec6::Constant(7.0 / 5.0);
+  time_on_law_errors(state, [&](const Vec6& x) { return abs_powers(x, y); });
 }
 BENCHMARK(BM_FractionalPowers);
 void BM_FractionalPowersWithStdPow(benchmark::State& state) {
-  Vec6 x = kLawErrors;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(x);
-    Vec6 p;
-    for (int i = 0; i < 6; ++i) p[i] = std::pow(std::abs(x[i]), 7.0 / 5.0);
-    benchmark::DoNotOptimize(p);
-  }
+  time_on_law_errors(state, [](const Vec6& x) {
+    return Vec6(x.unaryExpr([](double v) { return std::pow(std::abs(v), 7.0 / 5.0); }));
+  });
 }
 BENCHMARK(BM_FractionalPowersWithStdPow);
-void BM_CubeRoots(benchmark::State& state) {
-  Vec6 x = kLawErrors;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(x);
-    benchmark::DoNotOptimize(cube_roots(x));
-  }
-}
+void BM_CubeRoots(benchmark::State& state) { time_on_law_errors(state, cube_roots); }
 BENCHMARK(BM_CubeRoots);
 void BM_CubeRootsWithStdCbrt(benchmark::State& state) {
-  Vec6 x = kLawErrors;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(x);
-    Vec6 c;
-    for (int i = 0; i < 6; ++i) c[i] = std::cbrt(x[i]);
-    benchmark::DoNotOptimize(c);
-  }
+  time_on_law_errors(state, [](const Vec6& x) {
+    return Vec6(x.unaryExpr([](double v) { return std::cbrt(v); }));
+  });
 }
 BENCHMARK(BM_CubeRootsWithStdCbrt);
 

@@ -49,22 +49,13 @@ std::shared_ptr<const SharedOscillators> make_shared_oscillators(const Scenario&
   const std::size_t m = w->size();
   out->cos_wt.resize(disturbance_times(o) * m);
   out->sin_wt.resize(disturbance_times(o) * m);
-  const auto at = [&](std::size_t n, double t) {
-    for (std::size_t j = 0; j < m; ++j)
-      ::sincos((*w)[j] * t, &out->sin_wt[n * m + j], &out->cos_wt[n * m + j]);
-  };
-  // The loop's times (detail::plant_step_times), as fill_shared_disturbance takes them.
-  const long K = o.control_steps();
-  const int S = o.substeps();
-  at(0, 0.0);
-  for (long k = 0; k < K; ++k)
-    for (int j = 0; j < S; ++j) {
-      const detail::PlantStepTimes t =
-          detail::plant_step_times(k, j, S, o.control_period_s, o.plant_step_s);
-      const std::size_t n = static_cast<std::size_t>(k) * static_cast<std::size_t>(S) + j;
-      at(2 * n + 1, t.mid);
-      at(2 * n + 2, t.end);
-    }
+  // The loop's times, as fill_shared_disturbance takes them.
+  detail::for_each_disturbance_time(
+      o.control_steps(), o.substeps(), o.control_period_s, o.plant_step_s,
+      [&](std::size_t n, double t) {
+        for (std::size_t j = 0; j < m; ++j)
+          ::sincos((*w)[j] * t, &out->sin_wt[n * m + j], &out->cos_wt[n * m + j]);
+      });
   return out;
 }
 

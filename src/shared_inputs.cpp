@@ -51,14 +51,9 @@ LoopShape loop_shape(const Scenario& s) {
 void fill_shared_disturbance(const Scenario& s, SharedDisturbance& out) {
   const LoopShape L = loop_shape(s);
   out.delta.resize(2 * L.N + 1);
-  out.delta[0] = s.disturbance(0.0).cwiseProduct(L.mask);
-  for (long k = 0; k < L.K; ++k)
-    for (int j = 0; j < L.S; ++j) {
-      const detail::PlantStepTimes t = detail::plant_step_times(k, j, L.S, L.T, L.h);
-      const std::size_t n = static_cast<std::size_t>(k) * static_cast<std::size_t>(L.S) + j;
-      out.delta[2 * n + 1] = s.disturbance(t.mid).cwiseProduct(L.mask);
-      out.delta[2 * n + 2] = s.disturbance(t.end).cwiseProduct(L.mask);
-    }
+  detail::for_each_disturbance_time(L.K, L.S, L.T, L.h, [&](std::size_t n, double t) {
+    out.delta[n] = s.disturbance(t).cwiseProduct(L.mask);
+  });
 }
 
 std::shared_ptr<const SharedDisturbance> make_shared_disturbance(const Scenario& s) {

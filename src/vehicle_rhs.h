@@ -4,6 +4,8 @@
 /// by the simulation and by the precomputed shared inputs (shared_inputs.h), so that both give
 /// the same bits. Internal to the library.
 
+#include <cstddef>
+
 #include "uuvtrack/rk4.h"
 #include "uuvtrack/signal.h"
 #include "uuvtrack/trajectory.h"
@@ -72,6 +74,22 @@ inline PlantStepTimes plant_step_times(long k, int j, int substeps, double perio
   const double start = static_cast<double>(k) * period + j * h;
   return {start, start + 0.5 * h,
           j + 1 == substeps ? static_cast<double>(k + 1) * period : start + h};
+}
+
+/// Calls f(n, t) for every time a run takes the disturbance, in order: n = 0 at t = 0, then
+/// n = 2 m + 1 and 2 m + 2 at the middle and end of plant step m (SharedDisturbance's index),
+/// for K control periods of S plant steps, period T and plant step h (s).
+template <typename F>
+void for_each_disturbance_time(long K, int S, double T, double h, const F& f) {
+  f(std::size_t{0}, 0.0);
+  for (long k = 0; k < K; ++k)
+    for (int j = 0; j < S; ++j) {
+      const PlantStepTimes t = plant_step_times(k, j, S, T, h);
+      const std::size_t m = static_cast<std::size_t>(k) * static_cast<std::size_t>(S) +
+                            static_cast<std::size_t>(j);
+      f(2 * m + 1, t.mid);
+      f(2 * m + 2, t.end);
+    }
 }
 
 }  // namespace uuvtrack::detail
