@@ -101,8 +101,9 @@ void BM_DisturbanceAndReferenceInputAsExpressions(benchmark::State& state) {
 }
 BENCHMARK(BM_DisturbanceAndReferenceInputAsExpressions);
 
-/// NTSMC's six fractional powers at once (fractional_powers.h) against six calls of std::pow,
-/// and the FDO's six cube roots against std::cbrt; one component is 0 (roll, outside the set).
+/// NTSMC's six fractional powers at once (fractional_powers.h), in each way this processor
+/// runs, against six calls of std::pow, and the FDO's six cube roots against std::cbrt; one
+/// component is 0 (roll, outside the set).
 const Vec6 kLawErrors = (Vec6() << 0.31, -2.2e-3, 4.1e-5, 0.0, -0.07, 1.3e-2).finished();
 template <typename F>
 void time_on_law_errors(benchmark::State& state, const F& f) {
@@ -112,19 +113,26 @@ void time_on_law_errors(benchmark::State& state, const F& f) {
     benchmark::DoNotOptimize(f(x));
   }
 }
-void BM_FractionalPowers(benchmark::State& state) {
+void BM_FractionalPowers(benchmark::State& state, VectorMath m) {
+  if (!vector_math_runs(m)) return state.SkipWithError("this processor lacks the instructions");
   const Vec6 y = Vec6::Constant(7.0 / 5.0);
-  time_on_law_errors(state, [&](const Vec6& x) { return abs_powers(x, y); });
+  time_on_law_errors(state, [&](const Vec6& x) { return abs_powers(x, y, m); });
 }
-BENCHMARK(BM_FractionalPowers);
+BENCHMARK_CAPTURE(BM_FractionalPowers, avx2, VectorMath::kAvx2);
+BENCHMARK_CAPTURE(BM_FractionalPowers, sse2, VectorMath::kSse2);
 void BM_FractionalPowersWithStdPow(benchmark::State& state) {
   time_on_law_errors(state, [](const Vec6& x) {
     return Vec6(x.unaryExpr([](double v) { return std::pow(std::abs(v), 7.0 / 5.0); }));
   });
 }
 BENCHMARK(BM_FractionalPowersWithStdPow);
-void BM_CubeRoots(benchmark::State& state) { time_on_law_errors(state, cube_roots); }
-BENCHMARK(BM_CubeRoots);
+void BM_CubeRoots(benchmark::State& state, VectorMath m) {
+  if (!vector_math_runs(m)) return state.SkipWithError("this processor lacks the instructions");
+  time_on_law_errors(state, [&](const Vec6& x) { return cube_roots(x, m); });
+}
+BENCHMARK_CAPTURE(BM_CubeRoots, avx2, VectorMath::kAvx2);
+BENCHMARK_CAPTURE(BM_CubeRoots, sse2, VectorMath::kSse2);
+BENCHMARK_CAPTURE(BM_CubeRoots, own_scalar, VectorMath::kScalar);
 void BM_CubeRootsWithStdCbrt(benchmark::State& state) {
   time_on_law_errors(state, [](const Vec6& x) {
     return Vec6(x.unaryExpr([](double v) { return std::cbrt(v); }));

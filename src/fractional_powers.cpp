@@ -3,72 +3,185 @@
 #include <cmath>
 #include <limits>
 
-#if defined(UUVTRACK_HAVE_LIBMVEC)
-#include <emmintrin.h>
+#include "uuvtrack/cube_root.h"
 
-// glibc's libmvec (GLIBC_2.22), two doubles per call in SSE registers: the x86-64 vector ABI's
-// names of exp and log ('b': SSE, 'N2': two lanes unmasked, 'v': a vector argument). Each
-// dispatches at load time to the best implementation the processor runs.
+#if defined(UUVTRACK_HAVE_LIBMVEC)
+#include <immintrin.h>
+
+// glibc's libmvec, by the x86-64 vector ABI's names: 'b' SSE2, 'd' AVX2; 'N2', 'N4' lanes,
+// unmasked; 'v' a vector argument. exp and log since GLIBC_2.22, cbrt since 2.35. The AVX2 ones
+// are declared, and called, only in functions compiled for AVX2, which run only on a processor
+// that has it (vector_math()). Its AVX-512 ones ('e', eight lanes: all six components in one
+// call) measured slower on this project's machine, an AMD EPYC: 42 against 26 ns for six
+// powers, 32 against 20 ns for six cube roots.
 extern "C" __m128d _ZGVbN2v_exp(__m128d x);
 extern "C" __m128d _ZGVbN2v_log(__m128d x);
-extern "C" __m128d _ZGVbN2v_cbrt(__m128d x);  // GLIBC_2.35
+extern "C" __m128d _ZGVbN2v_cbrt(__m128d x);
+#pragma GCC push_options
+#pragma GCC target("avx2")
+extern "C" __m256d _ZGVdN4v_exp(__m256d x);
+extern "C" __m256d _ZGVdN4v_log(__m256d x);
+extern "C" __m256d _ZGVdN4v_cbrt(__m256d x);
+#pragma GCC pop_options
 #endif
-
-#include "uuvtrack/cube_root.h"
 
 namespace uuvtrack {
 
 namespace {
 
-bool ordinary(double ax) {  // positive, normal and finite: exp(y log x) needs no care
-  return ax >= std::numeric_limits<double>::min() && ax <= std::numeric_limits<double>::max();
+constexpr double kSmallest = std::numeric_limits<double>::min();  // smallest normal
+constexpr double kLargest = std::numeric_limits<double>::max();
+
+// Each kernel takes the six components, passes those that are not ordinary (zero, subnormal,
+// infinite, NaN: 0 outside the DOF set) and the unused lanes in as 1, since a special value
+// sends a libmvec call down its slow path, and returns the bits of the components it did not
+// compute, which are then std::pow's (std::cbrt's).
+
+#if defined(UUVTRACK_HAVE_LIBMVEC)
+
+unsigned powers_sse2(const double* x, const double* y, double* out) {
+  const __m128d one = _mm_set1_pd(1.0), sign_bit = _mm_set1_pd(-0.0);
+  unsigned skipped = 0;
+  for (int i = 0; i < 6; i += 2) {
+    const __m128d a = _mm_andnot_pd(sign_bit, _mm_loadu_pd(x + i));
+    const __m128d ok =
+        _mm_and_pd(_mm_cmpge_pd(a, _mm_set1_pd(kSmallest)), _mm_cmple_pd(a, _mm_set1_pd(kLargest)));
+    const __m128d in = _mm_or_pd(_mm_and_pd(ok, a), _mm_andnot_pd(ok, one));
+    _mm_storeu_pd(out + i, _ZGVbN2v_exp(_mm_mul_pd(_ZGVbN2v_log(in), _mm_loadu_pd(y + i))));
+    skipped |= (~static_cast<unsigned>(_mm_movemask_pd(ok)) & 3u) << i;
+  }
+  return skipped;
+}
+
+unsigned cube_roots_sse2(const double* x, double* out) {
+  const __m128d one = _mm_set1_pd(1.0), sign_bit = _mm_set1_pd(-0.0);
+  unsigned skipped = 0;
+  for (int i = 0; i < 6; i += 2) {
+    const __m128d v = _mm_loadu_pd(x + i);
+    const __m128d a = _mm_andnot_pd(sign_bit, v);
+    const __m128d ok =
+        _mm_and_pd(_mm_cmpge_pd(a, _mm_set1_pd(kSmallest)), _mm_cmple_pd(a, _mm_set1_pd(kLargest)));
+    _mm_storeu_pd(out + i, _ZGVbN2v_cbrt(_mm_or_pd(_mm_and_pd(ok, v), _mm_andnot_pd(ok, one))));
+    skipped |= (~static_cast<unsigned>(_mm_movemask_pd(ok)) & 3u) << i;
+  }
+  return skipped;
+}
+
+/// Components i..i+3 of a six-vector, the lanes past the sixth 1.
+__attribute__((target("avx2"))) __m256d load_four(const double* v, int i) {
+  if (i == 0) return _mm256_loadu_pd(v);
+  return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(v + 4)), _mm_set1_pd(1.0), 1);
+}
+
+__attribute__((target("avx2"))) void store_four(double* out, int i, __m256d r) {
+  if (i == 0)
+    _mm256_storeu_pd(out, r);
+  else
+    _mm_storeu_pd(out + 4, _mm256_castpd256_pd128(r));
+}
+
+/// The lanes of `v` that are ordinary, as a mask, and `v` with the others replaced by 1.
+__attribute__((target("avx2"))) __m256d ordinary_or_one(__m256d v, unsigned& ok_bits) {
+  const __m256d a = _mm256_andnot_pd(_mm256_set1_pd(-0.0), v);
+  const __m256d ok = _mm256_and_pd(_mm256_cmp_pd(a, _mm256_set1_pd(kSmallest), _CMP_GE_OQ),
+                                   _mm256_cmp_pd(a, _mm256_set1_pd(kLargest), _CMP_LE_OQ));
+  ok_bits = static_cast<unsigned>(_mm256_movemask_pd(ok));
+  return _mm256_blendv_pd(_mm256_set1_pd(1.0), v, ok);
+}
+
+__attribute__((target("avx2"))) unsigned powers_avx2(const double* x, const double* y,
+                                                     double* out) {
+  unsigned skipped = 0;
+  for (int i = 0; i < 6; i += 4) {
+    unsigned ok = 0;
+    const __m256d a = _mm256_andnot_pd(_mm256_set1_pd(-0.0), ordinary_or_one(load_four(x, i), ok));
+    store_four(out, i, _ZGVdN4v_exp(_mm256_mul_pd(_ZGVdN4v_log(a), load_four(y, i))));
+    skipped |= (~ok & 15u) << i;
+  }
+  return skipped & 63u;
+}
+
+__attribute__((target("avx2"))) unsigned cube_roots_avx2(const double* x, double* out) {
+  unsigned skipped = 0;
+  for (int i = 0; i < 6; i += 4) {
+    unsigned ok = 0;
+    store_four(out, i, _ZGVdN4v_cbrt(ordinary_or_one(load_four(x, i), ok)));
+    skipped |= (~ok & 15u) << i;
+  }
+  return skipped & 63u;
+}
+
+#endif  // UUVTRACK_HAVE_LIBMVEC
+
+VectorMath widest_vector_math() {
+#if defined(UUVTRACK_HAVE_LIBMVEC)
+  __builtin_cpu_init();  // may run before the constructors that would otherwise do it
+  if (__builtin_cpu_supports("avx2")) return VectorMath::kAvx2;
+  return VectorMath::kSse2;  // part of x86-64
+#else
+  return VectorMath::kScalar;
+#endif
 }
 
 }  // namespace
 
-bool abs_powers_vectorized() {
-#if defined(UUVTRACK_HAVE_LIBMVEC)
-  return true;
-#else
-  return false;
-#endif
+VectorMath vector_math() {
+  static const VectorMath widest = widest_vector_math();
+  return widest;
 }
 
-Vec6 abs_powers(const Vec6& x, const Vec6& y) {
-#if defined(UUVTRACK_HAVE_LIBMVEC)
-  // Lanes that are not ordinary (0 outside the DOF set) go in as 1: a special value sends a
-  // vector call down its slow path. They are then std::pow's.
-  alignas(16) double ax[6], out[6];
-  for (int i = 0; i < 6; ++i) {
-    const double a = std::abs(x[i]);
-    ax[i] = ordinary(a) ? a : 1.0;
-  }
-  for (int i = 0; i < 6; i += 2) {
-    const __m128d ln = _ZGVbN2v_log(_mm_load_pd(ax + i));
-    _mm_store_pd(out + i, _ZGVbN2v_exp(_mm_mul_pd(ln, _mm_loadu_pd(y.data() + i))));
-  }
-  for (int i = 0; i < 6; ++i) {
-    const double a = std::abs(x[i]);
-    if (!ordinary(a)) out[i] = a == 0.0 && y[i] > 0.0 ? 0.0 : std::pow(a, y[i]);
-  }
-#else
-  double out[6];
-  for (int i = 0; i < 6; ++i) out[i] = std::pow(std::abs(x[i]), y[i]);
-#endif
-  return Vec6(out);
+bool vector_math_runs(VectorMath m) {
+  return static_cast<int>(m) <= static_cast<int>(vector_math());
 }
 
-Vec6 cube_roots(const Vec6& x) {
+const char* vector_math_name(VectorMath m) {
+  switch (m) {
+    case VectorMath::kAvx2:
+      return "avx2";
+    case VectorMath::kSse2:
+      return "sse2";
+    case VectorMath::kScalar:
+      break;
+  }
+  return "scalar";
+}
+
+Vec6 abs_powers(const Vec6& x, const Vec6& y) { return abs_powers(x, y, vector_math()); }
+
+Vec6 abs_powers(const Vec6& x, const Vec6& y, VectorMath m) {
+  Vec6 out;
+  unsigned skipped = 63u;
 #if defined(UUVTRACK_HAVE_LIBMVEC)
-  alignas(16) double in[6], out[6];
-  for (int i = 0; i < 6; ++i) in[i] = ordinary(std::abs(x[i])) ? x[i] : 1.0;  // as abs_powers
-  for (int i = 0; i < 6; i += 2) _mm_store_pd(out + i, _ZGVbN2v_cbrt(_mm_load_pd(in + i)));
-  for (int i = 0; i < 6; ++i)
-    if (!ordinary(std::abs(x[i]))) out[i] = x[i] == 0.0 ? x[i] : std::cbrt(x[i]);  // +-0: itself
-  return Vec6(out);
+  if (m == VectorMath::kAvx2)
+    skipped = powers_avx2(x.data(), y.data(), out.data());
+  else if (m == VectorMath::kSse2)
+    skipped = powers_sse2(x.data(), y.data(), out.data());
 #else
-  return x.unaryExpr([](double v) { return cube_root(v); });
+  (void)m;
 #endif
+  for (int i = 0; skipped != 0; ++i, skipped >>= 1) {
+    if (!(skipped & 1u)) continue;
+    const double a = std::abs(x[i]);
+    out[i] = a == 0.0 && y[i] > 0.0 ? 0.0 : std::pow(a, y[i]);
+  }
+  return out;
+}
+
+Vec6 cube_roots(const Vec6& x) { return cube_roots(x, vector_math()); }
+
+Vec6 cube_roots(const Vec6& x, VectorMath m) {
+  if (m == VectorMath::kScalar) return x.unaryExpr([](double v) { return cube_root(v); });
+  Vec6 out;
+  unsigned skipped = 63u;
+#if defined(UUVTRACK_HAVE_LIBMVEC)
+  if (m == VectorMath::kAvx2)
+    skipped = cube_roots_avx2(x.data(), out.data());
+  else if (m == VectorMath::kSse2)
+    skipped = cube_roots_sse2(x.data(), out.data());
+#endif
+  for (int i = 0; skipped != 0; ++i, skipped >>= 1)
+    if (skipped & 1u) out[i] = x[i] == 0.0 ? x[i] : std::cbrt(x[i]);  // +-0: itself
+  return out;
 }
 
 }  // namespace uuvtrack
