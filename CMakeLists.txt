@@ -92,8 +92,8 @@ if(UUVTRACK_LIBMVEC AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(${CMAKE_SOURCE_DIR}/src/fractional_powers.cpp PROPERTIES
                               COMPILE_DEFINITIONS UUVTRACK_HAVE_LIBMVEC=1)
 endif()
-# The observer's update is a loop over six components that GCC vectorizes when sqrt need not
-# set errno (nothing reads errno; the values are the same).
+# The observer's update takes square roots lane by lane (double_pair.h): single instructions
+# when sqrt need not set errno (nothing reads errno; the values are the same).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/fdo.cpp PROPERTIES COMPILE_OPTIONS
                             -fno-math-errno)
 target_compile_options(uuvtrack PRIVATE ${UUVTRACK_WARNINGS})

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "uuvtrack/cube_root.h"
+#include "uuvtrack/double_pair.h"
 #include "uuvtrack/fractional_powers.h"
 
 namespace uuvtrack {
@@ -21,22 +22,23 @@ void FiniteTimeDisturbanceObserver::reset(const Vec6& omega_e, DofSet dofs) {
 }
 
 void FiniteTimeDisturbanceObserver::update(const Vec6& omega_e, const Vec6& input, double dt) {
-  // Eq. 18 for the six components at once (those outside the DOF set are computed and
-  // dropped), with sig^(2/3)(x) = sign(x) cbrt(x)^2 (fractional_powers.h) and
-  // sig^(1/2)(x) = sign(x) sqrt(|x|)
+  // Eq. 18 for the six components at once, as three pairs (double_pair.h), with
+  // sig^(2/3)(x) = sign(x) cbrt(x)^2 (fractional_powers.h) and sig^(1/2)(x) = sign(x) sqrt(|x|);
+  // then Eq. 17 for the components in the DOF set (the others keep their zeros).
   const Vec6 e0 = z0_ - omega_e;
   const Vec6 cbrt_e0 = cube_roots(e0);
-  double xi0[6], xi1[6], xi2[6];
-  for (int i = 0; i < 6; ++i) {
-    xi0[i] = -gain0_[i] * sign(e0[i]) * cbrt_e0[i] * cbrt_e0[i] + z1_[i];
-    const double e1 = z1_[i] - xi0[i];
-    xi1[i] = -gain1_[i] * sign(e1) * std::sqrt(std::abs(e1)) + z2_[i];
-    xi2[i] = -gain2_[i] * sign(z2_[i] - xi1[i]);
-  }
-  for (int i : dofs_) {  // Eq. 17
-    z0_[i] += dt * (xi0[i] + input[i]);
-    z1_[i] += dt * xi1[i];
-    z2_[i] += dt * xi2[i];
+  const Vec6 dof_mask = dofs_.mask();
+  for (int k = 0; k < 3; ++k) {
+    const DoublePair z0 = pair_at(z0_, k), z1 = pair_at(z1_, k), z2 = pair_at(z2_, k);
+    const DoublePair c = pair_at(cbrt_e0, k);
+    const DoublePair xi0 = -pair_at(gain0_, k) * sign(pair_at(e0, k)) * c * c + z1;
+    const DoublePair e1 = z1 - xi0;
+    const DoublePair xi1 = -pair_at(gain1_, k) * sign(e1) * sqrt(abs(e1)) + z2;
+    const DoublePair xi2 = -pair_at(gain2_, k) * sign(z2 - xi1);
+    const MaskPair moves = in_set(dof_mask, k);
+    set_pair(z0_, k, moves ? z0 + dt * (xi0 + pair_at(input, k)) : z0);
+    set_pair(z1_, k, moves ? z1 + dt * xi1 : z1);
+    set_pair(z2_, k, moves ? z2 + dt * xi2 : z2);
   }
 }
 

@@ -17,12 +17,9 @@
 extern "C" __m128d _ZGVbN2v_exp(__m128d x);
 extern "C" __m128d _ZGVbN2v_log(__m128d x);
 extern "C" __m128d _ZGVbN2v_cbrt(__m128d x);
-#pragma GCC push_options
-#pragma GCC target("avx2")
-extern "C" __m256d _ZGVdN4v_exp(__m256d x);
-extern "C" __m256d _ZGVdN4v_log(__m256d x);
-extern "C" __m256d _ZGVdN4v_cbrt(__m256d x);
-#pragma GCC pop_options
+extern "C" __attribute__((target("avx2"))) __m256d _ZGVdN4v_exp(__m256d x);
+extern "C" __attribute__((target("avx2"))) __m256d _ZGVdN4v_log(__m256d x);
+extern "C" __attribute__((target("avx2"))) __m256d _ZGVdN4v_cbrt(__m256d x);
 #endif
 
 namespace uuvtrack {

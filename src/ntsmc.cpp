@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "uuvtrack/double_pair.h"
 #include "uuvtrack/fractional_powers.h"
 
 namespace uuvtrack {
@@ -24,24 +25,28 @@ Vec6 NtsmcController::compute(const TrackingError& e) {
     fdo_->reset(e.omega_e, e.dofs);  // z0(0) = omega_e(0), z1(0) = z2(0) = 0
     fdo_started_ = true;
   }
-  Vec6 a = Vec6::Zero();  // the commanded J M^-1 tau, m/s^2 and rad/s^2
+  // In three pairs of components (double_pair.h); those outside the DOF set keep s = 0, a = 0.
   // |omega_e|^r for every DOF at once (fractional_powers.h); sig^r(we) = sign(we) |we|^r and
-  // sig^(2-r)(we) = we^2 / sig^r(we)
+  // sig^(2-r)(we) = we^2 / sig^r(we).
   const Vec6 pow_r = abs_powers(e.omega_e, q_over_p_);
-  for (int i : e.dofs) {
-    const double we = e.omega_e[i];
-    s_[i] = e.eta_e[i] + gains_.k[i] * sign(we) * pow_r[i];  // Eq. 19
+  const Vec6 dof_mask = e.dofs.mask();
+  for (int k = 0; k < 3; ++k) {
+    const DoublePair surface = pair_at(e.eta_e, k) + pair_at(gains_.k, k) *
+                                                         sign(pair_at(e.omega_e, k)) *
+                                                         pair_at(pow_r, k);  // Eq. 19
+    set_pair(s_, k, in_set(dof_mask, k) ? surface : pair_at(s_, k));
   }
   const Vec6 pow_alpha = abs_powers(s_, gains_.alpha);  // |s|^alpha
-  for (int i : e.dofs) {
-    const double r = q_over_p_[i];
-    const double we = e.omega_e[i];
-    const double abs_we = std::abs(we);
-    const double sig_2_minus_r = abs_we > 0.0 ? we * abs_we / pow_r[i] : 0.0;
-    const double z1 = fdo_ ? fdo_->z1()[i] : 0.0;
-    const double equivalent = sig_2_minus_r / (r * gains_.k[i]) + z1 + e.Theta_e[i];  // Eq. 22
-    const double reaching = gains_.kappa[i] * (pow_alpha[i] * sign(s_[i]));         // Eq. 23
-    a[i] = -(equivalent + reaching);
+  const Vec6 z1 = fdo_ ? fdo_->z1() : Vec6::Zero();
+  Vec6 a;  // the commanded J M^-1 tau, m/s^2 and rad/s^2
+  for (int k = 0; k < 3; ++k) {
+    const DoublePair we = pair_at(e.omega_e, k), abs_we = abs(we), zero = {0.0, 0.0};
+    const DoublePair sig_2_minus_r = abs_we > zero ? we * abs_we / pair_at(pow_r, k) : zero;
+    const DoublePair equivalent = sig_2_minus_r / (pair_at(q_over_p_, k) * pair_at(gains_.k, k)) +
+                                  pair_at(z1, k) + pair_at(e.Theta_e, k);  // Eq. 22
+    const DoublePair reaching =
+        pair_at(gains_.kappa, k) * (pair_at(pow_alpha, k) * sign(pair_at(s_, k)));  // Eq. 23
+    set_pair(a, k, in_set(dof_mask, k) ? -(equivalent + reaching) : zero);
   }
   return e.force_for(a);
 }
