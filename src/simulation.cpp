@@ -179,9 +179,6 @@ bool Simulation::integrate_period(const Vec6& tau0, Attitude attitude) {
   Vec12 x_start = x_;
   Vec6 tau = tau0;
   Vec6 v_c = linear(current_.velocity_ned());
-  const auto plant = [&](const Vec12& x, const Vec6& delta) {
-    return detail::vehicle_rhs(plant_, attitude, x_start, x, tau, delta);
-  };
   const auto plant_in_current = [&](const Vec12& x, const Vec6& delta) {
     return detail::vehicle_rhs_in_current(plant_, attitude, x_start, x, tau, delta, v_c);
   };
@@ -216,7 +213,7 @@ bool Simulation::integrate_period(const Vec6& tau0, Attitude attitude) {
       current_.step(h_);
       v_c = linear(current_.velocity_ned());
     } else {
-      x_ = rk4_step_with_input(plant, x_, h_, delta_now_, delta_mid, delta_end);
+      x_ = plant_.rk4_step(attitude, x_, tau, delta_now_, delta_mid, delta_end, h_);
     }
     delta_now_ = delta_end;
     if (integrate_reference)

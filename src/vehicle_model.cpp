@@ -4,6 +4,8 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "uuvtrack/rk4.h"
+
 namespace uuvtrack {
 
 namespace {
@@ -247,6 +249,17 @@ Vec12 VehicleModel::state_derivative(const Attitude& a, const Vec6& nu, const Ve
   for (int i = 0; i < kMaxDofs; ++i)
     x_dot[6 + i] = m_inv_diag_[i] * ((tau[i] - f[i]) - g[i]) + j_inv_delta[i];
   return x_dot;
+}
+
+Vec12 VehicleModel::rk4_step(const Attitude& attitude, const Vec12& x, const Vec6& tau,
+                             const Vec6& delta_start, const Vec6& delta_mid,
+                             const Vec6& delta_end, double h) const {
+  const Vec6 eta = x.head<6>();
+  const auto f = [&](const Vec12& x_stage, const Vec6& delta) {
+    return state_derivative(Attitude(attitude, eta, x_stage.head<6>()), x_stage.tail<6>(), tau,
+                            delta);
+  };
+  return rk4_step_with_input(f, x, h, delta_start, delta_mid, delta_end);
 }
 
 Vec6 VehicleModel::Theta(const Attitude& a, const Vec6& nu) const {

@@ -131,6 +131,14 @@ class VehicleModel {
   Vec12 state_derivative(const Attitude& attitude, const Vec6& nu, const Vec6& tau,
                          const Vec6& delta) const;
 
+  /// One classical RK4 step h of the plant state x = [eta; nu] (attitude: x's), the force tau
+  /// held, delta given at the step's start, middle and end: rk4_step_with_input (rk4.h) over
+  /// state_derivative at each stage's Attitude(attitude, eta, eta_stage), the same bits, in one
+  /// function where the compiler inlines them.
+  Vec12 rk4_step(const Attitude& attitude, const Vec12& x, const Vec6& tau,
+                 const Vec6& delta_start, const Vec6& delta_mid, const Vec6& delta_end,
+                 double h) const;
+
   /// Eq. 13: Theta(eta, nu) = -J M^-1 [C nu + D nu + g] + J_dot nu, the inertial acceleration
   /// of a vehicle without force and disturbance.
   Vec6 Theta(const Attitude& attitude, const Vec6& nu) const;
