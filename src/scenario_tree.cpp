@@ -62,13 +62,24 @@ YAML::Node scenario_tree_file(const std::filesystem::path& path) {
                                       path.string(), path.parent_path());
 }
 
+namespace {
+
+Scenario load_tree(const YAML::Node& tree, const std::string& text, const std::string& origin) {
+  // No file is read: the tree is self-contained (a leftover relative path fails clearly).
+  return load_scenario_node(tree, text, origin, "/",
+                            [](const std::filesystem::path&) { return std::nullopt; });
+}
+
+}  // namespace
+
 Scenario scenario_from_tree(const YAML::Node& tree, const std::string& origin) {
   YAML::Emitter out;
   out << tree;
-  // No file is read: the tree is self-contained (a leftover relative path fails clearly).
-  // The text is kept (source_text), not parsed again.
-  return load_scenario_node(tree, std::string(out.c_str()) + "\n", origin, "/",
-                            [](const std::filesystem::path&) { return std::nullopt; });
+  return load_tree(tree, std::string(out.c_str()) + "\n", origin);  // kept, not parsed again
+}
+
+Scenario scenario_from_tree_without_text(const YAML::Node& tree, const std::string& origin) {
+  return load_tree(tree, "", origin);
 }
 
 Scenario load_scenario_file_with(const std::filesystem::path& path,

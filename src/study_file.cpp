@@ -355,7 +355,7 @@ Scenario study_run_scenario(const Study& study, const StudyRun& run, YAML::Node 
   const std::string origin = fmt::format("{} run {}", study.file, run.index);
   Scenario s;
   try {
-    s = scenario_from_tree(tree, origin);
+    s = scenario_from_tree_without_text(tree, origin);  // a run's scenario is not written
   } catch (const InputError& e) {
     std::string values;  // what this run set, to find the value the scenario refuses
     for (size_t k = 0; k < study.vary.size(); ++k)

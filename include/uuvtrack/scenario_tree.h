@@ -30,6 +30,10 @@ YAML::Node scenario_tree_file(const std::filesystem::path& path);
 /// `source_text`, copied into output folders, is the tree's YAML). `origin` names it in
 /// messages.
 Scenario scenario_from_tree(const YAML::Node& tree, const std::string& origin);
+/// The same without `source_text` (empty): for a scenario that is run and never written, as a
+/// study's runs are. Emitting the tree's YAML took a quarter of a study's work per run outside
+/// the simulation.
+Scenario scenario_from_tree_without_text(const YAML::Node& tree, const std::string& origin);
 
 /// A scenario file with `--set KEY=VALUE` assignments applied (none: the file as it is,
 /// loaded exactly as load_scenario_file does).
