@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "uuvtrack/shared_inputs.h"
 #include "vehicle_rhs.h"
 
 namespace uuvtrack {
@@ -41,7 +42,7 @@ std::size_t shared_oscillators_bytes(const SimulationOptions& o, std::size_t fre
 std::shared_ptr<const SharedOscillators> make_shared_oscillators(const Scenario& s) {
   const std::optional<std::vector<double>> w = oscillator_frequencies(s.disturbance);
   const SimulationOptions& o = s.simulation;
-  if (!w || w->empty() || static_cast<double>(o.control_steps()) * o.substeps() >= 1e9 ||
+  if (!w || w->empty() || !plant_steps_tabulable(o) ||
       shared_oscillators_bytes(o, w->size()) > kOscillatorsLimitBytes)
     return nullptr;
   auto out = std::make_shared<SharedOscillators>();

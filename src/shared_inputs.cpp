@@ -23,9 +23,13 @@ std::size_t shared_inputs_bytes(const SimulationOptions& o, bool reference, bool
   return bytes;
 }
 
+bool plant_steps_tabulable(const SimulationOptions& o) {
+  return static_cast<double>(o.control_steps()) * o.substeps() < 1e9;
+}
+
 bool shared_inputs_fit(const SimulationOptions& o, bool reference, bool disturbance) {
-  const double steps = static_cast<double>(o.control_steps()) * o.substeps();
-  return steps < 1e9 && shared_inputs_bytes(o, reference, disturbance) <= kSharedInputsLimitBytes;
+  return plant_steps_tabulable(o) &&
+         shared_inputs_bytes(o, reference, disturbance) <= kSharedInputsLimitBytes;
 }
 
 namespace {

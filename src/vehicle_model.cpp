@@ -191,7 +191,6 @@ Vec6 VehicleModel::coriolis_damping_force(const Vec6& nu, const Vec6& nu_r) cons
   return masked(f);
 }
 
-
 Vec6 VehicleModel::nu_dot(const Attitude& a, const Vec6& nu, const Vec6& tau,
                           const Vec6& delta) const {
   // M^-1 tau_delta = M^-1 M J^-1 delta = J^-1 delta
@@ -209,6 +208,31 @@ Vec6 VehicleModel::nu_dot(const Attitude& a, const Vec6& nu, const Vec6& nu_r, c
          J_inv_times(a, delta);
 }
 
+void VehicleModel::paper_forces(const Attitude& a, const Vec6& nu, double (&f)[6],
+                                double (&g)[6]) const {
+  // coriolis_force, add_damping and restoring for a diagonal M and D_L with phi = 0, their
+  // operations in their order (the same bits)
+  const double st = a.st, ct = a.ct;
+  const double u = nu[0], v = nu[1], w = nu[2], p = nu[3], q = nu[4], r = nu[5];
+  double m[6];  // M nu
+  for (int i = 0; i < kMaxDofs; ++i) m[i] = m_diag_[i] * nu[i];
+  f[0] = q * m[2] - r * m[1];  // C(nu) nu
+  f[1] = r * m[0] - p * m[2];
+  f[2] = p * m[1] - q * m[0];
+  f[3] = (v * m[2] - w * m[1]) + (q * m[5] - r * m[4]);
+  f[4] = (w * m[0] - u * m[2]) + (r * m[3] - p * m[5]);
+  f[5] = (u * m[1] - v * m[0]) + (p * m[4] - q * m[3]);
+  for (int i = 0; i < kMaxDofs; ++i)  // + D(nu) nu
+    f[i] += (d_lin_diag_[i] + D_quadratic_[i] * std::abs(nu[i])) * nu[i];
+  const double net = p_.W - p_.B;  // N, positive when heavy
+  g[0] = net * st;
+  g[1] = 0.0;
+  g[2] = -net * ct;
+  g[3] = -gm_[1] * ct;
+  g[4] = gm_[2] * st + gm_[0] * ct;
+  g[5] = -gm_[1] * st;
+}
+
 Vec12 VehicleModel::state_derivative(const Attitude& a, const Vec6& nu, const Vec6& tau,
                                      const Vec6& delta) const {
   Vec12 x_dot;
@@ -220,26 +244,15 @@ Vec12 VehicleModel::state_derivative(const Attitude& a, const Vec6& nu, const Ve
   // M^-1 (tau - (C nu + D nu) - g) + J^-1 delta, each operation as those functions do it (the
   // same bits) in one straight line that stays in registers.
   const double st = a.st, ct = a.ct, sp = a.sp, cp = a.cp;
-  const double u = nu[0], v = nu[1], w = nu[2], p = nu[3], q = nu[4], r = nu[5];
+  const double u = nu[0], v = nu[1], w = nu[2], q = nu[4], r = nu[5];
   x_dot[0] = cp * ct * u - sp * v + cp * st * w;
   x_dot[1] = sp * ct * u + cp * v + sp * st * w;
   x_dot[2] = -st * u + ct * w;
   x_dot[3] = 0.0;
   x_dot[4] = q;
   x_dot[5] = r / ct;
-  double m[6];  // M nu
-  for (int i = 0; i < kMaxDofs; ++i) m[i] = m_diag_[i] * nu[i];
-  double f[6] = {q * m[2] - r * m[1],  // C(nu) nu (coriolis_force)
-                 r * m[0] - p * m[2],
-                 p * m[1] - q * m[0],
-                 (v * m[2] - w * m[1]) + (q * m[5] - r * m[4]),
-                 (w * m[0] - u * m[2]) + (r * m[3] - p * m[5]),
-                 (u * m[1] - v * m[0]) + (p * m[4] - q * m[3])};
-  for (int i = 0; i < kMaxDofs; ++i)  // + D(nu) nu (add_damping)
-    f[i] += (d_lin_diag_[i] + D_quadratic_[i] * std::abs(nu[i])) * nu[i];
-  const double net = p_.W - p_.B;  // restoring(), phi = 0
-  const double g[6] = {net * st, 0.0, -net * ct, -gm_[1] * ct, gm_[2] * st + gm_[0] * ct,
-                       -gm_[1] * st};
+  double f[6], g[6];
+  paper_forces(a, nu, f, g);
   const double j_inv_delta[6] = {cp * ct * delta[0] + sp * ct * delta[1] - st * delta[2],
                                  -sp * delta[0] + cp * delta[1],
                                  cp * st * delta[0] + sp * st * delta[1] + ct * delta[2],
@@ -273,20 +286,9 @@ Vec6 VehicleModel::paper_theta(const Attitude& a, const Vec6& nu) const {
   // coriolis_damping, restoring, M_inv_times and J_dot_times do it with phi = 0 (the same
   // bits), in one straight line.
   const double st = a.st, ct = a.ct, sp = a.sp, cp = a.cp;
-  const double u = nu[0], v = nu[1], w = nu[2], p = nu[3], q = nu[4], r = nu[5];
-  double m[6];  // M nu
-  for (int i = 0; i < kMaxDofs; ++i) m[i] = m_diag_[i] * nu[i];
-  double f[6] = {q * m[2] - r * m[1],  // C(nu) nu
-                 r * m[0] - p * m[2],
-                 p * m[1] - q * m[0],
-                 (v * m[2] - w * m[1]) + (q * m[5] - r * m[4]),
-                 (w * m[0] - u * m[2]) + (r * m[3] - p * m[5]),
-                 (u * m[1] - v * m[0]) + (p * m[4] - q * m[3])};
-  for (int i = 0; i < kMaxDofs; ++i)  // + D(nu) nu
-    f[i] += (d_lin_diag_[i] + D_quadratic_[i] * std::abs(nu[i])) * nu[i];
-  const double net = p_.W - p_.B;
-  const double g[6] = {net * st, 0.0, -net * ct, -gm_[1] * ct, gm_[2] * st + gm_[0] * ct,
-                       -gm_[1] * st};
+  const double u = nu[0], v = nu[1], w = nu[2], q = nu[4], r = nu[5];
+  double f[6], g[6];
+  paper_forces(a, nu, f, g);
   double acc[6];  // -M^-1 (C nu + D nu + g)
   for (int i = 0; i < kMaxDofs; ++i) acc[i] = -(m_inv_diag_[i] * (f[i] + g[i]));
   // J(eta) acc

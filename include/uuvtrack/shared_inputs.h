@@ -27,9 +27,9 @@ namespace uuvtrack {
 /// N = K substeps; masked to the DOF set.
 struct SharedReference {
   std::vector<ReferenceSample> sample;  ///< at control instants
-  std::vector<Vec6> nu_d;               ///< Eq. 11 nu_d at control instants (empty for a trajectory)
-  std::vector<Vec6> eta_d;              ///< eta_d at plant instants
-  std::vector<unsigned char> finite;    ///< at plant instants: the reference state is finite
+  std::vector<Vec6> nu_d;             ///< Eq. 11 nu_d at control instants (empty for a trajectory)
+  std::vector<Vec6> eta_d;            ///< eta_d at plant instants
+  std::vector<unsigned char> finite;  ///< at plant instants: the reference state is finite
 };
 
 /// delta at plant instant n is delta[2n], at the middle of plant step n delta[2n + 1]; masked.
@@ -45,6 +45,9 @@ struct SharedInputs {
   std::shared_ptr<const SharedOscillators> oscillators;
 };
 
+/// Whether a run of these options has fewer than 1e9 plant steps: a table indexed by them
+/// (shared inputs, oscillators) is sized by that count, which must not overflow.
+bool plant_steps_tabulable(const SimulationOptions& o);
 /// The memory that shared inputs of these options take, bytes.
 std::size_t shared_inputs_bytes(const SimulationOptions& o, bool reference, bool disturbance);
 /// Whether they are small enough to hold (at most 512 MiB): longer runs compute their inputs

@@ -161,6 +161,10 @@ class VehicleModel {
   /// C nu + D nu (no current), and g, not masked: for nu_dot and Theta, whose M^-1 masks them.
   Vec6 coriolis_damping(const Vec6& nu) const;
   Vec6 restoring(const Attitude& attitude) const;
+  /// C(nu) nu + D(nu) nu (f) and g (g) for the paper's vehicle, as coriolis_damping and
+  /// restoring compute them (the same bits): state_derivative's and paper_theta's shared part.
+  void paper_forces(const Attitude& attitude, const Vec6& nu, double (&f)[6],
+                    double (&g)[6]) const;
   /// Theta for the paper's vehicle (diagonal, roll held): the general formula's bits.
   Vec6 paper_theta(const Attitude& attitude, const Vec6& nu) const;
   /// f += D(nu_r) nu_r.
@@ -178,8 +182,8 @@ class VehicleModel {
   Mat6 D_L_;    ///< D_L on the DOF set
   Vec6 D_quadratic_;
   bool diagonal_ = false;
-  Vec6 m_diag_, m_inv_diag_, d_lin_diag_;
-  Vec3 gm_;  ///< W r_G - B r_B, N m: the restoring moments' arms  ///< the diagonals, for the diagonal hot path
+  Vec6 m_diag_, m_inv_diag_, d_lin_diag_;  ///< the diagonals, for the diagonal hot path
+  Vec3 gm_;  ///< W r_G - B r_B, N m: the restoring moments' arms
 };
 
 }  // namespace uuvtrack
