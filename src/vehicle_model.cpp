@@ -208,10 +208,11 @@ Vec6 VehicleModel::nu_dot(const Attitude& a, const Vec6& nu, const Vec6& nu_r, c
          J_inv_times(a, delta);
 }
 
-void VehicleModel::paper_forces(const Attitude& a, const Vec6& nu, double (&f)[6],
-                                double (&g)[6]) const {
+[[gnu::always_inline]] inline void VehicleModel::paper_forces(const Attitude& a, const Vec6& nu,
+                                                              double (&f)[6],
+                                                              double (&g)[6]) const {
   // coriolis_force, add_damping and restoring for a diagonal M and D_L with phi = 0, their
-  // operations in their order (the same bits)
+  // operations in their order (the same bits); inlined into its two callers, the hot loop's
   const double st = a.st, ct = a.ct;
   const double u = nu[0], v = nu[1], w = nu[2], p = nu[3], q = nu[4], r = nu[5];
   double m[6];  // M nu
