@@ -13,7 +13,8 @@
 // are declared, and called, only in functions compiled for AVX2, which run only on a processor
 // that has it (vector_math()). Its AVX-512 ones ('e', eight lanes: all six components in one
 // call) measured slower on this project's machine, an AMD EPYC: 42 against 26 ns for six
-// powers, 32 against 20 ns for six cube roots.
+// powers, 32 against 20 ns for six cube roots with masked loads, and no faster from aligned
+// buffers.
 extern "C" __m128d _ZGVbN2v_exp(__m128d x);
 extern "C" __m128d _ZGVbN2v_log(__m128d x);
 extern "C" __m128d _ZGVbN2v_cbrt(__m128d x);
