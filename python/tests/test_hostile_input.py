@@ -22,7 +22,9 @@ BUILD_PYTHON = Path(uuvtrack.__file__).resolve().parent.parent
 def test_ctrl_c_during_run_returns_within_a_second(tmp_path):
     # A 3000 s horizon: several seconds of simulation, of which Ctrl-C is sent after 0.5 s.
     script = textwrap.dedent(f"""
-        import sys
+        import signal, sys
+        # Ctrl-C raises KeyboardInterrupt even where SIGINT came in ignored (a background job)
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         sys.path[:0] = {[str(BUILD_PYTHON), str(Path(__file__).parent)]!r}
         import bindings_support, uuvtrack
         scenario = bindings_support.paper_dict(1, horizon=3000.0)

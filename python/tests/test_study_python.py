@@ -83,13 +83,19 @@ def test_dict_study_and_bad_input(tmp_path):
 
 
 def test_ctrl_c_stops_the_study(tmp_path):
-    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
-    started = time.perf_counter()
-    timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        uuvtrack.study(STUDY, runs=2000, set=["simulation.horizon=5"], out=tmp_path / "cut")
-    timer.cancel()
-    assert time.perf_counter() - started < 30
-    # The rows written so far stay, and the study can be resumed (here: a few more rows).
-    lines = (tmp_path / "cut" / "runs.csv").read_text().splitlines()
-    assert 1 <= len(lines) < 6001
+    # Python's Ctrl-C handler even where the runner started with SIGINT ignored (a background
+    # job of a shell without job control: Python then installs none, and no Ctrl-C arrives)
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+        started = time.perf_counter()
+        timer.start()
+        with pytest.raises(KeyboardInterrupt):
+            uuvtrack.study(STUDY, runs=2000, set=["simulation.horizon=5"], out=tmp_path / "cut")
+        timer.cancel()
+        assert time.perf_counter() - started < 30
+        # The rows written so far stay, and the study can be resumed (here: a few more rows).
+        lines = (tmp_path / "cut" / "runs.csv").read_text().splitlines()
+        assert 1 <= len(lines) < 6001
+    finally:
+        signal.signal(signal.SIGINT, previous)
