@@ -16,7 +16,8 @@ FiniteTimeDisturbanceObserver::FiniteTimeDisturbanceObserver(const FdoGains& gai
 
 void FiniteTimeDisturbanceObserver::reset(const Vec6& omega_e, DofSet dofs) {
   dofs_ = dofs;
-  z0_ = omega_e.cwiseProduct(dofs.mask());
+  dof_mask_ = dofs.mask();
+  z0_ = omega_e.cwiseProduct(dof_mask_);
   z1_.setZero();
   z2_.setZero();
 }
@@ -27,7 +28,6 @@ void FiniteTimeDisturbanceObserver::update(const Vec6& omega_e, const Vec6& inpu
   // then Eq. 17 for the components in the DOF set (the others keep their zeros).
   const Vec6 e0 = z0_ - omega_e;
   const Vec6 cbrt_e0 = cube_roots(e0);
-  const Vec6 dof_mask = dofs_.mask();
   for (int k = 0; k < 3; ++k) {
     const DoublePair z0 = pair_at(z0_, k), z1 = pair_at(z1_, k), z2 = pair_at(z2_, k);
     const DoublePair c = pair_at(cbrt_e0, k);
@@ -35,7 +35,7 @@ void FiniteTimeDisturbanceObserver::update(const Vec6& omega_e, const Vec6& inpu
     const DoublePair e1 = z1 - xi0;
     const DoublePair xi1 = -pair_at(gain1_, k) * sign(e1) * sqrt(abs(e1)) + z2;
     const DoublePair xi2 = -pair_at(gain2_, k) * sign(z2 - xi1);
-    const MaskPair moves = in_set(dof_mask, k);
+    const MaskPair moves = in_set(dof_mask_, k);
     set_pair(z0_, k, moves ? z0 + dt * (xi0 + pair_at(input, k)) : z0);
     set_pair(z1_, k, moves ? z1 + dt * xi1 : z1);
     set_pair(z2_, k, moves ? z2 + dt * xi2 : z2);

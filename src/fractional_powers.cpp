@@ -37,30 +37,32 @@ constexpr double kLargest = std::numeric_limits<double>::max();
 
 #if defined(UUVTRACK_HAVE_LIBMVEC)
 
+/// The lanes of `v` that are ordinary, as a mask, and `v` with the others replaced by 1.
+__m128d ordinary_or_one(__m128d v, unsigned& ok_bits) {
+  const __m128d a = _mm_andnot_pd(_mm_set1_pd(-0.0), v);
+  const __m128d ok =
+      _mm_and_pd(_mm_cmpge_pd(a, _mm_set1_pd(kSmallest)), _mm_cmple_pd(a, _mm_set1_pd(kLargest)));
+  ok_bits = static_cast<unsigned>(_mm_movemask_pd(ok));
+  return _mm_or_pd(_mm_and_pd(ok, v), _mm_andnot_pd(ok, _mm_set1_pd(1.0)));
+}
+
 unsigned powers_sse2(const double* x, const double* y, double* out) {
-  const __m128d one = _mm_set1_pd(1.0), sign_bit = _mm_set1_pd(-0.0);
   unsigned skipped = 0;
   for (int i = 0; i < 6; i += 2) {
-    const __m128d a = _mm_andnot_pd(sign_bit, _mm_loadu_pd(x + i));
-    const __m128d ok =
-        _mm_and_pd(_mm_cmpge_pd(a, _mm_set1_pd(kSmallest)), _mm_cmple_pd(a, _mm_set1_pd(kLargest)));
-    const __m128d in = _mm_or_pd(_mm_and_pd(ok, a), _mm_andnot_pd(ok, one));
-    _mm_storeu_pd(out + i, _ZGVbN2v_exp(_mm_mul_pd(_ZGVbN2v_log(in), _mm_loadu_pd(y + i))));
-    skipped |= (~static_cast<unsigned>(_mm_movemask_pd(ok)) & 3u) << i;
+    unsigned ok = 0;
+    const __m128d a = _mm_andnot_pd(_mm_set1_pd(-0.0), ordinary_or_one(_mm_loadu_pd(x + i), ok));
+    _mm_storeu_pd(out + i, _ZGVbN2v_exp(_mm_mul_pd(_ZGVbN2v_log(a), _mm_loadu_pd(y + i))));
+    skipped |= (~ok & 3u) << i;
   }
   return skipped;
 }
 
 unsigned cube_roots_sse2(const double* x, double* out) {
-  const __m128d one = _mm_set1_pd(1.0), sign_bit = _mm_set1_pd(-0.0);
   unsigned skipped = 0;
   for (int i = 0; i < 6; i += 2) {
-    const __m128d v = _mm_loadu_pd(x + i);
-    const __m128d a = _mm_andnot_pd(sign_bit, v);
-    const __m128d ok =
-        _mm_and_pd(_mm_cmpge_pd(a, _mm_set1_pd(kSmallest)), _mm_cmple_pd(a, _mm_set1_pd(kLargest)));
-    _mm_storeu_pd(out + i, _ZGVbN2v_cbrt(_mm_or_pd(_mm_and_pd(ok, v), _mm_andnot_pd(ok, one))));
-    skipped |= (~static_cast<unsigned>(_mm_movemask_pd(ok)) & 3u) << i;
+    unsigned ok = 0;
+    _mm_storeu_pd(out + i, _ZGVbN2v_cbrt(ordinary_or_one(_mm_loadu_pd(x + i), ok)));
+    skipped |= (~ok & 3u) << i;
   }
   return skipped;
 }

@@ -29,12 +29,15 @@ Vec6 NtsmcController::compute(const TrackingError& e) {
   // |omega_e|^r for every DOF at once (fractional_powers.h); sig^r(we) = sign(we) |we|^r and
   // sig^(2-r)(we) = we^2 / sig^r(we).
   const Vec6 pow_r = abs_powers(e.omega_e, q_over_p_);
-  const Vec6 dof_mask = e.dofs.mask();
+  if (!(e.dofs == mask_dofs_)) {
+    mask_dofs_ = e.dofs;
+    dof_mask_ = e.dofs.mask();
+  }
   for (int k = 0; k < 3; ++k) {
     const DoublePair surface = pair_at(e.eta_e, k) + pair_at(gains_.k, k) *
                                                          sign(pair_at(e.omega_e, k)) *
                                                          pair_at(pow_r, k);  // Eq. 19
-    set_pair(s_, k, in_set(dof_mask, k) ? surface : pair_at(s_, k));
+    set_pair(s_, k, in_set(dof_mask_, k) ? surface : pair_at(s_, k));
   }
   const Vec6 pow_alpha = abs_powers(s_, gains_.alpha);  // |s|^alpha
   const Vec6 z1 = fdo_ ? fdo_->z1() : Vec6::Zero();
@@ -46,7 +49,7 @@ Vec6 NtsmcController::compute(const TrackingError& e) {
                                   pair_at(z1, k) + pair_at(e.Theta_e, k);  // Eq. 22
     const DoublePair reaching =
         pair_at(gains_.kappa, k) * (pair_at(pow_alpha, k) * sign(pair_at(s_, k)));  // Eq. 23
-    set_pair(a, k, in_set(dof_mask, k) ? -(equivalent + reaching) : zero);
+    set_pair(a, k, in_set(dof_mask_, k) ? -(equivalent + reaching) : zero);
   }
   return e.force_for(a);
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "uuvtrack/rk4.h"
+#include "vehicle_rhs.h"
 
 namespace uuvtrack {
 
@@ -270,8 +271,7 @@ Vec12 VehicleModel::rk4_step(const Attitude& attitude, const Vec12& x, const Vec
                              const Vec6& delta_end, double h) const {
   const Vec6 eta = x.head<6>();
   const auto f = [&](const Vec12& x_stage, const Vec6& delta) {
-    return state_derivative(Attitude(attitude, eta, x_stage.head<6>()), x_stage.tail<6>(), tau,
-                            delta);
+    return detail::vehicle_rhs(*this, attitude, eta, x_stage, tau, delta);
   };
   return rk4_step_with_input(f, x, h, delta_start, delta_mid, delta_end);
 }

@@ -21,10 +21,10 @@ inline Vec12 stack(const Vec6& a, const Vec6& b) {
 
 /// The vehicle's kinematics and kinetics with tau held: [eta_dot; nu_dot]. Used for the plant
 /// (with delta) and for the Eq. 11 reference (delta = 0). `base` is the attitude at the step's
-/// start state x_base (RK stages are near it).
-inline Vec12 vehicle_rhs(const VehicleModel& model, const Attitude& base, const Vec12& x_base,
+/// start pose eta_base (RK stages are near it).
+inline Vec12 vehicle_rhs(const VehicleModel& model, const Attitude& base, const Vec6& eta_base,
                          const Vec12& x, const Vec6& tau, const Vec6& delta) {
-  const Attitude a(base, x_base.head<6>(), x.head<6>());
+  const Attitude a(base, eta_base, x.head<6>());
   return model.state_derivative(a, x.tail<6>(), tau, delta);
 }
 
@@ -45,10 +45,10 @@ inline Vec12 vehicle_rhs_in_current(const VehicleModel& model, const Attitude& b
 inline void eq11_reference_step(const VehicleModel& model, const VectorSignal& tau_d,
                                 const Vec6& mask, double h, double t_mid, double t_next,
                                 Vec12& x_d, Vec6& tau_d_now) {
-  const Vec12 x_d_start = x_d;
-  const Attitude attitude_d(x_d_start.head<6>());
+  const Vec6 eta_d_start = x_d.head<6>();
+  const Attitude attitude_d(eta_d_start);
   const auto rhs = [&](const Vec12& x, const Vec6& tau) {
-    return vehicle_rhs(model, attitude_d, x_d_start, x, tau, Vec6::Zero());
+    return vehicle_rhs(model, attitude_d, eta_d_start, x, tau, Vec6::Zero());
   };
   const Vec6 tau_d_mid = tau_d(t_mid).cwiseProduct(mask);
   const Vec6 tau_d_end = tau_d(t_next).cwiseProduct(mask);

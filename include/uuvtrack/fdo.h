@@ -38,6 +38,7 @@ class FiniteTimeDisturbanceObserver {
   Vec6 gain0_, gain1_, gain2_;  ///< beta1 L^(1/3), beta2 L^(1/2), beta3 L
   Vec6 z0_ = Vec6::Zero(), z1_ = Vec6::Zero(), z2_ = Vec6::Zero();
   DofSet dofs_ = DofSet::all();
+  Vec6 dof_mask_ = Vec6::Ones();  ///< dofs_.mask(), kept for the update
 };
 
 /// The registry's `fdo` section {beta1, beta2, beta3, L}, and its gains from gain values.

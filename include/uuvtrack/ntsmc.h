@@ -36,6 +36,8 @@ class NtsmcController final : public Controller {
   Vec6 q_over_p_;
   std::optional<FiniteTimeDisturbanceObserver> fdo_;
   bool fdo_started_ = false;
+  DofSet mask_dofs_ = DofSet::all();  ///< the DOF set of the last tracking error
+  Vec6 dof_mask_ = Vec6::Ones();      ///< mask_dofs_.mask(), rebuilt when the set changes
 };
 
 /// The `ntsmc` section's gains from a controller's gain values.
