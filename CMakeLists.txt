@@ -96,6 +96,11 @@ endif()
 # when sqrt need not set errno (nothing reads errno; the values are the same).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/fdo.cpp PROPERTIES COMPILE_OPTIONS
                             -fno-math-errno)
+# Four-double vectors (plant_lanes.h) passed between its inlined functions: GCC warns that,
+# built without AVX, their calling convention differs from an AVX build's. Nothing outside the
+# file calls those functions, so the difference cannot matter.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/plant_lanes.cpp PROPERTIES COMPILE_OPTIONS
+                            -Wno-psabi)
 target_compile_options(uuvtrack PRIVATE ${UUVTRACK_WARNINGS})
 
 add_executable(uuvtrack_cli apps/uuvtrack.cpp apps/progress.cpp apps/figures.cpp

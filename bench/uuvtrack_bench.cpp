@@ -13,6 +13,7 @@
 #include "uuvtrack/builtin.h"
 #include "uuvtrack/disturbance_oscillators.h"
 #include "uuvtrack/fractional_powers.h"
+#include "uuvtrack/plant_lanes.h"
 #include "uuvtrack/scenario_loader.h"
 #include "uuvtrack/shared_inputs.h"
 #include "uuvtrack/simulation.h"
@@ -66,6 +67,55 @@ void BM_PlantRightHandSide(benchmark::State& state, bool six_dof) {
 }
 BENCHMARK_CAPTURE(BM_PlantRightHandSide, paper_5dof, false);
 BENCHMARK_CAPTURE(BM_PlantRightHandSide, full_6dof, true);
+
+/// One RK4 plant step of the paper's vehicle (condition 1's step, 1 ms), per run: alone
+/// (VehicleModel::rk4_step), or four runs at once in vector lanes (plant_lanes.h), SSE2 or the
+/// widest build; the lanes' time is divided by four.
+PlantStepInputs sample_plant_step() {
+  PlantStepInputs s;
+  s.x << sample_eta(false), sample_nu(false);
+  s.attitude = Attitude(Vec6(s.x.head<6>()));
+  const Vec6 mask = DofSet::paper().mask();
+  s.tau = 20.0 * mask;
+  s.delta_start = 0.1 * mask;
+  s.delta_mid = 0.11 * mask;
+  s.delta_end = 0.12 * mask;
+  return s;
+}
+
+void BM_PlantStep(benchmark::State& state) {
+  const VehicleModel model(vehicle(false));
+  PlantStepInputs s = sample_plant_step();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s.x);
+    const Vec12 x = model.rk4_step(s.attitude, s.x, s.tau, s.delta_start, s.delta_mid,
+                                   s.delta_end, 1e-3);
+    benchmark::DoNotOptimize(x);
+  }
+}
+BENCHMARK(BM_PlantStep);
+
+void BM_PlantStepInLanes(benchmark::State& state, bool widest) {
+  const VehicleModel model(vehicle(false));
+  PlantLanes lanes;
+  lanes.use_widest(widest);
+  PlantStepInputs in[kRunLanes];
+  for (int l = 0; l < kRunLanes; ++l) {
+    lanes.set_vehicle(l, model);
+    in[l] = sample_plant_step();
+  }
+  Vec12 x[kRunLanes];
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(in[0].x);
+    lanes.rk4_step(in, 1e-3, x);
+    benchmark::DoNotOptimize(x[0]);
+  }
+  state.counters["per_run"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * kRunLanes,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK_CAPTURE(BM_PlantStepInLanes, sse2, false);
+BENCHMARK_CAPTURE(BM_PlantStepInLanes, widest, true);
 
 /// delta(t) and tau_d(t) of a scenario at successive times 1 ms apart.
 void time_signals(benchmark::State& state, const Scenario& s) {

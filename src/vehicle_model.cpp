@@ -11,17 +11,6 @@ namespace uuvtrack {
 
 namespace {
 
-/// sin and cos of a + d from those of a, for |d| <= 0.01: the series below are exact to double
-/// precision there (the first omitted terms are below 3e-21).
-void rotate_small(double s, double c, double d, double& s_out, double& c_out) {
-  const double d2 = d * d;
-  const double cos_d = 1.0 - d2 * (1.0 / 2) * (1.0 - d2 * (1.0 / 12) * (1.0 - d2 * (1.0 / 30)));
-  const double sin_d =
-      d * (1.0 - d2 * (1.0 / 6) * (1.0 - d2 * (1.0 / 20) * (1.0 - d2 * (1.0 / 42))));
-  s_out = s * cos_d + c * sin_d;
-  c_out = c * cos_d - s * sin_d;
-}
-
 Mat3 skew(const Vec3& a) {
   Mat3 s;
   s << 0, -a[2], a[1], a[2], 0, -a[0], -a[1], a[0], 0;
@@ -101,6 +90,14 @@ VehicleModel::VehicleModel(const VehicleParameters& parameters)
   d_lin_diag_ = D_L_.diagonal();
   for (int i = 0; i < kMaxDofs; ++i) m_inv_diag_[i] = mask_[i] > 0 ? 1.0 / m_diag_[i] : 0.0;
   if (diagonal_) M_inv_ = m_inv_diag_.asDiagonal();
+  for (int i = 0; i < kMaxDofs; ++i) {
+    paper_.m[i] = m_diag_[i];
+    paper_.m_inv[i] = m_inv_diag_[i];
+    paper_.d_lin[i] = d_lin_diag_[i];
+    paper_.d_quad[i] = D_quadratic_[i];
+  }
+  paper_.net = p_.W - p_.B;
+  for (int i = 0; i < 3; ++i) paper_.gm[i] = gm_[i];
 }
 
 Mat6 VehicleModel::M_RB() const {
@@ -209,60 +206,16 @@ Vec6 VehicleModel::nu_dot(const Attitude& a, const Vec6& nu, const Vec6& nu_r, c
          J_inv_times(a, delta);
 }
 
-[[gnu::always_inline]] inline void VehicleModel::paper_forces(const Attitude& a, const Vec6& nu,
-                                                              double (&f)[6],
-                                                              double (&g)[6]) const {
-  // coriolis_force, add_damping and restoring for a diagonal M and D_L with phi = 0, their
-  // operations in their order (the same bits); inlined into its two callers, the hot loop's
-  const double st = a.st, ct = a.ct;
-  const double u = nu[0], v = nu[1], w = nu[2], p = nu[3], q = nu[4], r = nu[5];
-  double m[6];  // M nu
-  for (int i = 0; i < kMaxDofs; ++i) m[i] = m_diag_[i] * nu[i];
-  f[0] = q * m[2] - r * m[1];  // C(nu) nu
-  f[1] = r * m[0] - p * m[2];
-  f[2] = p * m[1] - q * m[0];
-  f[3] = (v * m[2] - w * m[1]) + (q * m[5] - r * m[4]);
-  f[4] = (w * m[0] - u * m[2]) + (r * m[3] - p * m[5]);
-  f[5] = (u * m[1] - v * m[0]) + (p * m[4] - q * m[3]);
-  for (int i = 0; i < kMaxDofs; ++i)  // + D(nu) nu
-    f[i] += (d_lin_diag_[i] + D_quadratic_[i] * std::abs(nu[i])) * nu[i];
-  const double net = p_.W - p_.B;  // N, positive when heavy
-  g[0] = net * st;
-  g[1] = 0.0;
-  g[2] = -net * ct;
-  g[3] = -gm_[1] * ct;
-  g[4] = gm_[2] * st + gm_[0] * ct;
-  g[5] = -gm_[1] * st;
-}
-
 Vec12 VehicleModel::state_derivative(const Attitude& a, const Vec6& nu, const Vec6& tau,
                                      const Vec6& delta) const {
   Vec12 x_dot;
-  if (!(diagonal_ && roll_held_ && !output_mask_needed_)) {
+  if (!paper_straight_line()) {
     x_dot << J_times(a, nu), nu_dot(a, nu, tau, delta);
     return x_dot;
   }
   // The paper's vehicle (diagonal M and D_L, roll held, x y z theta psi): J_times, then
-  // M^-1 (tau - (C nu + D nu) - g) + J^-1 delta, each operation as those functions do it (the
-  // same bits) in one straight line that stays in registers.
-  const double st = a.st, ct = a.ct, sp = a.sp, cp = a.cp;
-  const double u = nu[0], v = nu[1], w = nu[2], q = nu[4], r = nu[5];
-  x_dot[0] = cp * ct * u - sp * v + cp * st * w;
-  x_dot[1] = sp * ct * u + cp * v + sp * st * w;
-  x_dot[2] = -st * u + ct * w;
-  x_dot[3] = 0.0;
-  x_dot[4] = q;
-  x_dot[5] = r / ct;
-  double f[6], g[6];
-  paper_forces(a, nu, f, g);
-  const double j_inv_delta[6] = {cp * ct * delta[0] + sp * ct * delta[1] - st * delta[2],
-                                 -sp * delta[0] + cp * delta[1],
-                                 cp * st * delta[0] + sp * st * delta[1] + ct * delta[2],
-                                 0.0,
-                                 delta[4],
-                                 delta[5] * ct};
-  for (int i = 0; i < kMaxDofs; ++i)
-    x_dot[6 + i] = m_inv_diag_[i] * ((tau[i] - f[i]) - g[i]) + j_inv_delta[i];
+  // M^-1 (tau - (C nu + D nu) - g) + J^-1 delta, in one straight line (paper_plant.h).
+  paper_state_derivative(paper_, pitch_yaw(a), nu.data(), tau.data(), delta.data(), x_dot.data());
   return x_dot;
 }
 
@@ -277,7 +230,7 @@ Vec12 VehicleModel::rk4_step(const Attitude& attitude, const Vec12& x, const Vec
 }
 
 Vec6 VehicleModel::Theta(const Attitude& a, const Vec6& nu) const {
-  if (diagonal_ && roll_held_ && !output_mask_needed_) return paper_theta(a, nu);
+  if (paper_straight_line()) return paper_theta(a, nu);
   const Vec6 accel = -M_inv_times(coriolis_damping(nu) + restoring(a));
   return J_times(a, accel) + J_dot_times(a, J_times(a, nu), nu);
 }
@@ -289,7 +242,7 @@ Vec6 VehicleModel::paper_theta(const Attitude& a, const Vec6& nu) const {
   const double st = a.st, ct = a.ct, sp = a.sp, cp = a.cp;
   const double u = nu[0], v = nu[1], w = nu[2], q = nu[4], r = nu[5];
   double f[6], g[6];
-  paper_forces(a, nu, f, g);
+  paper_forces(paper_, pitch_yaw(a), nu.data(), f, g);
   double acc[6];  // -M^-1 (C nu + D nu + g)
   for (int i = 0; i < kMaxDofs; ++i) acc[i] = -(m_inv_diag_[i] * (f[i] + g[i]));
   // J(eta) acc

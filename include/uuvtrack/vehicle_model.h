@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "uuvtrack/paper_plant.h"
 #include "uuvtrack/thrusters.h"
 #include "uuvtrack/types.h"
 
@@ -68,6 +69,9 @@ struct Attitude {
   Attitude(const Attitude& base, const Vec6& eta_base, const Vec6& eta);
 };
 
+/// Pitch's and yaw's sines and cosines, for the paper's straight line (paper_plant.h).
+inline PitchYaw<double> pitch_yaw(const Attitude& a) { return {a.st, a.ct, a.sp, a.cp}; }
+
 /// A const model: holds parameters and what is derived from them; state is always passed in.
 /// Vectors are 6-vectors; components outside the DOF set are zero on input and output.
 class VehicleModel {
@@ -85,6 +89,10 @@ class VehicleModel {
   const Mat6& M_inv() const { return M_inv_; }
   /// True when M and D_L are diagonal (the paper's vehicle): the hot path skips matrix products.
   bool is_diagonal() const { return diagonal_; }
+  /// True for the paper's kind of vehicle (diagonal, roll held, pitch and yaw in the DOF set):
+  /// state_derivative is then paper_plant.h's straight line over paper_coefficients().
+  bool paper_straight_line() const { return diagonal_ && roll_held_ && !output_mask_needed_; }
+  const PaperPlantCoefficients<double>& paper_coefficients() const { return paper_; }
 
   /// C(nu) = C_RB(nu) + C_A(nu) (nu_r = nu), restricted to the DOF set; skew-symmetric.
   Mat6 C(const Vec6& nu) const;
@@ -161,10 +169,6 @@ class VehicleModel {
   /// C nu + D nu (no current), and g, not masked: for nu_dot and Theta, whose M^-1 masks them.
   Vec6 coriolis_damping(const Vec6& nu) const;
   Vec6 restoring(const Attitude& attitude) const;
-  /// C(nu) nu + D(nu) nu (f) and g (g) for the paper's vehicle, as coriolis_damping and
-  /// restoring compute them (the same bits): state_derivative's and paper_theta's shared part.
-  void paper_forces(const Attitude& attitude, const Vec6& nu, double (&f)[6],
-                    double (&g)[6]) const;
   /// Theta for the paper's vehicle (diagonal, roll held): the general formula's bits.
   Vec6 paper_theta(const Attitude& attitude, const Vec6& nu) const;
   /// f += D(nu_r) nu_r.
@@ -184,6 +188,7 @@ class VehicleModel {
   bool diagonal_ = false;
   Vec6 m_diag_, m_inv_diag_, d_lin_diag_;  ///< the diagonals, for the diagonal hot path
   Vec3 gm_;  ///< W r_G - B r_B, N m: the restoring moments' arms
+  PaperPlantCoefficients<double> paper_;  ///< the same for the paper's straight line
 };
 
 }  // namespace uuvtrack
