@@ -104,9 +104,35 @@ TrackingError Simulation::error_now(double t, const Vec6& eta, const Attitude& a
 
 bool Simulation::step() {
   if (finished_) return false;
+  const Attitude attitude(Vec6(x_.head<6>()));
+  return finish_period(integrate_period(control(attitude), attitude));
+}
+
+bool Simulation::plant_steps_in_lanes() const {
+  return substeps_ == 1 && plant_.paper_straight_line() && !has_current_ &&
+         !actuation_.has_thrusters();
+}
+
+PlantStepInputs Simulation::begin_period() {
+  PlantStepInputs in;
+  in.attitude = Attitude(Vec6(x_.head<6>()));
+  in.x = x_;
+  in.tau = control(in.attitude);
+  in.delta_start = delta_now_;
+  disturbance_over(k_ * substeps_, detail::plant_step_times(k_, 0, substeps_, period_, h_),
+                   in.delta_mid, in.delta_end);
+  return in;
+}
+
+bool Simulation::end_period(const Vec12& x_next, const Vec6& delta_end) {
+  x_ = x_next;
+  return finish_period(after_plant_step(
+      k_ * substeps_, detail::plant_step_times(k_, 0, substeps_, period_, h_), delta_end));
+}
+
+Vec6 Simulation::control(const Attitude& attitude) {
   const double t = time();
   const Vec6 eta = x_.head<6>(), nu = x_.tail<6>();
-  const Attitude attitude(eta);
   const Attitude attitude_d(trajectory_ || shared_reference_ ? Attitude()
                                                              : Attitude(x_d_.head<6>()));
 
@@ -150,8 +176,10 @@ bool Simulation::step() {
   last_tau_cmd_ = tau_cmd;
   last_eta_m_ = eta_m;
   last_nu_m_ = nu_m;
+  return tau;
+}
 
-  const bool ok = integrate_period(tau, attitude);
+bool Simulation::finish_period(bool ok) {
   last_tau_ = actuation_.applied();
   ++k_;
   if (!ok) return false;
@@ -183,7 +211,6 @@ bool Simulation::integrate_period(const Vec6& tau0, Attitude attitude) {
     return detail::vehicle_rhs_in_current(plant_, attitude, x_start, x, tau, delta, v_c);
   };
   const bool thrusters = actuation_.has_thrusters();
-  const bool integrate_reference = !trajectory_ && !shared_reference_;
   for (int j = 0; j < substeps_; ++j) {
     const long n = k_ * substeps_ + j;  // the plant instant at the step's start
     if (j > 0) {
@@ -198,16 +225,7 @@ bool Simulation::integrate_period(const Vec6& tau0, Attitude attitude) {
     }
     const detail::PlantStepTimes times = detail::plant_step_times(k_, j, substeps_, period_, h_);
     Vec6 delta_mid, delta_end;
-    if (shared_disturbance_) {
-      delta_mid = shared_disturbance_->delta[static_cast<size_t>(2 * n + 1)];
-      delta_end = shared_disturbance_->delta[static_cast<size_t>(2 * n + 2)];
-    } else if (oscillator_disturbance_) {
-      delta_mid = oscillator_disturbance_->at(static_cast<size_t>(2 * n + 1), times.mid);
-      delta_end = oscillator_disturbance_->at(static_cast<size_t>(2 * n + 2), times.end);
-    } else {
-      delta_mid = scenario_.disturbance(times.mid).cwiseProduct(mask_);
-      delta_end = scenario_.disturbance(times.end).cwiseProduct(mask_);
-    }
+    disturbance_over(n, times, delta_mid, delta_end);
     if (has_current_) {
       x_ = rk4_step_with_input(plant_in_current, x_, h_, delta_now_, delta_mid, delta_end);
       current_.step(h_);
@@ -215,13 +233,33 @@ bool Simulation::integrate_period(const Vec6& tau0, Attitude attitude) {
     } else {
       x_ = plant_.rk4_step(attitude, x_, tau, delta_now_, delta_mid, delta_end, h_);
     }
-    delta_now_ = delta_end;
-    if (integrate_reference)
-      detail::eq11_reference_step(reference_model_, scenario_.reference.tau_d, mask_, h_,
-                                  times.mid, times.end, x_d_, tau_d_now_);
-    if (!check_divergence(n + 1, times.end)) return false;
-    metrics_.add_error(times.end, pose_error(x_.head<6>(), eta_d_at(n + 1, times.end)));
+    if (!after_plant_step(n, times, delta_end)) return false;
   }
+  return true;
+}
+
+void Simulation::disturbance_over(long n, const detail::PlantStepTimes& times, Vec6& delta_mid,
+                                  Vec6& delta_end) const {
+  if (shared_disturbance_) {
+    delta_mid = shared_disturbance_->delta[static_cast<size_t>(2 * n + 1)];
+    delta_end = shared_disturbance_->delta[static_cast<size_t>(2 * n + 2)];
+  } else if (oscillator_disturbance_) {
+    delta_mid = oscillator_disturbance_->at(static_cast<size_t>(2 * n + 1), times.mid);
+    delta_end = oscillator_disturbance_->at(static_cast<size_t>(2 * n + 2), times.end);
+  } else {
+    delta_mid = scenario_.disturbance(times.mid).cwiseProduct(mask_);
+    delta_end = scenario_.disturbance(times.end).cwiseProduct(mask_);
+  }
+}
+
+bool Simulation::after_plant_step(long n, const detail::PlantStepTimes& times,
+                                  const Vec6& delta_end) {
+  delta_now_ = delta_end;
+  if (!trajectory_ && !shared_reference_)
+    detail::eq11_reference_step(reference_model_, scenario_.reference.tau_d, mask_, h_,
+                                times.mid, times.end, x_d_, tau_d_now_);
+  if (!check_divergence(n + 1, times.end)) return false;
+  metrics_.add_error(times.end, pose_error(x_.head<6>(), eta_d_at(n + 1, times.end)));
   return true;
 }
 

@@ -23,6 +23,7 @@
 #include "uuvtrack/actuation.h"
 #include "uuvtrack/metrics.h"
 #include "uuvtrack/ocean_current.h"
+#include "uuvtrack/plant_lanes.h"
 #include "uuvtrack/rk4.h"
 #include "uuvtrack/scenario.h"
 #include "uuvtrack/sensors.h"
@@ -30,6 +31,10 @@
 #include "uuvtrack/tracking_error.h"
 
 namespace uuvtrack {
+
+namespace detail {
+struct PlantStepTimes;  // a plant step's start, middle and end (internal)
+}
 
 /// One logged sample (see docs/output-format.md for the columns and units).
 /// 6-vectors; components outside the run's DOF set are 0.
@@ -93,6 +98,20 @@ class Simulation {
   bool finished() const { return finished_; }
   double time() const { return static_cast<double>(k_) * period_; }
 
+  /// Whether this run's plant steps can go in the lanes of one vector with other runs'
+  /// (plant_lanes.h, simulation_lanes.h): one plant step per control period, the paper's kind
+  /// of vehicle, no thrusters, no current.
+  bool plant_steps_in_lanes() const;
+  /// step() in two halves around the plant's RK4 step, for runs in lanes: begin_period() does
+  /// the control and gives the plant step's inputs, end_period() takes the state the step
+  /// reached (with the inputs' delta_end) and does the rest; it returns what step() returns.
+  /// Together they give step()'s bits. Only when plant_steps_in_lanes() and !finished().
+  PlantStepInputs begin_period();
+  bool end_period(const Vec12& x_next, const Vec6& delta_end);
+  /// The truth's model, plant step h (s).
+  const VehicleModel& plant() const { return plant_; }
+  double plant_step_s() const { return h_; }
+
   /// The result so far; call after the last step() for the whole run.
   RunResult result() const;
   /// The same with the log moved out instead of copied (a log is about 5 MB for the paper's
@@ -108,10 +127,23 @@ class Simulation {
   /// in the controller's model.
   TrackingError error_now(double t, const Vec6& eta, const Attitude& attitude, const Vec6& nu,
                           const Attitude& attitude_d) const;
+  /// The control at t = k_ T (the plant's attitude there given): measurement, tracking error,
+  /// law, actuation, the control's metrics and log row. Returns the force of the first plant
+  /// step.
+  Vec6 control(const Attitude& attitude);
   /// Integrates plant and reference over the control period from t = k_ T, the force of the
   /// first plant step `tau0` given (the later ones from the actuation), `attitude` the plant's
   /// at t. Returns false when the run diverged.
   bool integrate_period(const Vec6& tau0, Attitude attitude);
+  /// delta at the middle and end of plant step n (times: its times).
+  void disturbance_over(long n, const detail::PlantStepTimes& times, Vec6& delta_mid,
+                        Vec6& delta_end) const;
+  /// After plant step n reached x_: delta moves on, the Eq. 11 reference steps, the state is
+  /// checked and the errors taken. Returns false when the run diverged.
+  bool after_plant_step(long n, const detail::PlantStepTimes& times, const Vec6& delta_end);
+  /// The period's end: the force held, k_ moves on, the final row at the horizon. `ok`: the
+  /// period did not diverge. Returns what step() returns.
+  bool finish_period(bool ok);
   /// The desired pose at plant instant n, time t (the reference state, or the trajectory's
   /// pose).
   Vec6 eta_d_at(long n, double t) const;

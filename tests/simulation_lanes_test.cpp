@@ -1,0 +1,164 @@
+// Runs stepped together with their plants in vector lanes (simulation_lanes.h) must give, run
+// by run, exactly what each gives alone: every metric, the status, the divergence and every
+// logged row, bit for bit.
+
+#include "uuvtrack/simulation_lanes.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "test_support.h"
+#include "uuvtrack/builtin.h"
+#include "uuvtrack/shared_inputs.h"
+
+namespace uuvtrack {
+namespace {
+
+template <typename T>
+bool same_bits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+bool same_vector(const Vec6& a, const Vec6& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * 6) == 0;
+}
+
+/// What differs between two results of one run, or "".
+std::string difference(const RunResult& a, const RunResult& b) {
+  if (a.status != b.status) return "status";
+  if (!same_bits(a.diverged_at_s, b.diverged_at_s)) return "diverged_at_s";
+  if (a.divergence_cause != b.divergence_cause) return "divergence_cause";
+  const Metrics &m = a.metrics, &n = b.metrics;
+  const std::pair<const char*, std::pair<const Vec6*, const Vec6*>> vectors[] = {
+      {"IAE", {&m.IAE, &n.IAE}},
+      {"ITAE", {&m.ITAE, &n.ITAE}},
+      {"ISE", {&m.ISE, &n.ISE}},
+      {"RMS_error", {&m.RMS_error, &n.RMS_error}},
+      {"max_abs_error_after_settling",
+       {&m.max_abs_error_after_settling, &n.max_abs_error_after_settling}},
+      {"control_effort", {&m.control_effort, &n.control_effort}},
+      {"tau_total_variation", {&m.tau_total_variation, &n.tau_total_variation}},
+      {"max_abs_tau", {&m.max_abs_tau, &n.max_abs_tau}},
+      {"fraction_at_limit", {&m.fraction_at_limit, &n.fraction_at_limit}}};
+  for (const auto& [name, v] : vectors)
+    if (!same_vector(*v.first, *v.second)) return name;
+  if (m.fdo_rms_error.has_value() != n.fdo_rms_error.has_value() ||
+      (m.fdo_rms_error && !same_vector(*m.fdo_rms_error, *n.fdo_rms_error)))
+    return "fdo_rms_error";
+  if (!same_bits(m.duration_s, n.duration_s)) return "duration_s";
+  if (a.log.size() != b.log.size()) return "log size";
+  for (size_t i = 0; i < a.log.size(); ++i) {
+    const LogRow &r = a.log[i], &s = b.log[i];
+    if (!same_bits(r.t, s.t) || !same_vector(r.eta, s.eta) || !same_vector(r.nu, s.nu) ||
+        !same_vector(r.eta_d, s.eta_d) || !same_vector(r.tau, s.tau) ||
+        !same_vector(r.delta, s.delta) || !same_vector(r.s, s.s) ||
+        (!std::isnan(r.z1[0]) && !same_vector(r.z1, s.z1)))
+      return "log row " + std::to_string(i);
+  }
+  return "";
+}
+
+/// Condition `c`'s scenario over `horizon` seconds, its plant's constants scaled by factors
+/// in [0.8, 1.2] (the controllers keep the paper's model: mismatch).
+Scenario varied_scenario(int c, double horizon, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> f(0.8, 1.2);
+  Scenario s = builtin_paper_scenario(c);
+  s.simulation.horizon_s = horizon;
+  s.vehicle.m *= f(rng);
+  s.vehicle.I_o *= f(rng);
+  for (int i = 0; i < 6; ++i) {
+    s.vehicle.M_A(i, i) *= f(rng);
+    s.vehicle.D_L(i, i) *= f(rng);
+  }
+  return s;
+}
+
+struct Case {
+  Scenario scenario;
+  std::string controller;
+  SharedInputs shared;
+};
+
+RunResult alone(const Case& c) {
+  Simulation sim(c.scenario, *c.scenario.find_controller(c.controller), 3, c.shared);
+  while (sim.step()) {
+  }
+  return sim.take_result();
+}
+
+void expect_lanes_give_alone_bits(const std::vector<Case>& cases, int expected_in_lanes) {
+  std::vector<std::unique_ptr<Simulation>> sims;
+  std::vector<Simulation*> runs;
+  int in_lanes = 0;
+  for (const Case& c : cases) {
+    sims.push_back(std::make_unique<Simulation>(
+        c.scenario, *c.scenario.find_controller(c.controller), 3, c.shared));
+    runs.push_back(sims.back().get());
+    in_lanes += sims.back()->plant_steps_in_lanes();
+  }
+  EXPECT_EQ(in_lanes, expected_in_lanes);
+  run_in_lanes(runs);
+  for (size_t i = 0; i < cases.size(); ++i) {
+    ASSERT_TRUE(sims[i]->finished()) << "run " << i;
+    const RunResult together = sims[i]->take_result();
+    const RunResult own = alone(cases[i]);
+    EXPECT_EQ(difference(together, own), "") << "run " << i << " (" << cases[i].controller << ")";
+    EXPECT_GT(own.metrics.IAE[0], 0.0);
+  }
+}
+
+TEST(SimulationLanes, RunsInLanesGiveTheBitsTheyGiveAlone) {
+  // Six runs of varied plants and the three controllers: a group of four and one of two, the
+  // reference integrated by each run or shared, the disturbance computed or from oscillators.
+  std::mt19937_64 rng(7);
+  std::vector<Case> cases;
+  const char* controllers[] = {"fdo-ntsmc", "ntsmc", "bsmc"};
+  for (int i = 0; i < 6; ++i) {
+    Scenario s = varied_scenario(1, 4.0, rng);
+    SharedInputs shared;
+    if (i % 2 == 1) {
+      shared = make_shared_inputs(s);
+      shared.disturbance = nullptr;
+      shared.oscillators = make_shared_oscillators(s);
+    }
+    cases.push_back({s, controllers[i % 3], shared});
+  }
+  expect_lanes_give_alone_bits(cases, 6);
+}
+
+TEST(SimulationLanes, ARunThatDivergesOrEndsEarlyLeavesTheOthersUntouched) {
+  // Condition 2's NTSMC diverges at about 34 s; beside it, runs of 2 s and of 36 s.
+  std::mt19937_64 rng(8);
+  Scenario diverging = builtin_paper_scenario(2);
+  diverging.simulation.horizon_s = 36.0;
+  std::vector<Case> cases = {{varied_scenario(1, 2.0, rng), "fdo-ntsmc", {}},
+                             {diverging, "ntsmc", {}},
+                             {varied_scenario(2, 36.0, rng), "fdo-ntsmc", {}},
+                             {varied_scenario(1, 2.0, rng), "bsmc", {}}};
+  expect_lanes_give_alone_bits(cases, 4);
+  Simulation check(diverging, *diverging.find_controller("ntsmc"));
+  while (check.step()) {
+  }
+  EXPECT_EQ(check.result().status, RunStatus::Diverged);  // the case tests what it says
+}
+
+TEST(SimulationLanes, RunsThatCannotGoInLanesRunAloneAmongThem) {
+  std::mt19937_64 rng(9);
+  Scenario off_centre = varied_scenario(1, 2.0, rng);
+  off_centre.vehicle.r_G = Vec3(0.0, 0.0, 0.02);  // M_RB not diagonal: not the paper's kind
+  Scenario substeps = varied_scenario(1, 2.0, rng);
+  substeps.simulation.control_period_s = 0.002;  // two plant steps per control period
+  std::vector<Case> cases = {{varied_scenario(1, 2.0, rng), "fdo-ntsmc", {}},
+                             {off_centre, "fdo-ntsmc", {}},
+                             {substeps, "ntsmc", {}},
+                             {varied_scenario(1, 2.0, rng), "bsmc", {}}};
+  expect_lanes_give_alone_bits(cases, 2);
+}
+
+}  // namespace
+}  // namespace uuvtrack
