@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <vector>
 
 #include "uuvtrack/builtin.h"
 #include "uuvtrack/disturbance_oscillators.h"
@@ -17,6 +19,7 @@
 #include "uuvtrack/scenario_loader.h"
 #include "uuvtrack/shared_inputs.h"
 #include "uuvtrack/simulation.h"
+#include "uuvtrack/simulation_lanes.h"
 
 namespace {
 
@@ -271,6 +274,34 @@ BENCHMARK_CAPTURE(BM_StudyRun, fdo_ntsmc_shared_reference_and_oscillators, "fdo-
 BENCHMARK_CAPTURE(BM_StudyRun, fdo_ntsmc_shared_reference_and_disturbance, "fdo-ntsmc",
                   SharedDelta::kTable)
     ->Unit(benchmark::kMillisecond);
+
+/// Four such runs (shared reference and oscillators) stepped together, their plants in vector
+/// lanes (simulation_lanes.h), as a study runs them; the time per run is the counter.
+void BM_StudyRunsInLanes(benchmark::State& state) {
+  static const Scenario metrics_only = [] {
+    Scenario s = condition1();
+    s.simulation.log_decimation = std::numeric_limits<int>::max();
+    return s;
+  }();
+  const ControllerConfig* config = metrics_only.find_controller("fdo-ntsmc");
+  const SharedInputs shared{make_shared_inputs(metrics_only).reference, nullptr,
+                            make_shared_oscillators(metrics_only)};
+  for (auto _ : state) {
+    std::vector<std::unique_ptr<Simulation>> sims;
+    std::vector<Simulation*> runs;
+    for (int l = 0; l < kRunLanes; ++l) {
+      sims.push_back(std::make_unique<Simulation>(metrics_only, *config, l, shared));
+      runs.push_back(sims.back().get());
+    }
+    run_in_lanes(runs);
+    for (const auto& sim : sims)
+      if (sim->result().status != RunStatus::Ok) state.SkipWithError("run diverged");
+  }
+  state.counters["per_run"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kRunLanes,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_StudyRunsInLanes)->Unit(benchmark::kMillisecond);
 
 /// Precomputing condition 1's reference and disturbance (once per scenario or study).
 void BM_MakeSharedInputs(benchmark::State& state) {

@@ -113,15 +113,13 @@ bool Simulation::plant_steps_in_lanes() const {
          !actuation_.has_thrusters();
 }
 
-PlantStepInputs Simulation::begin_period() {
-  PlantStepInputs in;
+void Simulation::begin_period(PlantStepInputs& in) {
   in.attitude = Attitude(Vec6(x_.head<6>()));
   in.x = x_;
   in.tau = control(in.attitude);
   in.delta_start = delta_now_;
   disturbance_over(k_ * substeps_, detail::plant_step_times(k_, 0, substeps_, period_, h_),
                    in.delta_mid, in.delta_end);
-  return in;
 }
 
 bool Simulation::end_period(const Vec12& x_next, const Vec6& delta_end) {

@@ -24,7 +24,7 @@ void run_group(const std::vector<Simulation*>& group, double h) {
     int first = -1;
     for (int l = 0; l < kRunLanes; ++l) {
       if (!active[l]) continue;
-      in[l] = group[static_cast<size_t>(l)]->begin_period();
+      group[static_cast<size_t>(l)]->begin_period(in[l]);
       if (first < 0) first = l;
     }
     if (first < 0) return;

@@ -4,16 +4,19 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <exception>
 #include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <thread>
 #include <tuple>
+#include <vector>
 
 #include "uuvtrack/atomic_file.h"
 #include "uuvtrack/input_error.h"
@@ -21,6 +24,7 @@
 #include "uuvtrack/scenario_loader.h"
 #include "uuvtrack/scenario_tree.h"
 #include "uuvtrack/shared_inputs.h"
+#include "uuvtrack/simulation_lanes.h"
 #include "uuvtrack/simulation.h"
 #include "uuvtrack/study_output.h"
 
@@ -176,13 +180,25 @@ class RunControllers {
   /// Runs the controller `name` on the run's scenario.
   RunResult simulate(const Scenario& scenario, const std::string& name, long index,
                      const SharedInputs& inputs) const {
+    const auto start = Clock::now();
+    std::unique_ptr<Simulation> sim = simulation(scenario, name, index, inputs);
+    while (sim->step()) {
+    }
+    RunResult r = sim->take_result();
+    r.wall_time_s = seconds_since(start);
+    return r;
+  }
+
+  /// The simulation of the controller `name` on the run's scenario, not yet started.
+  std::unique_ptr<Simulation> simulation(const Scenario& scenario, const std::string& name,
+                                         long index, const SharedInputs& inputs) const {
     const auto run_index = static_cast<std::uint64_t>(index);
     if (const ControllerConfig* c = scenario.find_controller(name))
-      return uuvtrack::simulate(scenario, *c, run_index, inputs);
+      return std::make_unique<Simulation>(scenario, *c, run_index, inputs);
     for (size_t k = 0; k < extra_.size(); ++k) {
       if (extra_[k].name == name)
-        return uuvtrack::simulate(scenario, configs_[k], extra_[k].make(configs_[k]), run_index,
-                                  inputs);
+        return std::make_unique<Simulation>(scenario, configs_[k], extra_[k].make(configs_[k]),
+                                            run_index, inputs);
     }
     throw std::logic_error("study: no controller named " + name);
   }
@@ -271,39 +287,67 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
       int tree_runs = 0;
       while (!stop) {
         if (options.cancel && options.cancel->load()) return;
-        const size_t k = next.fetch_add(1);
-        if (k >= todo.size()) return;
+        // kRunLanes indices at a time: each controller's runs on them are stepped together,
+        // their plants in vector lanes (simulation_lanes.h), with the bits of each run alone.
+        const size_t k0 = next.fetch_add(kRunLanes);
+        if (k0 >= todo.size()) return;
+        const size_t count = std::min(todo.size() - k0, static_cast<size_t>(kRunLanes));
         try {
-          const StudyRun run = study_run(study, todo[k]);
-          if (tree_runs++ % kRunsPerTree == 0) {
-            std::lock_guard<std::mutex> lock(tree_mutex);  // the base tree is shared
-            tree.reset(study_run_tree(study, run));
-          } else {
-            set_run_values(study, run, tree);
+          std::vector<StudyRun> runs;
+          std::vector<Scenario> scenarios;
+          std::vector<SharedInputs> inputs;
+          scenarios.reserve(count);  // the simulations hold references to them
+          for (size_t b = 0; b < count; ++b) {
+            runs.push_back(study_run(study, todo[k0 + b]));
+            if (tree_runs++ % kRunsPerTree == 0) {
+              std::lock_guard<std::mutex> lock(tree_mutex);  // the base tree is shared
+              tree.reset(study_run_tree(study, runs[b]));
+            } else {
+              set_run_values(study, runs[b], tree);
+            }
+            scenarios.push_back(study_run_scenario(study, runs[b], tree));
+            // Metrics only: the log keeps the first and last rows (metrics use every step).
+            scenarios[b].simulation.log_decimation = std::numeric_limits<int>::max();
+            inputs.push_back(shared.get(tree, scenarios[b]));
           }
-          Scenario scenario = study_run_scenario(study, run, tree);
-          // Metrics only: the log keeps the first and last rows (metrics use every step).
-          scenario.simulation.log_decimation = std::numeric_limits<int>::max();
-          std::string rows;
-          std::vector<std::pair<std::string, double>> times;
-          long diverged = 0;
-          const SharedInputs inputs = shared.get(tree, scenario);
+          std::vector<std::string> rows(count);
+          std::vector<std::vector<std::pair<std::string, double>>> times(count);
+          std::vector<long> diverged(count, 0);
           for (const std::string& name : study.controllers) {
-            if (done.count({run.index, name})) continue;
-            const RunResult r = run_controllers.simulate(scenario, name, run.index, inputs);
-            rows += runs_csv_row(run, r);
-            times.push_back({name, r.wall_time_s});
-            diverged += r.status == RunStatus::Diverged;
+            std::vector<std::unique_ptr<Simulation>> sims;
+            std::vector<Simulation*> group;
+            std::vector<size_t> of;  // sims[i] runs on runs[of[i]]
+            for (size_t b = 0; b < count; ++b) {
+              if (done.count({runs[b].index, name})) continue;
+              sims.push_back(run_controllers.simulation(scenarios[b], name, runs[b].index,
+                                                        inputs[b]));
+              group.push_back(sims.back().get());
+              of.push_back(b);
+            }
+            if (sims.empty()) continue;
+            const auto start = Clock::now();
+            run_in_lanes(group);
+            // The group's time, shared evenly: its runs took their steps together.
+            const double each = seconds_since(start) / static_cast<double>(sims.size());
+            for (size_t i = 0; i < sims.size(); ++i) {
+              RunResult r = sims[i]->take_result();
+              r.wall_time_s = each;
+              rows[of[i]] += runs_csv_row(runs[of[i]], r);
+              times[of[i]].push_back({name, each});
+              diverged[of[i]] += r.status == RunStatus::Diverged;
+            }
           }
           std::lock_guard<std::mutex> lock(write_mutex);
-          appender.write(rows);
-          ++outcome.indices_run;
-          outcome.rows_written += static_cast<long>(times.size());
-          outcome.rows_diverged += diverged;
-          for (const auto& [name, t] : times) simulated_s[name] += t;
-          if (options.progress)
-            options.progress(
-                {outcome.indices_run, static_cast<long>(todo.size()), seconds_since(t0)});
+          for (size_t b = 0; b < count; ++b) {
+            appender.write(rows[b]);
+            ++outcome.indices_run;
+            outcome.rows_written += static_cast<long>(times[b].size());
+            outcome.rows_diverged += diverged[b];
+            for (const auto& [name, t] : times[b]) simulated_s[name] += t;
+            if (options.progress)
+              options.progress(
+                  {outcome.indices_run, static_cast<long>(todo.size()), seconds_since(t0)});
+          }
         } catch (...) {
           std::lock_guard<std::mutex> lock(write_mutex);
           if (!error) error = std::current_exception();
