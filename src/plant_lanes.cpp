@@ -1,6 +1,8 @@
 #include "uuvtrack/plant_lanes.h"
 
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <stdexcept>
 
 #include "uuvtrack/paper_plant.h"
@@ -22,13 +24,14 @@ using Lanes = RunLanes;
   PitchYaw<Lanes> a;
   rotate_small(base.st, base.ct, eta[kTheta] - eta_base[kTheta], a.st, a.ct);
   rotate_small(base.sp, base.cp, eta[kPsi] - eta_base[kPsi], a.sp, a.cp);
+  const Lanes d_phi = eta[kPhi] - eta_base[kPhi], d_theta = eta[kTheta] - eta_base[kTheta],
+              d_psi = eta[kPsi] - eta_base[kPsi];
+  const auto unmoved = (d_phi == 0.0) & (d_theta == 0.0) & (d_psi == 0.0);
+  const auto far =
+      (magnitude(d_phi) > 0.01) | (magnitude(d_theta) > 0.01) | (magnitude(d_psi) > 0.01);
+  const auto other_branch = unmoved | far;
   for (int l = 0; l < kRunLanes; ++l) {
-    const double d_phi = eta[kPhi][l] - eta_base[kPhi][l];
-    const double d_theta = eta[kTheta][l] - eta_base[kTheta][l];
-    const double d_psi = eta[kPsi][l] - eta_base[kPsi][l];
-    const bool unmoved = d_phi == 0.0 && d_theta == 0.0 && d_psi == 0.0;
-    const bool far = std::abs(d_phi) > 0.01 || std::abs(d_theta) > 0.01 || std::abs(d_psi) > 0.01;
-    if (!unmoved && !far) continue;
+    if (!other_branch[l]) continue;
     Vec6 from, to;
     for (int i = 0; i < 6; ++i) from[i] = eta_base[i][l], to[i] = eta[i][l];
     const Attitude own(in[l].attitude, from, to);
@@ -37,24 +40,87 @@ using Lanes = RunLanes;
   return a;
 }
 
+/// Four doubles from p, and back (any alignment).
+[[gnu::always_inline]] inline Lanes load_lanes(const double* p) {
+  Lanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+[[gnu::always_inline]] inline void store_lanes(double* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
+
+/// The 4 x 4 transpose: rows r[0..3] (one per run) become columns (one per component), and back.
+/// Moves only, so the values' bits are kept.
+[[gnu::always_inline]] inline void transpose(Lanes (&r)[4]) {
+  const Lanes t0 = __builtin_shufflevector(r[0], r[1], 0, 4, 2, 6);
+  const Lanes t1 = __builtin_shufflevector(r[0], r[1], 1, 5, 3, 7);
+  const Lanes t2 = __builtin_shufflevector(r[2], r[3], 0, 4, 2, 6);
+  const Lanes t3 = __builtin_shufflevector(r[2], r[3], 1, 5, 3, 7);
+  r[0] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+  r[1] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+  r[2] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+  r[3] = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+}
+
+/// Components [i, i + 4) of the four runs' vectors `member` as four lanes each, into out.
+template <bool kShuffle, typename Get>
+[[gnu::always_inline]] inline void gather_four(const PlantStepInputs (&in)[kRunLanes], int i,
+                                               const Get& member, Lanes* out) {
+  if constexpr (kShuffle) {
+    Lanes r[4];
+    for (int l = 0; l < kRunLanes; ++l) r[l] = load_lanes(member(in[l]) + i);
+    transpose(r);
+    for (int j = 0; j < 4; ++j) out[i + j] = r[j];
+  } else {
+    for (int l = 0; l < kRunLanes; ++l)
+      for (int j = 0; j < 4; ++j) out[i + j][l] = member(in[l])[i + j];
+  }
+}
+
+/// The four runs' six-vectors `member` as six lanes.
+template <bool kShuffle, typename Get>
+[[gnu::always_inline]] inline void gather_six(const PlantStepInputs (&in)[kRunLanes],
+                                              const Get& member, Lanes (&out)[6]) {
+  gather_four<kShuffle>(in, 0, member, out);
+  for (int l = 0; l < kRunLanes; ++l) {
+    out[4][l] = member(in[l])[4];
+    out[5][l] = member(in[l])[5];
+  }
+}
+
 /// rk4_step_with_input (rk4.h) over paper_state_derivative for the four lanes: each stage's
-/// state x + (h/2) k, and x + (h/6) (((k1 + 2 k2) + 2 k3) + k4), in Eigen's order.
+/// state x + (h/2) k, and x + (h/6) (((k1 + 2 k2) + 2 k3) + k4), in Eigen's order. kShuffle:
+/// the runs' vectors go in and out of lanes by 4 x 4 transposes (fast with AVX2; SSE2 does
+/// better element by element).
+template <bool kShuffle>
 [[gnu::always_inline]] inline void rk4_lanes(const PaperPlantCoefficients<Lanes>& c,
                                              const PlantStepInputs (&in)[kRunLanes], double h,
                                              Vec12 (&x_next)[kRunLanes]) {
   Lanes x[12], tau[6], d_start[6], d_mid[6], d_end[6];
+  for (int i = 0; i < 12; i += 4)
+    gather_four<kShuffle>(
+        in, i, [](const PlantStepInputs& s) { return s.x.data(); }, x);
+  gather_six<kShuffle>(
+      in, [](const PlantStepInputs& s) { return s.tau.data(); }, tau);
+  gather_six<kShuffle>(
+      in, [](const PlantStepInputs& s) { return s.delta_start.data(); }, d_start);
+  gather_six<kShuffle>(
+      in, [](const PlantStepInputs& s) { return s.delta_mid.data(); }, d_mid);
+  gather_six<kShuffle>(
+      in, [](const PlantStepInputs& s) { return s.delta_end.data(); }, d_end);
   PitchYaw<Lanes> base;
-  for (int l = 0; l < kRunLanes; ++l) {
-    const PlantStepInputs& s = in[l];
-    for (int i = 0; i < 12; ++i) x[i][l] = s.x[i];
-    for (int i = 0; i < 6; ++i) {
-      tau[i][l] = s.tau[i];
-      d_start[i][l] = s.delta_start[i];
-      d_mid[i][l] = s.delta_mid[i];
-      d_end[i][l] = s.delta_end[i];
+  if constexpr (kShuffle) {
+    Lanes sc[4];  // each run's st, ct, sp, cp (contiguous in Attitude), transposed
+    static_assert(offsetof(Attitude, cp) == offsetof(Attitude, st) + 3 * sizeof(double));
+    for (int l = 0; l < kRunLanes; ++l)
+      sc[l] = load_lanes(reinterpret_cast<const double*>(
+          reinterpret_cast<const char*>(&in[l].attitude) + offsetof(Attitude, st)));
+    transpose(sc);
+    base = {sc[0], sc[1], sc[2], sc[3]};
+  } else {
+    for (int l = 0; l < kRunLanes; ++l) {
+      base.st[l] = in[l].attitude.st, base.ct[l] = in[l].attitude.ct;
+      base.sp[l] = in[l].attitude.sp, base.cp[l] = in[l].attitude.cp;
     }
-    base.st[l] = s.attitude.st, base.ct[l] = s.attitude.ct;
-    base.sp[l] = s.attitude.sp, base.cp[l] = s.attitude.cp;
   }
   const double half_h = 0.5 * h;
   Lanes k1[12], k2[12], k3[12], k4[12], stage[12];
@@ -66,22 +132,30 @@ using Lanes = RunLanes;
   for (int i = 0; i < 12; ++i) stage[i] = x[i] + h * k3[i];
   paper_state_derivative(c, stage_attitude(base, x, stage, in), stage + 6, tau, d_end, k4);
   const double sixth_h = h / 6.0;
-  for (int i = 0; i < 12; ++i) {
-    const Lanes next = x[i] + sixth_h * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-    for (int l = 0; l < kRunLanes; ++l) x_next[l][i] = next[l];
+  for (int i = 0; i < 12; i += 4) {
+    Lanes next[4];
+    for (int j = 0; j < 4; ++j)
+      next[j] = x[i + j] + sixth_h * (k1[i + j] + 2.0 * k2[i + j] + 2.0 * k3[i + j] + k4[i + j]);
+    if constexpr (kShuffle) {
+      transpose(next);
+      for (int l = 0; l < kRunLanes; ++l) store_lanes(x_next[l].data() + i, next[l]);
+    } else {
+      for (int l = 0; l < kRunLanes; ++l)
+        for (int j = 0; j < 4; ++j) x_next[l][i + j] = next[j][l];
+    }
   }
 }
 
 void rk4_lanes_sse2(const PaperPlantCoefficients<Lanes>& c, const PlantStepInputs (&in)[kRunLanes],
                     double h, Vec12 (&x_next)[kRunLanes]) {
-  rk4_lanes(c, in, h, x_next);
+  rk4_lanes<false>(c, in, h, x_next);
 }
 
 #if defined(__x86_64__)
 __attribute__((target("avx2"))) void rk4_lanes_avx2(const PaperPlantCoefficients<Lanes>& c,
                                                     const PlantStepInputs (&in)[kRunLanes],
                                                     double h, Vec12 (&x_next)[kRunLanes]) {
-  rk4_lanes(c, in, h, x_next);
+  rk4_lanes<true>(c, in, h, x_next);
 }
 
 bool has_avx2() {
