@@ -114,6 +114,8 @@ bool Simulation::plant_steps_in_lanes() const {
 }
 
 void Simulation::begin_period(PlantStepInputs& in) {
+  if (finished_ || !plant_steps_in_lanes())
+    throw std::logic_error("Simulation::begin_period: a finished run, or one not for lanes");
   in.attitude = Attitude(Vec6(x_.head<6>()));
   in.x = x_;
   in.tau = control(in.attitude);

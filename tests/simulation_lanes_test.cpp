@@ -9,6 +9,7 @@
 #include <cstring>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -158,6 +159,9 @@ TEST(SimulationLanes, RunsThatCannotGoInLanesRunAloneAmongThem) {
                              {substeps, "ntsmc", {}},
                              {varied_scenario(1, 2.0, rng), "bsmc", {}}};
   expect_lanes_give_alone_bits(cases, 2);
+  Simulation alone_only(substeps, *substeps.find_controller("ntsmc"));
+  PlantStepInputs in;
+  EXPECT_THROW(alone_only.begin_period(in), std::logic_error);
 }
 
 }  // namespace

@@ -105,7 +105,8 @@ class Simulation {
   /// step() in two halves around the plant's RK4 step, for runs in lanes: begin_period() does
   /// the control and fills in the plant step's inputs, end_period() takes the state the step
   /// reached (with the inputs' delta_end) and does the rest; it returns what step() returns.
-  /// Together they give step()'s bits. Only when plant_steps_in_lanes() and !finished().
+  /// Together they give step()'s bits. Only when plant_steps_in_lanes() and !finished()
+  /// (begin_period throws std::logic_error otherwise).
   void begin_period(PlantStepInputs& in);
   bool end_period(const Vec12& x_next, const Vec6& delta_end);
   /// The truth's model, plant step h (s).
