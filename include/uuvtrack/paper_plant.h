@@ -5,6 +5,10 @@
 /// operation is the same in both, in the same order, so each lane gives exactly the bits of the
 /// double code (no fused multiply-add: the portable build has none).
 ///
+/// Every function here is always inlined: plant_lanes.cpp calls them from an AVX2 function and
+/// an SSE2 one, which pass four-double vectors in different registers, so a shared out-of-line
+/// copy would read its arguments wrongly in one of them (a sanitized build inlines less).
+///
 /// Symbols as Fossen's and the paper's: nu = [u v w p q r], the attitude as the sines and
 /// cosines of theta and psi (phi = 0).
 
@@ -41,7 +45,7 @@ template <typename V>
 /// sin and cos of a + d from those of a, for |d| <= 0.01: the series below are exact to double
 /// precision there (the first omitted terms are below 3e-21).
 template <typename T>
-void rotate_small(T s, T c, T d, T& s_out, T& c_out) {
+[[gnu::always_inline]] inline void rotate_small(T s, T c, T d, T& s_out, T& c_out) {
   const T d2 = d * d;
   const T cos_d = 1.0 - d2 * (1.0 / 2) * (1.0 - d2 * (1.0 / 12) * (1.0 - d2 * (1.0 / 30)));
   const T sin_d = d * (1.0 - d2 * (1.0 / 6) * (1.0 - d2 * (1.0 / 20) * (1.0 - d2 * (1.0 / 42))));
