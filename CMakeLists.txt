@@ -96,9 +96,11 @@ endif()
 # when sqrt need not set errno (nothing reads errno; the values are the same).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/fdo.cpp PROPERTIES COMPILE_OPTIONS
                             -fno-math-errno)
-# Four-double vectors (plant_lanes.h) passed between its inlined functions: GCC warns that,
-# built without AVX, their calling convention differs from an AVX build's. Nothing outside the
-# file calls those functions, so the difference cannot matter.
+# Four-double vectors (plant_lanes.h): GCC warns that, built without AVX, their calling
+# convention differs from an AVX build's. The file's AVX2 and SSE2 lanes call the same template
+# functions (paper_plant.h), which is safe only because every one of them is always inlined:
+# an out-of-line copy shared by both would read the other's registers (GCC refuses to compile
+# an always-inline function it cannot inline, so the rule holds at compile time).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/plant_lanes.cpp PROPERTIES COMPILE_OPTIONS
                             -Wno-psabi)
 target_compile_options(uuvtrack PRIVATE ${UUVTRACK_WARNINGS})

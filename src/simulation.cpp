@@ -122,9 +122,14 @@ void Simulation::begin_period(PlantStepInputs& in) {
   in.delta_start = delta_now_;
   disturbance_over(k_ * substeps_, detail::plant_step_times(k_, 0, substeps_, period_, h_),
                    in.delta_mid, in.delta_end);
+  delta_end_of_begun_period_ = in.delta_end;
 }
 
-bool Simulation::end_period(const Vec12& x_next, const Vec6& delta_end) {
+bool Simulation::end_period(const Vec12& x_next) {
+  if (!delta_end_of_begun_period_)
+    throw std::logic_error("Simulation::end_period: no period begun");
+  const Vec6 delta_end = *delta_end_of_begun_period_;
+  delta_end_of_begun_period_.reset();
   x_ = x_next;
   return finish_period(after_plant_step(
       k_ * substeps_, detail::plant_step_times(k_, 0, substeps_, period_, h_), delta_end));

@@ -33,7 +33,7 @@ void run_group(const std::vector<Simulation*>& group, double h) {
     lanes.rk4_step(in, h, x_next);
     for (int l = 0; l < kRunLanes; ++l)
       if (active[l])
-        active[l] = group[static_cast<size_t>(l)]->end_period(x_next[l], in[l].delta_end);
+        active[l] = group[static_cast<size_t>(l)]->end_period(x_next[l]);
   }
 }
 

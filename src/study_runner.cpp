@@ -210,6 +210,11 @@ class RunControllers {
 
 }  // namespace
 
+size_t indices_per_take(size_t todo, int jobs) {
+  const size_t per_worker = todo / static_cast<size_t>(std::max(1, jobs));
+  return std::clamp<size_t>(per_worker, 1, kRunLanes);
+}
+
 StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptions& options) {
   const Clock::time_point t0 = Clock::now();
   if (options.shards < 1 || options.shard < 1 || options.shard > options.shards)
@@ -278,6 +283,8 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
     std::atomic<size_t> next{0};
     std::atomic<bool> stop{false};
     std::exception_ptr error;
+    const int jobs = std::max(1, options.jobs);
+    const size_t take = indices_per_take(todo.size(), jobs);
     const auto worker = [&] {
       YAML::Node tree;  // this worker's own run tree, made from the shared base tree
       SharedInputsCache shared;
@@ -287,11 +294,11 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
       int tree_runs = 0;
       while (!stop) {
         if (options.cancel && options.cancel->load()) return;
-        // kRunLanes indices at a time: each controller's runs on them are stepped together,
+        // `take` indices at a time: each controller's runs on them are stepped together,
         // their plants in vector lanes (simulation_lanes.h), with the bits of each run alone.
-        const size_t k0 = next.fetch_add(kRunLanes);
+        const size_t k0 = next.fetch_add(take);
         if (k0 >= todo.size()) return;
-        const size_t count = std::min(todo.size() - k0, static_cast<size_t>(kRunLanes));
+        const size_t count = std::min(todo.size() - k0, take);
         try {
           std::vector<StudyRun> runs;
           std::vector<Scenario> scenarios;
@@ -355,7 +362,6 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
         }
       }
     };
-    const int jobs = std::max(1, options.jobs);
     std::vector<std::thread> pool;
     for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
     worker();

@@ -162,6 +162,11 @@ TEST(SimulationLanes, RunsThatCannotGoInLanesRunAloneAmongThem) {
   Simulation alone_only(substeps, *substeps.find_controller("ntsmc"));
   PlantStepInputs in;
   EXPECT_THROW(alone_only.begin_period(in), std::logic_error);
+  Simulation lanes_run(cases[0].scenario, *cases[0].scenario.find_controller("fdo-ntsmc"));
+  EXPECT_THROW(lanes_run.end_period(in.x), std::logic_error);  // no period begun
+  lanes_run.begin_period(in);
+  EXPECT_TRUE(lanes_run.end_period(in.x));
+  EXPECT_THROW(lanes_run.end_period(in.x), std::logic_error);  // that period has ended
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // plus merge and resume after a torn write; the summary from the rows.
 
 #include "uuvtrack/study_runner.h"
+#include "uuvtrack/plant_lanes.h"
 
 #include <gtest/gtest.h>
 
@@ -114,6 +115,16 @@ TEST(StudyRunner, SameRowsWhateverTheJobs) {
   TempDir other;
   run_study(small_study(2), other.path(), {});
   EXPECT_NE(read_text(one / "runs.csv"), read_text(other / "runs.csv"));
+}
+
+TEST(StudyRunner, WorkersTakeEnoughIndicesForLanesButLeaveNoneIdle) {
+  EXPECT_EQ(indices_per_take(10000, 2), static_cast<size_t>(kRunLanes));
+  EXPECT_EQ(indices_per_take(8, 2), 4u);
+  EXPECT_EQ(indices_per_take(10, 8), 1u);  // 4 at a time would keep only 3 of 8 workers busy
+  EXPECT_EQ(indices_per_take(12, 4), 3u);
+  EXPECT_EQ(indices_per_take(1, 2), 1u);
+  EXPECT_EQ(indices_per_take(0, 1), 1u);
+  EXPECT_EQ(indices_per_take(100, 0), static_cast<size_t>(kRunLanes));  // jobs < 1 counts as 1
 }
 
 TEST(StudyRunner, ShardsMergeToTheFullStudy) {

@@ -104,11 +104,11 @@ class Simulation {
   bool plant_steps_in_lanes() const;
   /// step() in two halves around the plant's RK4 step, for runs in lanes: begin_period() does
   /// the control and fills in the plant step's inputs, end_period() takes the state the step
-  /// reached (with the inputs' delta_end) and does the rest; it returns what step() returns.
-  /// Together they give step()'s bits. Only when plant_steps_in_lanes() and !finished()
-  /// (begin_period throws std::logic_error otherwise).
+  /// reached and does the rest; it returns what step() returns. Together they give step()'s
+  /// bits. begin_period only when plant_steps_in_lanes() and !finished(), end_period only
+  /// after a begin_period (each throws std::logic_error otherwise).
   void begin_period(PlantStepInputs& in);
-  bool end_period(const Vec12& x_next, const Vec6& delta_end);
+  bool end_period(const Vec12& x_next);
   /// The truth's model, plant step h (s).
   const VehicleModel& plant() const { return plant_; }
   double plant_step_s() const { return h_; }
@@ -177,6 +177,8 @@ class Simulation {
   Vec12 x_;         ///< plant state [eta; nu]
   Vec12 x_d_;       ///< Eq. 11 reference state [eta_d; nu_d] (zero for a trajectory)
   Vec6 delta_now_;  ///< delta at the current time (control instant, then each plant step)
+  /// Between begin_period and end_period: the plant step's delta at its end.
+  std::optional<Vec6> delta_end_of_begun_period_;
   Vec6 tau_d_now_;  ///< tau_d at the current time
   Vec6 last_tau_ = Vec6::Zero(), last_tau_cmd_ = Vec6::Zero();
   Vec6 last_eta_m_ = Vec6::Zero(), last_nu_m_ = Vec6::Zero();

@@ -2,8 +2,8 @@
 /// Running a study into an output folder (study_output.h), on threads, in shards, resumably;
 /// and merging shards' folders.
 ///
-/// Each worker thread takes the next run index from an atomic counter, builds and loads that
-/// run's scenario itself (so no scenario, and no muParser expression with its mutable `t`, is
+/// Each worker thread takes the next run indices (indices_per_take of them) from an atomic
+/// counter, builds and loads those runs' scenarios itself (so no scenario, and no muParser expression with its mutable `t`, is
 /// shared between threads), runs each controller, and appends the rows to runs.csv under a
 /// lock, flushing after each. A run's rows depend only on (study, seed, index). When all runs
 /// are done, runs.csv is rewritten sorted (sorted_runs_csv) and the summaries are written.
@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -53,6 +54,12 @@ struct StudyOptions {
   /// Controllers not in the scenario, run after its controllers in each run.
   std::vector<ExtraController> extra_controllers;
 };
+
+/// How many run indices a worker takes at a time: kRunLanes (plant_lanes.h), so that each
+/// controller's runs on them step in vector lanes, but fewer when `todo` indices would
+/// otherwise leave some of the `jobs` workers idle (10 runs on 8 jobs: 1 at a time). At least 1.
+/// A run's rows do not depend on it.
+size_t indices_per_take(size_t todo, int jobs);
 
 /// run_study stopped by StudyOptions::cancel.
 class StudyCancelled : public std::runtime_error {
