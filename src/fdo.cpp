@@ -5,6 +5,7 @@
 #include "uuvtrack/cube_root.h"
 #include "uuvtrack/double_pair.h"
 #include "uuvtrack/fractional_powers.h"
+#include "uuvtrack/ntsmc_law.h"
 
 namespace uuvtrack {
 
@@ -29,16 +30,14 @@ void FiniteTimeDisturbanceObserver::update(const Vec6& omega_e, const Vec6& inpu
   const Vec6 e0 = z0_ - omega_e;
   const Vec6 cbrt_e0 = cube_roots(e0);
   for (int k = 0; k < 3; ++k) {
-    const DoublePair z0 = pair_at(z0_, k), z1 = pair_at(z1_, k), z2 = pair_at(z2_, k);
-    const DoublePair c = pair_at(cbrt_e0, k);
-    const DoublePair xi0 = -pair_at(gain0_, k) * sign(pair_at(e0, k)) * c * c + z1;
-    const DoublePair e1 = z1 - xi0;
-    const DoublePair xi1 = -pair_at(gain1_, k) * sign(e1) * sqrt(abs(e1)) + z2;
-    const DoublePair xi2 = -pair_at(gain2_, k) * sign(z2 - xi1);
+    const FdoEstimates<DoublePair> z = {pair_at(z0_, k), pair_at(z1_, k), pair_at(z2_, k)};
+    const FdoEstimates<DoublePair> next =
+        fdo_step(z, pair_at(e0, k), pair_at(cbrt_e0, k), pair_at(gain0_, k), pair_at(gain1_, k),
+                 pair_at(gain2_, k), pair_at(input, k), dt);
     const MaskPair moves = in_set(dof_mask_, k);
-    set_pair(z0_, k, moves ? z0 + dt * (xi0 + pair_at(input, k)) : z0);
-    set_pair(z1_, k, moves ? z1 + dt * xi1 : z1);
-    set_pair(z2_, k, moves ? z2 + dt * xi2 : z2);
+    set_pair(z0_, k, moves ? next.z0 : z.z0);
+    set_pair(z1_, k, moves ? next.z1 : z.z1);
+    set_pair(z2_, k, moves ? next.z2 : z.z2);
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include "uuvtrack/double_pair.h"
 #include "uuvtrack/fractional_powers.h"
+#include "uuvtrack/ntsmc_law.h"
 
 namespace uuvtrack {
 
@@ -34,22 +35,19 @@ Vec6 NtsmcController::compute(const TrackingError& e) {
     dof_mask_ = e.dofs.mask();
   }
   for (int k = 0; k < 3; ++k) {
-    const DoublePair surface = pair_at(e.eta_e, k) + pair_at(gains_.k, k) *
-                                                         sign(pair_at(e.omega_e, k)) *
-                                                         pair_at(pow_r, k);  // Eq. 19
+    const DoublePair surface = ntsmc_surface(pair_at(e.eta_e, k), pair_at(gains_.k, k),
+                                             pair_at(e.omega_e, k), pair_at(pow_r, k));
     set_pair(s_, k, in_set(dof_mask_, k) ? surface : pair_at(s_, k));
   }
   const Vec6 pow_alpha = abs_powers(s_, gains_.alpha);  // |s|^alpha
   const Vec6 z1 = fdo_ ? fdo_->z1() : Vec6::Zero();
   Vec6 a;  // the commanded J M^-1 tau, m/s^2 and rad/s^2
   for (int k = 0; k < 3; ++k) {
-    const DoublePair we = pair_at(e.omega_e, k), abs_we = abs(we), zero = {0.0, 0.0};
-    const DoublePair sig_2_minus_r = abs_we > zero ? we * abs_we / pair_at(pow_r, k) : zero;
-    const DoublePair equivalent = sig_2_minus_r / (pair_at(q_over_p_, k) * pair_at(gains_.k, k)) +
-                                  pair_at(z1, k) + pair_at(e.Theta_e, k);  // Eq. 22
-    const DoublePair reaching =
-        pair_at(gains_.kappa, k) * (pair_at(pow_alpha, k) * sign(pair_at(s_, k)));  // Eq. 23
-    set_pair(a, k, in_set(dof_mask_, k) ? -(equivalent + reaching) : zero);
+    const DoublePair a_k = ntsmc_acceleration(
+        pair_at(e.omega_e, k), pair_at(pow_r, k), pair_at(q_over_p_, k), pair_at(gains_.k, k),
+        pair_at(z1, k), pair_at(e.Theta_e, k), pair_at(gains_.kappa, k), pair_at(pow_alpha, k),
+        pair_at(s_, k));
+    set_pair(a, k, in_set(dof_mask_, k) ? a_k : DoublePair{0.0, 0.0});
   }
   return e.force_for(a);
 }
