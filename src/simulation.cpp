@@ -97,9 +97,9 @@ ReferenceSample Simulation::reference_now(double t, const Attitude& attitude_d) 
   return detail::masked_sample(*trajectory_, t, mask_);
 }
 
-TrackingError Simulation::error_now(double t, const Vec6& eta, const Attitude& attitude,
-                                    const Vec6& nu, const Attitude& attitude_d) const {
-  return tracking_error(nominal_, t, eta, attitude, nu, reference_now(t, attitude_d));
+void Simulation::error_now(TrackingError& e, double t, const Vec6& eta, const Attitude& attitude,
+                           const Vec6& nu, const Attitude& attitude_d) const {
+  set_tracking_error(e, nominal_, t, eta, attitude, nu, reference_now(t, attitude_d));
 }
 
 bool Simulation::step() {
@@ -113,12 +113,17 @@ bool Simulation::plant_steps_in_lanes() const {
          !actuation_.has_thrusters();
 }
 
-void Simulation::begin_period(PlantStepInputs& in) {
+void Simulation::begin_control(ControlPeriod& p) {
   if (finished_ || !plant_steps_in_lanes())
-    throw std::logic_error("Simulation::begin_period: a finished run, or one not for lanes");
-  in.attitude = Attitude(Vec6(x_.head<6>()));
+    throw std::logic_error("Simulation::begin_control: a finished run, or one not for lanes");
+  p.attitude = Attitude(Vec6(x_.head<6>()));
+  control_error(p);
+}
+
+void Simulation::begin_plant_step(const ControlPeriod& p, PlantStepInputs& in) {
+  in.attitude = p.attitude;
   in.x = x_;
-  in.tau = control(in.attitude);
+  in.tau = p.tau;
   in.delta_start = delta_now_;
   disturbance_over(k_ * substeps_, detail::plant_step_times(k_, 0, substeps_, period_, h_),
                    in.delta_mid, in.delta_end);
@@ -127,7 +132,7 @@ void Simulation::begin_period(PlantStepInputs& in) {
 
 bool Simulation::end_period(const Vec12& x_next) {
   if (!delta_end_of_begun_period_)
-    throw std::logic_error("Simulation::end_period: no period begun");
+    throw std::logic_error("Simulation::end_period: no plant step begun");
   const Vec6 delta_end = *delta_end_of_begun_period_;
   delta_end_of_begun_period_.reset();
   x_ = x_next;
@@ -136,28 +141,39 @@ bool Simulation::end_period(const Vec12& x_next) {
 }
 
 Vec6 Simulation::control(const Attitude& attitude) {
+  ControlPeriod p;
+  p.attitude = attitude;
+  control_error(p);
+  p.tau_cmd = controller_->compute(p.e);
+  actuate(p);
+  controller_->applied(p.e, p.tau, period_);
+  return p.tau;
+}
+
+void Simulation::control_error(ControlPeriod& p) {
   const double t = time();
   const Vec6 eta = x_.head<6>(), nu = x_.tail<6>();
-  const Attitude attitude_d(trajectory_ || shared_reference_ ? Attitude()
-                                                             : Attitude(x_d_.head<6>()));
+  p.attitude_d = trajectory_ || shared_reference_ ? Attitude() : Attitude(x_d_.head<6>());
 
   // What the controller sees: the measurement, or the truth itself (the same bits) when the
   // sensors are clean. Noise on a DOF outside the vehicle's set is dropped.
-  Vec6 eta_m = eta, nu_m = nu;
+  p.eta_m = eta, p.nu_m = nu;
   if (!sensors_identity_) {
-    eta_m = sensors_.measure_pose(eta).cwiseProduct(mask_);
-    nu_m = sensors_.measure_velocity(nu).cwiseProduct(mask_);
+    p.eta_m = sensors_.measure_pose(eta).cwiseProduct(mask_);
+    p.nu_m = sensors_.measure_velocity(nu).cwiseProduct(mask_);
   }
-  const TrackingError e = sensors_identity_
-                              ? error_now(t, eta, attitude, nu, attitude_d)
-                              : error_now(t, eta_m, Attitude(eta_m), nu_m, attitude_d);
+  if (sensors_identity_)
+    error_now(p.e, t, eta, p.attitude, nu, p.attitude_d);
+  else
+    error_now(p.e, t, p.eta_m, Attitude(p.eta_m), p.nu_m, p.attitude_d);
+}
 
-  const Vec6 tau_cmd = controller_->compute(e);
-  actuation_.command(tau_cmd);
+void Simulation::actuate(ControlPeriod& p) {
+  actuation_.command(p.tau_cmd);
   // The force over the first plant step of the period: without thrusters (or with thrusters
   // that follow at once) the force of the whole period; with thruster dynamics, B f after
   // their first step. The observer is told this force, as it was told the boxed tau.
-  const Vec6 tau = actuation_.step(h_);
+  p.tau = actuation_.step(h_);
   if (actuation_.has_thrusters()) {
     const AllocationResult& a = actuation_.allocation();
     thruster_metrics_.max_residual_norm =
@@ -166,22 +182,22 @@ Vec6 Simulation::control(const Attitude& attitude) {
     saturated_count_ += a.saturated > 0 ? 1 : 0;
   }
   if (k_ % decimation_ == 0) {
+    const double t = time();
     if (sensors_identity_) {
-      log_row(t, e, tau_cmd, tau, delta_now_, eta_m, nu_m);
+      log_row(t, p.e, p.tau_cmd, p.tau, delta_now_, p.eta_m, p.nu_m);
     } else {
       // The logged errors are the true state's (the controller's are from its measurement).
-      log_row(t, error_now(t, eta, attitude, nu, attitude_d), tau_cmd, tau, delta_now_, eta_m,
-              nu_m);
+      TrackingError truth;
+      error_now(truth, t, x_.head<6>(), p.attitude, x_.tail<6>(), p.attitude_d);
+      log_row(t, truth, p.tau_cmd, p.tau, delta_now_, p.eta_m, p.nu_m);
     }
   }
   if (const Vec6* z1 = controller_->disturbance_estimate())
     metrics_.add_observer_error(*z1 - delta_now_);
-  controller_->applied(e, tau, period_);
-  metrics_.add_control(tau_cmd, tau, period_);
-  last_tau_cmd_ = tau_cmd;
-  last_eta_m_ = eta_m;
-  last_nu_m_ = nu_m;
-  return tau;
+  metrics_.add_control(p.tau_cmd, p.tau, period_);
+  last_tau_cmd_ = p.tau_cmd;
+  last_eta_m_ = p.eta_m;
+  last_nu_m_ = p.nu_m;
 }
 
 bool Simulation::finish_period(bool ok) {
@@ -192,9 +208,9 @@ bool Simulation::finish_period(bool ok) {
     // Final row at the horizon: the state reached, the last force held, the last measurement.
     const double t_end = time();
     const Vec6 eta_end = x_.head<6>(), nu_end = x_.tail<6>();
-    const TrackingError e_end =
-        error_now(t_end, eta_end, Attitude(eta_end), nu_end,
-                  trajectory_ || shared_reference_ ? Attitude() : Attitude(x_d_.head<6>()));
+    TrackingError e_end;
+    error_now(e_end, t_end, eta_end, Attitude(eta_end), nu_end,
+              trajectory_ || shared_reference_ ? Attitude() : Attitude(x_d_.head<6>()));
     log_row(t_end, e_end, last_tau_cmd_, last_tau_, delta_now_,
             sensors_identity_ ? eta_end : last_eta_m_, sensors_identity_ ? nu_end : last_nu_m_);
     finished_ = true;

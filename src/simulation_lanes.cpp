@@ -18,13 +18,20 @@ void run_group(const std::vector<Simulation*>& group, double h) {
     lanes.set_vehicle(l, s->plant());  // a spare lane computes a copy of lane 0
     active[l] = l < n && !s->finished();
   }
+  ControlPeriod period[kRunLanes];
   PlantStepInputs in[kRunLanes];
   Vec12 x_next[kRunLanes];
   for (;;) {
     int first = -1;
     for (int l = 0; l < kRunLanes; ++l) {
       if (!active[l]) continue;
-      group[static_cast<size_t>(l)]->begin_period(in[l]);
+      Simulation& s = *group[static_cast<size_t>(l)];
+      ControlPeriod& p = period[l];
+      s.begin_control(p);
+      p.tau_cmd = s.controller().compute(p.e);
+      s.actuate(p);
+      s.controller().applied(p.e, p.tau, s.control_period_s());
+      s.begin_plant_step(p, in[l]);
       if (first < 0) first = l;
     }
     if (first < 0) return;

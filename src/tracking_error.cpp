@@ -12,6 +12,13 @@ TrackingError tracking_error(const VehicleModel& model, double t, const Vec6& et
                              const Attitude& attitude, const Vec6& nu,
                              const ReferenceSample& reference) {
   TrackingError e;
+  set_tracking_error(e, model, t, eta, attitude, nu, reference);
+  return e;
+}
+
+void set_tracking_error(TrackingError& e, const VehicleModel& model, double t, const Vec6& eta,
+                        const Attitude& attitude, const Vec6& nu,
+                        const ReferenceSample& reference) {
   e.model = &model;
   e.dofs = model.dofs();
   e.t = t;
@@ -22,7 +29,6 @@ TrackingError tracking_error(const VehicleModel& model, double t, const Vec6& et
   e.eta_e = pose_error(eta, reference.eta_d);
   e.omega_e = model.J_times(attitude, nu) - reference.eta_d_dot;
   e.Theta_e = model.Theta(attitude, nu) - reference.eta_d_ddot;
-  return e;
 }
 
 ReferenceSample model_reference_sample(const VehicleModel& model, const Vec6& eta_d,

@@ -160,13 +160,17 @@ TEST(SimulationLanes, RunsThatCannotGoInLanesRunAloneAmongThem) {
                              {varied_scenario(1, 2.0, rng), "bsmc", {}}};
   expect_lanes_give_alone_bits(cases, 2);
   Simulation alone_only(substeps, *substeps.find_controller("ntsmc"));
-  PlantStepInputs in;
-  EXPECT_THROW(alone_only.begin_period(in), std::logic_error);
+  ControlPeriod p;
+  EXPECT_THROW(alone_only.begin_control(p), std::logic_error);
   Simulation lanes_run(cases[0].scenario, *cases[0].scenario.find_controller("fdo-ntsmc"));
-  EXPECT_THROW(lanes_run.end_period(in.x), std::logic_error);  // no period begun
-  lanes_run.begin_period(in);
+  PlantStepInputs in;
+  EXPECT_THROW(lanes_run.end_period(in.x), std::logic_error);  // no plant step begun
+  lanes_run.begin_control(p);
+  p.tau_cmd = lanes_run.controller().compute(p.e);
+  lanes_run.actuate(p);
+  lanes_run.begin_plant_step(p, in);
   EXPECT_TRUE(lanes_run.end_period(in.x));
-  EXPECT_THROW(lanes_run.end_period(in.x), std::logic_error);  // that period has ended
+  EXPECT_THROW(lanes_run.end_period(in.x), std::logic_error);  // that plant step has ended
 }
 
 }  // namespace

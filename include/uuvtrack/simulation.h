@@ -76,6 +76,15 @@ struct RunResult {
 /// Pitch beyond which a run counts as diverged: J(eta) is singular at 90 deg.
 inline constexpr double kPitchLimitRad = 89.0 * 3.14159265358979323846 / 180.0;
 
+/// A control period between its parts (Simulation::begin_control and what follows it).
+struct ControlPeriod {
+  Attitude attitude;        ///< the plant's, at the control instant
+  Attitude attitude_d;      ///< the Eq. 11 reference's (unused for other references)
+  Vec6 eta_m, nu_m;         ///< the measurement
+  TrackingError e;          ///< what the controller sees
+  Vec6 tau_cmd, tau;        ///< the law's force; the force of the plant step (N, N m)
+};
+
 class Simulation {
  public:
   /// Allocates everything the run needs (log storage included); step() then allocates nothing.
@@ -102,13 +111,23 @@ class Simulation {
   /// (plant_lanes.h, simulation_lanes.h): one plant step per control period, the paper's kind
   /// of vehicle, no thrusters, no current.
   bool plant_steps_in_lanes() const;
-  /// step() in two halves around the plant's RK4 step, for runs in lanes: begin_period() does
-  /// the control and fills in the plant step's inputs, end_period() takes the state the step
-  /// reached and does the rest; it returns what step() returns. Together they give step()'s
-  /// bits. begin_period only when plant_steps_in_lanes() and !finished(), end_period only
-  /// after a begin_period (each throws std::logic_error otherwise).
-  void begin_period(PlantStepInputs& in);
+  /// step() in parts, for runs in lanes (simulation_lanes.h), so that several runs' laws and
+  /// plant steps can be computed together between them:
+  ///   begin_control(p)     the measurement and p.e, the tracking error the controller sees;
+  ///   (the law)            p.tau_cmd = controller().compute(p.e), or the same from lanes;
+  ///   actuate(p)           p.tau, the force of the plant step; metrics and log row;
+  ///   (the observer)       controller().applied(p.e, p.tau, control_period_s()), or lanes;
+  ///   begin_plant_step(p)  the plant step's inputs;
+  ///   end_period(x_next)   the state the plant step reached, and the rest of the period.
+  /// end_period returns what step() returns. Together they give step()'s bits. begin_control
+  /// only when plant_steps_in_lanes() and !finished(), end_period only after a
+  /// begin_plant_step (each throws std::logic_error otherwise).
+  void begin_control(ControlPeriod& p);
+  void actuate(ControlPeriod& p);
+  void begin_plant_step(const ControlPeriod& p, PlantStepInputs& in);
   bool end_period(const Vec12& x_next);
+  Controller& controller() { return *controller_; }
+  double control_period_s() const { return period_; }
   /// The truth's model, plant step h (s).
   const VehicleModel& plant() const { return plant_; }
   double plant_step_s() const { return h_; }
@@ -125,13 +144,15 @@ class Simulation {
   /// The reference at the current control instant k_ (time t; the final row at k_ = K).
   ReferenceSample reference_now(double t, const Attitude& attitude_d) const;
   /// The tracking error of the pose eta (attitude its sin and cos) and velocity nu at time t,
-  /// in the controller's model.
-  TrackingError error_now(double t, const Vec6& eta, const Attitude& attitude, const Vec6& nu,
-                          const Attitude& attitude_d) const;
+  /// in the controller's model, into e.
+  void error_now(TrackingError& e, double t, const Vec6& eta, const Attitude& attitude,
+                 const Vec6& nu, const Attitude& attitude_d) const;
   /// The control at t = k_ T (the plant's attitude there given): measurement, tracking error,
   /// law, actuation, the control's metrics and log row. Returns the force of the first plant
   /// step.
   Vec6 control(const Attitude& attitude);
+  /// The measurement and tracking error at t = k_ T, from p.attitude.
+  void control_error(ControlPeriod& p);
   /// Integrates plant and reference over the control period from t = k_ T, the force of the
   /// first plant step `tau0` given (the later ones from the actuation), `attitude` the plant's
   /// at t. Returns false when the run diverged.
@@ -177,7 +198,7 @@ class Simulation {
   Vec12 x_;         ///< plant state [eta; nu]
   Vec12 x_d_;       ///< Eq. 11 reference state [eta_d; nu_d] (zero for a trajectory)
   Vec6 delta_now_;  ///< delta at the current time (control instant, then each plant step)
-  /// Between begin_period and end_period: the plant step's delta at its end.
+  /// Between begin_plant_step and end_period: the plant step's delta at its end.
   std::optional<Vec6> delta_end_of_begun_period_;
   Vec6 tau_d_now_;  ///< tau_d at the current time
   Vec6 last_tau_ = Vec6::Zero(), last_tau_cmd_ = Vec6::Zero();

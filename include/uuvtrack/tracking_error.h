@@ -41,6 +41,10 @@ Vec6 pose_error(const Vec6& eta, const Vec6& eta_d);
 TrackingError tracking_error(const VehicleModel& model, double t, const Vec6& eta,
                              const Attitude& attitude, const Vec6& nu,
                              const ReferenceSample& reference);
+/// The same written into `e` (the simulation's hot path, which keeps it without a copy).
+void set_tracking_error(TrackingError& e, const VehicleModel& model, double t, const Vec6& eta,
+                        const Attitude& attitude, const Vec6& nu,
+                        const ReferenceSample& reference);
 inline TrackingError tracking_error(const VehicleModel& model, double t, const Vec6& eta,
                                     const Vec6& nu, const ReferenceSample& reference) {
   return tracking_error(model, t, eta, Attitude(eta), nu, reference);
