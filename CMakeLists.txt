@@ -103,6 +103,10 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/src/fdo.cpp PROPERTIES COMPILE_O
 # an always-inline function it cannot inline, so the rule holds at compile time).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/plant_lanes.cpp PROPERTIES COMPILE_OPTIONS
                             -Wno-psabi)
+# The same for the laws in lanes (ntsmc_law.h's functions, always inlined), whose square roots
+# need not set errno either (as the observer's, above).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/ntsmc_lanes.cpp PROPERTIES COMPILE_OPTIONS
+                            "-Wno-psabi;-fno-math-errno")
 target_compile_options(uuvtrack PRIVATE ${UUVTRACK_WARNINGS})
 
 add_executable(uuvtrack_cli apps/uuvtrack.cpp apps/progress.cpp apps/figures.cpp

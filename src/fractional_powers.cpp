@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "uuvtrack/cpu_features.h"
 #include "uuvtrack/cube_root.h"
 
 #if defined(UUVTRACK_HAVE_LIBMVEC)
@@ -46,9 +47,10 @@ __m128d ordinary_or_one(__m128d v, unsigned& ok_bits) {
   return _mm_or_pd(_mm_and_pd(ok, v), _mm_andnot_pd(ok, _mm_set1_pd(1.0)));
 }
 
-unsigned powers_sse2(const double* x, const double* y, double* out) {
+/// powers_sse2 and cube_roots_sse2 of n components (n even).
+unsigned powers_sse2(const double* x, const double* y, double* out, int n = 6) {
   unsigned skipped = 0;
-  for (int i = 0; i < 6; i += 2) {
+  for (int i = 0; i < n; i += 2) {
     unsigned ok = 0;
     const __m128d a = _mm_andnot_pd(_mm_set1_pd(-0.0), ordinary_or_one(_mm_loadu_pd(x + i), ok));
     _mm_storeu_pd(out + i, _ZGVbN2v_exp(_mm_mul_pd(_ZGVbN2v_log(a), _mm_loadu_pd(y + i))));
@@ -57,9 +59,9 @@ unsigned powers_sse2(const double* x, const double* y, double* out) {
   return skipped;
 }
 
-unsigned cube_roots_sse2(const double* x, double* out) {
+unsigned cube_roots_sse2(const double* x, double* out, int n = 6) {
   unsigned skipped = 0;
-  for (int i = 0; i < 6; i += 2) {
+  for (int i = 0; i < n; i += 2) {
     unsigned ok = 0;
     _mm_storeu_pd(out + i, _ZGVbN2v_cbrt(ordinary_or_one(_mm_loadu_pd(x + i), ok)));
     skipped |= (~ok & 3u) << i;
@@ -89,13 +91,18 @@ __attribute__((target("avx2"))) __m256d ordinary_or_one(__m256d v, unsigned& ok_
   return _mm256_blendv_pd(_mm256_set1_pd(1.0), v, ok);
 }
 
+/// |x|^y of four lanes, the lanes that are not ordinary (ok_bits clear) computed as for 1.
+__attribute__((target("avx2"))) __m256d four_powers(__m256d x, __m256d y, unsigned& ok_bits) {
+  const __m256d a = _mm256_andnot_pd(_mm256_set1_pd(-0.0), ordinary_or_one(x, ok_bits));
+  return _ZGVdN4v_exp(_mm256_mul_pd(_ZGVdN4v_log(a), y));
+}
+
 __attribute__((target("avx2"))) unsigned powers_avx2(const double* x, const double* y,
                                                      double* out) {
   unsigned skipped = 0;
   for (int i = 0; i < 6; i += 4) {
     unsigned ok = 0;
-    const __m256d a = _mm256_andnot_pd(_mm256_set1_pd(-0.0), ordinary_or_one(load_four(x, i), ok));
-    store_four(out, i, _ZGVdN4v_exp(_mm256_mul_pd(_ZGVdN4v_log(a), load_four(y, i))));
+    store_four(out, i, four_powers(load_four(x, i), load_four(y, i), ok));
     skipped |= (~ok & 15u) << i;
   }
   return skipped & 63u;
@@ -111,12 +118,39 @@ __attribute__((target("avx2"))) unsigned cube_roots_avx2(const double* x, double
   return skipped & 63u;
 }
 
+__attribute__((target("avx2"))) unsigned powers_of_four_avx2(const double* x, const double* y,
+                                                             double* out) {
+  unsigned ok = 0;
+  _mm256_storeu_pd(out, four_powers(_mm256_loadu_pd(x), _mm256_loadu_pd(y), ok));
+  return ~ok & 15u;
+}
+
+__attribute__((target("avx2"))) unsigned cube_roots_of_four_avx2(const double* x, double* out) {
+  unsigned ok = 0;
+  _mm256_storeu_pd(out, _ZGVdN4v_cbrt(ordinary_or_one(_mm256_loadu_pd(x), ok)));
+  return ~ok & 15u;
+}
+
 #endif  // UUVTRACK_HAVE_LIBMVEC
+
+/// The components the vector calls skipped (bit i: component i), by std::pow.
+void pow_where_skipped(const double* x, const double* y, double* out, unsigned skipped) {
+  for (int i = 0; skipped != 0; ++i, skipped >>= 1) {
+    if (!(skipped & 1u)) continue;
+    const double a = std::abs(x[i]);
+    out[i] = a == 0.0 && y[i] > 0.0 ? 0.0 : std::pow(a, y[i]);
+  }
+}
+
+/// The same for cube roots, by std::cbrt.
+void cbrt_where_skipped(const double* x, double* out, unsigned skipped) {
+  for (int i = 0; skipped != 0; ++i, skipped >>= 1)
+    if (skipped & 1u) out[i] = x[i] == 0.0 ? x[i] : std::cbrt(x[i]);  // +-0: itself
+}
 
 VectorMath widest_vector_math() {
 #if defined(UUVTRACK_HAVE_LIBMVEC)
-  __builtin_cpu_init();  // may run before the constructors that would otherwise do it
-  if (__builtin_cpu_supports("avx2")) return VectorMath::kAvx2;
+  if (processor_has_avx2()) return VectorMath::kAvx2;
   return VectorMath::kSse2;  // part of x86-64
 #else
   return VectorMath::kScalar;
@@ -159,12 +193,20 @@ Vec6 abs_powers(const Vec6& x, const Vec6& y, VectorMath m) {
 #else
   (void)m;
 #endif
-  for (int i = 0; skipped != 0; ++i, skipped >>= 1) {
-    if (!(skipped & 1u)) continue;
-    const double a = std::abs(x[i]);
-    out[i] = a == 0.0 && y[i] > 0.0 ? 0.0 : std::pow(a, y[i]);
-  }
+  pow_where_skipped(x.data(), y.data(), out.data(), skipped);
   return out;
+}
+
+void abs_powers_of_four(const double* x, const double* y, double* out) {
+  unsigned skipped = 15u;
+#if defined(UUVTRACK_HAVE_LIBMVEC)
+  const VectorMath m = vector_math();
+  if (m == VectorMath::kAvx2)
+    skipped = powers_of_four_avx2(x, y, out);
+  else if (m == VectorMath::kSse2)
+    skipped = powers_sse2(x, y, out, 4);
+#endif
+  pow_where_skipped(x, y, out, skipped);
 }
 
 Vec6 cube_roots(const Vec6& x) { return cube_roots(x, vector_math()); }
@@ -179,9 +221,24 @@ Vec6 cube_roots(const Vec6& x, VectorMath m) {
   else if (m == VectorMath::kSse2)
     skipped = cube_roots_sse2(x.data(), out.data());
 #endif
-  for (int i = 0; skipped != 0; ++i, skipped >>= 1)
-    if (skipped & 1u) out[i] = x[i] == 0.0 ? x[i] : std::cbrt(x[i]);  // +-0: itself
+  cbrt_where_skipped(x.data(), out.data(), skipped);
   return out;
+}
+
+void cube_roots_of_four(const double* x, double* out) {
+  const VectorMath m = vector_math();
+  if (m == VectorMath::kScalar) {
+    for (int i = 0; i < 4; ++i) out[i] = cube_root(x[i]);
+    return;
+  }
+  unsigned skipped = 15u;
+#if defined(UUVTRACK_HAVE_LIBMVEC)
+  if (m == VectorMath::kAvx2)
+    skipped = cube_roots_of_four_avx2(x, out);
+  else if (m == VectorMath::kSse2)
+    skipped = cube_roots_sse2(x, out, 4);
+#endif
+  cbrt_where_skipped(x, out, skipped);
 }
 
 }  // namespace uuvtrack

@@ -5,13 +5,18 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "uuvtrack/cpu_features.h"
 #include "uuvtrack/paper_plant.h"
+#include "lane_moves.h"
 
 namespace uuvtrack {
 
 namespace {
 
 using Lanes = RunLanes;
+using lane_moves::load_lanes;
+using lane_moves::store_lanes;
+using lane_moves::transpose;
 
 /// The stage's attitude: Attitude(base, eta_base, eta) lane by lane. Its small-angle rotation
 /// is computed for all lanes at once; a lane where the constructor takes another branch (no
@@ -38,27 +43,6 @@ using Lanes = RunLanes;
     a.st[l] = own.st, a.ct[l] = own.ct, a.sp[l] = own.sp, a.cp[l] = own.cp;
   }
   return a;
-}
-
-/// Four doubles from p, and back (any alignment).
-[[gnu::always_inline]] inline Lanes load_lanes(const double* p) {
-  Lanes v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-[[gnu::always_inline]] inline void store_lanes(double* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
-
-/// The 4 x 4 transpose: rows r[0..3] (one per run) become columns (one per component), and back.
-/// Moves only, so the values' bits are kept.
-[[gnu::always_inline]] inline void transpose(Lanes (&r)[4]) {
-  const Lanes t0 = __builtin_shufflevector(r[0], r[1], 0, 4, 2, 6);
-  const Lanes t1 = __builtin_shufflevector(r[0], r[1], 1, 5, 3, 7);
-  const Lanes t2 = __builtin_shufflevector(r[2], r[3], 0, 4, 2, 6);
-  const Lanes t3 = __builtin_shufflevector(r[2], r[3], 1, 5, 3, 7);
-  r[0] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
-  r[1] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
-  r[2] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
-  r[3] = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
 }
 
 /// Components [i, i + 4) of the four runs' vectors `member` as four lanes each, into out.
@@ -158,13 +142,6 @@ __attribute__((target("avx2"))) void rk4_lanes_avx2(const PaperPlantCoefficients
   rk4_lanes<true>(c, in, h, x_next);
 }
 
-bool has_avx2() {
-  static const bool avx2 = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") != 0;
-  }();
-  return avx2;
-}
 #endif
 
 }  // namespace
@@ -188,7 +165,7 @@ void PlantLanes::set_vehicle(int lane, const VehicleModel& model) {
 void PlantLanes::rk4_step(const PlantStepInputs (&in)[kRunLanes], double h,
                           Vec12 (&x_next)[kRunLanes]) const {
 #if defined(__x86_64__)
-  if (widest_ && has_avx2()) {
+  if (widest_ && processor_has_avx2()) {
     rk4_lanes_avx2(c_, in, h, x_next);
     return;
   }

@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "uuvtrack/ntsmc_lanes.h"
 #include "uuvtrack/plant_lanes.h"
 
 namespace uuvtrack {
@@ -13,28 +14,48 @@ void run_group(const std::vector<Simulation*>& group, double h) {
   PlantLanes lanes;
   bool active[kRunLanes] = {};
   const int n = static_cast<int>(group.size());
+  std::vector<Controller*> controllers;
+  bool same_period = true;
   for (int l = 0; l < kRunLanes; ++l) {
     Simulation* s = group[static_cast<size_t>(l < n ? l : 0)];
     lanes.set_vehicle(l, s->plant());  // a spare lane computes a copy of lane 0
     active[l] = l < n && !s->finished();
+    if (l < n) controllers.push_back(&s->controller());
+    same_period = same_period && s->control_period_s() == group[0]->control_period_s();
   }
+  // The controllers' laws in lanes too when they are all NTSMC's of one kind.
+  const bool law_in_lanes = same_period && NtsmcLanes::can_share(controllers);
+  NtsmcLanes law;
+  if (law_in_lanes)
+    for (int l = 0; l < kRunLanes; ++l)
+      law.set_controller(l, static_cast<NtsmcController*>(controllers[l < n ? l : 0]));
+  const double period_s = group[0]->control_period_s();
   ControlPeriod period[kRunLanes];
   PlantStepInputs in[kRunLanes];
   Vec12 x_next[kRunLanes];
+  const auto each_active = [&](auto&& f) {
+    for (int l = 0; l < kRunLanes; ++l)
+      if (active[l]) f(*group[static_cast<size_t>(l)], period[l]);
+  };
   for (;;) {
     int first = -1;
-    for (int l = 0; l < kRunLanes; ++l) {
-      if (!active[l]) continue;
-      Simulation& s = *group[static_cast<size_t>(l)];
-      ControlPeriod& p = period[l];
-      s.begin_control(p);
-      p.tau_cmd = s.controller().compute(p.e);
-      s.actuate(p);
-      s.controller().applied(p.e, p.tau, s.control_period_s());
-      s.begin_plant_step(p, in[l]);
-      if (first < 0) first = l;
-    }
+    for (int l = 0; l < kRunLanes && first < 0; ++l)
+      if (active[l]) first = l;
     if (first < 0) return;
+    each_active([](Simulation& s, ControlPeriod& p) { s.begin_control(p); });
+    if (law_in_lanes)
+      law.compute(period, active);
+    else
+      each_active([](Simulation& s, ControlPeriod& p) { p.tau_cmd = s.controller().compute(p.e); });
+    each_active([](Simulation& s, ControlPeriod& p) { s.actuate(p); });
+    if (law_in_lanes)
+      law.applied(period, active, period_s);
+    else
+      each_active([](Simulation& s, ControlPeriod& p) {
+        s.controller().applied(p.e, p.tau, s.control_period_s());
+      });
+    for (int l = 0; l < kRunLanes; ++l)
+      if (active[l]) group[static_cast<size_t>(l)]->begin_plant_step(period[l], in[l]);
     for (int l = 0; l < kRunLanes; ++l)
       if (!active[l]) in[l] = in[first];  // finite inputs: an ended run's may not be
     lanes.rk4_step(in, h, x_next);

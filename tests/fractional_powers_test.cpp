@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
@@ -121,6 +122,39 @@ TEST(FractionalPowers, TheDefaultIsTheWidestWayThisMachineRuns) {
   EXPECT_TRUE(vector_math_runs(VectorMath::kSse2));
 #endif
   EXPECT_TRUE(vector_math_runs(VectorMath::kScalar));
+}
+
+}  // namespace
+}  // namespace uuvtrack
+
+namespace uuvtrack {
+namespace {
+
+TEST(FractionalPowers, FourRunsLanesGiveEachComponentItsSixVectorBits) {
+  // ntsmc_lanes.cpp computes one DOF of four runs in one call: each value must get the bits it
+  // gets at any place of a six-vector, ordinary or not.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> decade(-15, 3), power(0.05, 2.0);
+  const double edges[] = {0.0, -0.0, 4e-320, std::numeric_limits<double>::infinity(),
+                          std::numeric_limits<double>::quiet_NaN(), 1e-300, -1e300};
+  for (int n = 0; n < 20000; ++n) {
+    double x[4], y[4], pow_out[4], cbrt_out[4];
+    for (int l = 0; l < 4; ++l) {
+      x[l] = (l % 2 ? -1 : 1) * std::pow(10.0, decade(rng));
+      if (n % 7 == l) x[l] = edges[(n / 7) % 7];
+      y[l] = power(rng);
+    }
+    abs_powers_of_four(x, y, pow_out);
+    cube_roots_of_four(x, cbrt_out);
+    const int place = n % 6;
+    for (int l = 0; l < 4; ++l) {
+      Vec6 x6 = Vec6::Constant(0.5), y6 = Vec6::Constant(0.7);
+      x6[place] = x[l], y6[place] = y[l];
+      const double p = abs_powers(x6, y6)[place], c = cube_roots(x6)[place];
+      ASSERT_EQ(std::memcmp(&p, &pow_out[l], sizeof p), 0) << x[l] << "^" << y[l];
+      ASSERT_EQ(std::memcmp(&c, &cbrt_out[l], sizeof c), 0) << "cbrt " << x[l];
+    }
+  }
 }
 
 }  // namespace

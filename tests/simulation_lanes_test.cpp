@@ -15,6 +15,7 @@
 
 #include "test_support.h"
 #include "uuvtrack/builtin.h"
+#include "uuvtrack/ntsmc_lanes.h"
 #include "uuvtrack/shared_inputs.h"
 
 namespace uuvtrack {
@@ -130,6 +131,53 @@ TEST(SimulationLanes, RunsInLanesGiveTheBitsTheyGiveAlone) {
     cases.push_back({s, controllers[i % 3], shared});
   }
   expect_lanes_give_alone_bits(cases, 6);
+}
+
+/// The scenario with `controller`'s NTSMC (and FDO) gains scaled by factors in [0.8, 1.2].
+Scenario with_varied_gains(Scenario s, const std::string& controller, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> f(0.8, 1.2);
+  for (ControllerConfig& c : s.controllers) {
+    if (c.name != controller) continue;
+    for (const char* key : {"k", "alpha", "kappa"})
+      c.gains.set("ntsmc", key, c.gains.at("ntsmc", key) * f(rng));
+    if (c.type == "fdo-ntsmc")
+      for (const char* key : {"beta1", "L"}) c.gains.set("fdo", key, c.gains.at("fdo", key) * f(rng));
+  }
+  return s;
+}
+
+TEST(SimulationLanes, NtsmcLawsInLanesGiveTheBitsTheyGiveAlone) {
+  // Four FDO-NTSMC runs of varied plants and gains share the law's lanes (and the observer's),
+  // two of them ending early; then four NTSMC runs of condition 2, one of which diverges.
+  std::mt19937_64 rng(11);
+  std::vector<Case> with_fdo;
+  for (int i = 0; i < 4; ++i) {
+    Scenario s = with_varied_gains(varied_scenario(1 + i % 2, i < 2 ? 1.5 : 3.0, rng),
+                                   "fdo-ntsmc", rng);
+    with_fdo.push_back({s, "fdo-ntsmc", i == 3 ? make_shared_inputs(s) : SharedInputs{}});
+  }
+  expect_lanes_give_alone_bits(with_fdo, 4);
+  std::vector<Case> without;
+  for (int i = 0; i < 4; ++i) {
+    Scenario s = i == 0 ? builtin_paper_scenario(2) : varied_scenario(2, 36.0, rng);
+    s.simulation.horizon_s = 36.0;
+    without.push_back({with_varied_gains(s, "ntsmc", rng), "ntsmc", {}});
+  }
+  expect_lanes_give_alone_bits(without, 4);
+  EXPECT_EQ(alone(without[0]).status, RunStatus::Diverged);  // the case tests what it says
+}
+
+TEST(SimulationLanes, OnlyNtsmcLawsOfOneKindShareLanes) {
+  const Scenario s = builtin_paper_scenario(1);
+  const auto make = [&](const char* name) { return make_controller(*s.find_controller(name)); };
+  const std::unique_ptr<Controller> a = make("fdo-ntsmc"), b = make("fdo-ntsmc"), c = make("ntsmc"),
+                                    d = make("ntsmc"), e = make("bsmc");
+  EXPECT_TRUE(NtsmcLanes::can_share({a.get(), b.get()}));
+  EXPECT_TRUE(NtsmcLanes::can_share({c.get(), d.get()}));
+  EXPECT_FALSE(NtsmcLanes::can_share({a.get(), c.get()}));  // with and without an observer
+  EXPECT_FALSE(NtsmcLanes::can_share({c.get(), e.get()}));
+  EXPECT_FALSE(NtsmcLanes::can_share({}));
+  EXPECT_FALSE(NtsmcLanes::can_share({a.get(), b.get(), a.get(), b.get(), a.get()}));  // > 4
 }
 
 TEST(SimulationLanes, ARunThatDivergesOrEndsEarlyLeavesTheOthersUntouched) {

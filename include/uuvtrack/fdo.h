@@ -34,6 +34,7 @@ class FiniteTimeDisturbanceObserver {
   const FdoGains& gains() const { return gains_; }
 
  private:
+  friend class NtsmcLanes;  // the same update for four runs at once (ntsmc_lanes.h)
   FdoGains gains_;
   Vec6 gain0_, gain1_, gain2_;  ///< beta1 L^(1/3), beta2 L^(1/2), beta3 L
   Vec6 z0_ = Vec6::Zero(), z1_ = Vec6::Zero(), z2_ = Vec6::Zero();

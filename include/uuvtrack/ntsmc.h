@@ -32,6 +32,7 @@ class NtsmcController final : public Controller {
   const Vec6* disturbance_estimate() const override { return fdo_ ? &fdo_->z1() : nullptr; }
 
  private:
+  friend class NtsmcLanes;  // the same law for four runs at once (ntsmc_lanes.h)
   NtsmcGains gains_;
   Vec6 q_over_p_;
   std::optional<FiniteTimeDisturbanceObserver> fdo_;

@@ -62,9 +62,8 @@ struct FdoEstimates {
 /// sig^(2/3)(e0) = sign(e0) c^2), the gains beta1 L^(1/3), beta2 L^(1/2), beta3 L, and
 /// input = J M^-1 tau + Theta_e.
 template <typename V>
-[[gnu::always_inline]] inline FdoEstimates<V> fdo_step(const FdoEstimates<V>& z, V e0, V c,
-                                                       V gain0, V gain1, V gain2, V input,
-                                                       double dt) {
+[[gnu::always_inline]] inline FdoEstimates<V> fdo_step(const FdoEstimates<V>& z, V e0, V c, V gain0,
+                                                       V gain1, V gain2, V input, double dt) {
   const V xi0 = -gain0 * sign_of(e0) * c * c + z.z1;
   const V e1 = z.z1 - xi0;
   const V xi1 = -gain1 * sign_of(e1) * sqrt_of(abs_of(e1)) + z.z2;
