@@ -189,7 +189,7 @@ void NtsmcLanes::compute(ControlPeriod (&p)[kRunLanes], const bool (&active)[kRu
     r.a[l] = a[l].data();
   }
 #if defined(__x86_64__)
-  if (processor_has_avx2()) {
+  if (widest_ && processor_has_avx2()) {
     law_lanes_avx2(r, g_, dofs, active);
   } else
 #endif
@@ -219,7 +219,7 @@ void NtsmcLanes::applied(const ControlPeriod (&p)[kRunLanes], const bool (&activ
     r.z2[l] = fdo.z2_.data();
   }
 #if defined(__x86_64__)
-  if (processor_has_avx2()) {
+  if (widest_ && processor_has_avx2()) {
     observer_lanes_avx2(r, g_, dofs, dt, active);
   } else
 #endif

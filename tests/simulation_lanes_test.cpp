@@ -223,3 +223,70 @@ TEST(SimulationLanes, RunsThatCannotGoInLanesRunAloneAmongThem) {
 
 }  // namespace
 }  // namespace uuvtrack
+
+namespace uuvtrack {
+namespace {
+
+TEST(NtsmcLanes, BothBuildsGiveEachControllerItsOwnBits) {
+  // Four runs stepped alone by their own controllers; beside each, a twin controller computed
+  // in lanes on the same tracking errors, in the SSE2 build and in the widest: the forces, the
+  // surfaces and the observer's estimates must be the same bits at every step.
+  for (bool widest : {false, true}) {
+    std::mt19937_64 rng(widest ? 21 : 22);
+    std::vector<Scenario> scenarios;
+    for (int l = 0; l < kRunLanes; ++l)
+      scenarios.push_back(
+          with_varied_gains(varied_scenario(1 + l % 2, 1.0, rng), "fdo-ntsmc", rng));
+    std::vector<std::unique_ptr<Simulation>> sims;
+    std::vector<std::unique_ptr<Controller>> twins;
+    NtsmcLanes lanes;
+    lanes.use_widest(widest);
+    for (int l = 0; l < kRunLanes; ++l) {
+      const ControllerConfig& config = *scenarios[l].find_controller("fdo-ntsmc");
+      sims.push_back(std::make_unique<Simulation>(scenarios[l], config));
+      twins.push_back(make_controller(config));
+      lanes.set_controller(l, static_cast<NtsmcController*>(twins.back().get()));
+    }
+    const bool active[kRunLanes] = {true, true, false, true};  // a lane left out is untouched
+    const auto plant_step = [](Simulation& s, const ControlPeriod& p) {
+      PlantStepInputs in;
+      s.begin_plant_step(p, in);
+      s.end_period(s.plant().rk4_step(in.attitude, in.x, in.tau, in.delta_start, in.delta_mid,
+                                      in.delta_end, s.plant_step_s()));
+    };
+    for (int step = 0; step < 300; ++step) {
+      ControlPeriod p[kRunLanes], mine[kRunLanes];
+      for (int l = 0; l < kRunLanes; ++l) {
+        sims[l]->begin_control(p[l]);
+        mine[l] = p[l];
+      }
+      lanes.compute(mine, active);
+      for (int l = 0; l < kRunLanes; ++l) {
+        Simulation& s = *sims[l];
+        p[l].tau_cmd = s.controller().compute(p[l].e);
+        if (active[l]) {
+          ASSERT_TRUE(same_vector(mine[l].tau_cmd, p[l].tau_cmd))
+              << "step " << step << " lane " << l;
+          ASSERT_TRUE(same_vector(twins[l]->s(), s.controller().s())) << "step " << step;
+        }
+        s.actuate(p[l]);
+        s.controller().applied(p[l].e, p[l].tau, s.control_period_s());
+        mine[l].tau = p[l].tau;
+      }
+      lanes.applied(mine, active, sims[0]->control_period_s());
+      for (int l = 0; l < kRunLanes; ++l) {
+        if (active[l]) {
+          ASSERT_TRUE(same_vector(*twins[l]->disturbance_estimate(),
+                                  *sims[l]->controller().disturbance_estimate()))
+              << "step " << step << " lane " << l;
+        }
+        plant_step(*sims[l], p[l]);
+      }
+      EXPECT_TRUE(same_vector(twins[2]->s(), Vec6::Zero()));  // the lane left out never moved
+    }
+    EXPECT_GT(sims[0]->controller().disturbance_estimate()->norm(), 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace uuvtrack

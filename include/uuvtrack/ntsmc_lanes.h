@@ -34,9 +34,13 @@ class NtsmcLanes {
   /// controller(l).applied(p[l].e, p[l].tau, dt) for each active lane.
   void applied(const ControlPeriod (&p)[kRunLanes], const bool (&active)[kRunLanes], double dt);
 
+  /// Forces the SSE2 build (false) or the widest one this processor runs (true), for tests.
+  void use_widest(bool widest) { widest_ = widest; }
+
  private:
   NtsmcController* c_[kRunLanes] = {};
   NtsmcLaneGains g_{};
+  bool widest_ = true;
 };
 
 }  // namespace uuvtrack
