@@ -120,13 +120,15 @@ void Simulation::begin_control(ControlPeriod& p) {
   control_error(p);
 }
 
-void Simulation::begin_plant_step(const ControlPeriod& p, PlantStepInputs& in) {
+void Simulation::begin_plant_step(const ControlPeriod& p, PlantStepInputs& in,
+                                  bool deltas_given) {
   in.attitude = p.attitude;
   in.x = x_;
   in.tau = p.tau;
   in.delta_start = delta_now_;
-  disturbance_over(k_ * substeps_, detail::plant_step_times(k_, 0, substeps_, period_, h_),
-                   in.delta_mid, in.delta_end);
+  if (!deltas_given)
+    disturbance_over(k_ * substeps_, detail::plant_step_times(k_, 0, substeps_, period_, h_),
+                     in.delta_mid, in.delta_end);
   delta_end_of_begun_period_ = in.delta_end;
 }
 

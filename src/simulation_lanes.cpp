@@ -3,7 +3,9 @@
 #include <map>
 
 #include "uuvtrack/ntsmc_lanes.h"
+#include "uuvtrack/oscillator_lanes.h"
 #include "uuvtrack/plant_lanes.h"
+#include "vehicle_rhs.h"
 
 namespace uuvtrack {
 
@@ -30,6 +32,17 @@ void run_group(const std::vector<Simulation*>& group, double h) {
     for (int l = 0; l < kRunLanes; ++l)
       law.set_controller(l, static_cast<NtsmcController*>(controllers[l < n ? l : 0]));
   const double period_s = group[0]->control_period_s();
+  // The disturbances in lanes when they come from the same oscillators with the same terms.
+  std::vector<const OscillatorDisturbance*> disturbances;
+  for (int l = 0; l < n; ++l)
+    if (const OscillatorDisturbance* d = group[static_cast<size_t>(l)]->disturbance_oscillators())
+      disturbances.push_back(d);
+  const bool disturbance_in_lanes = same_period && disturbances.size() == static_cast<size_t>(n) &&
+                                    OscillatorLanes::can_share(disturbances);
+  OscillatorLanes oscillators;
+  if (disturbance_in_lanes)
+    for (int l = 0; l < kRunLanes; ++l) oscillators.set_disturbance(l, *disturbances[l < n ? l : 0]);
+  Vec6 delta_mid[kRunLanes], delta_end[kRunLanes];
   ControlPeriod period[kRunLanes];
   PlantStepInputs in[kRunLanes];
   Vec12 x_next[kRunLanes];
@@ -54,8 +67,21 @@ void run_group(const std::vector<Simulation*>& group, double h) {
       each_active([](Simulation& s, ControlPeriod& p) {
         s.controller().applied(p.e, p.tau, s.control_period_s());
       });
+    // The plant step's delta at its middle and end: in lanes when every active run is at the
+    // same instant (runs in lanes step together from their start), else by each run.
+    bool deltas_given = disturbance_in_lanes;
+    const long k = group[static_cast<size_t>(first)]->control_step();
     for (int l = 0; l < kRunLanes; ++l)
-      if (active[l]) group[static_cast<size_t>(l)]->begin_plant_step(period[l], in[l]);
+      deltas_given = deltas_given && (!active[l] || group[static_cast<size_t>(l)]->control_step() == k);
+    if (deltas_given) {
+      const detail::PlantStepTimes times = detail::plant_step_times(k, 0, 1, period_s, h);
+      oscillators.at(static_cast<size_t>(2 * k + 1), times.mid, active, delta_mid);
+      oscillators.at(static_cast<size_t>(2 * k + 2), times.end, active, delta_end);
+      for (int l = 0; l < kRunLanes; ++l) in[l].delta_mid = delta_mid[l], in[l].delta_end = delta_end[l];
+    }
+    for (int l = 0; l < kRunLanes; ++l)
+      if (active[l])
+        group[static_cast<size_t>(l)]->begin_plant_step(period[l], in[l], deltas_given);
     for (int l = 0; l < kRunLanes; ++l)
       if (!active[l]) in[l] = in[first];  // finite inputs: an ended run's may not be
     lanes.rk4_step(in, h, x_next);

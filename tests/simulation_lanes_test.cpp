@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstring>
 #include <memory>
 #include <random>
@@ -165,6 +167,42 @@ TEST(SimulationLanes, NtsmcLawsInLanesGiveTheBitsTheyGiveAlone) {
   }
   expect_lanes_give_alone_bits(without, 4);
   EXPECT_EQ(alone(without[0]).status, RunStatus::Diverged);  // the case tests what it says
+}
+
+/// The disturbance with each periodic term's amplitude scaled by a factor in [0.8, 1.2] and
+/// its phase drawn in [-pi, pi] rad (the frequencies kept, as a study varies them).
+void vary_disturbance(Scenario& s, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> f(0.8, 1.2), phase(-M_PI, M_PI);
+  std::array<Signal, kMaxDofs> components;
+  for (int i = 0; i < kMaxDofs; ++i) {
+    std::vector<SignalTerm> terms = s.disturbance.delta[i].terms();
+    for (SignalTerm& t : terms) {
+      if (t.kind == SignalTerm::Kind::Cos) t = cos_term(t.a * f(rng), t.w, phase(rng), "", "", "");
+      if (t.kind == SignalTerm::Kind::Cos2) t = cos2_term(t.a * f(rng), t.w, phase(rng), "", "", "");
+    }
+    components[static_cast<size_t>(i)] = Signal(terms);
+  }
+  s.disturbance.delta = VectorSignal(components);
+}
+
+TEST(SimulationLanes, OscillatorDisturbancesInLanesGiveTheBitsTheyGiveAlone) {
+  // Four FDO-NTSMC runs of condition 1 whose disturbances differ in amplitudes and phases and
+  // share the oscillators (so one horizon), one of them with a step window added.
+  std::mt19937_64 rng(13);
+  Scenario base = builtin_paper_scenario(1);
+  base.simulation.horizon_s = 2.5;
+  const auto oscillators = make_shared_oscillators(base);
+  ASSERT_NE(oscillators, nullptr);
+  std::vector<Case> cases;
+  for (int i = 0; i < 4; ++i) {
+    Scenario s = base;
+    vary_disturbance(s, rng);
+    if (i == 2) s.disturbance.steps.push_back({0.5, 1.5, Vec6(0.3, -0.2, 0.1, 0, 0.05, -0.04)});
+    SharedInputs shared;
+    shared.oscillators = oscillators;
+    cases.push_back({s, "fdo-ntsmc", shared});
+  }
+  expect_lanes_give_alone_bits(cases, 4);
 }
 
 TEST(SimulationLanes, OnlyNtsmcLawsOfOneKindShareLanes) {

@@ -48,6 +48,7 @@ class OscillatorDisturbance {
   std::size_t times() const;
 
  private:
+  friend class OscillatorLanes;  // the same for four runs at once (oscillator_lanes.h)
   struct Term {
     int dof;
     bool squared;   // cos^2 rather than cos

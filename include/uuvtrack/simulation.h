@@ -124,9 +124,17 @@ class Simulation {
   /// begin_plant_step (each throws std::logic_error otherwise).
   void begin_control(ControlPeriod& p);
   void actuate(ControlPeriod& p);
-  void begin_plant_step(const ControlPeriod& p, PlantStepInputs& in);
+  /// With deltas_given, in.delta_mid and in.delta_end are taken as they are: the caller
+  /// computed them as this run would (oscillator_lanes.h, from disturbance_oscillators()).
+  void begin_plant_step(const ControlPeriod& p, PlantStepInputs& in, bool deltas_given = false);
   bool end_period(const Vec12& x_next);
   Controller& controller() { return *controller_; }
+  /// The run's disturbance when it is evaluated from shared oscillators, else nullptr.
+  const OscillatorDisturbance* disturbance_oscillators() const {
+    return shared_disturbance_ || !oscillator_disturbance_ ? nullptr : &*oscillator_disturbance_;
+  }
+  /// The control instant k of the period in progress (t = k T).
+  long control_step() const { return k_; }
   double control_period_s() const { return period_; }
   /// The truth's model, plant step h (s).
   const VehicleModel& plant() const { return plant_; }
