@@ -64,7 +64,9 @@ OceanCurrent::OceanCurrent(const OceanCurrentParams& params, std::uint64_t seed,
       speed_(non_negative(params.speed)),
       beta_(params.beta),
       alpha_(params.alpha),
-      rng_(random_stream(seed, run_index, RandomStream::Current)) {
+      // Seeded only for a current that draws (step() draws nothing from a constant one).
+      rng_(params.is_constant() ? std::mt19937_64{}
+                                : random_stream(seed, run_index, RandomStream::Current)) {
   update_velocity();
 }
 

@@ -39,9 +39,23 @@ Vec6 MeasurementChannel::measure(const Vec6& truth) {
   return delay_.push(held_);
 }
 
+namespace {
+
+/// The channel's stream, seeded only when the channel draws from it (seeding from a seed_seq
+/// costs more than a short run's whole measurement; a stream never drawn from changes nothing).
+std::mt19937_64 channel_stream(const MeasurementParams& params, std::uint64_t seed,
+                               std::uint64_t run_index, RandomStream stream) {
+  if (params.sigma.isZero(0.0)) return std::mt19937_64{};
+  return random_stream(seed, run_index, stream);
+}
+
+}  // namespace
+
 Sensors::Sensors(const SensorParams& params, std::uint64_t seed, std::uint64_t run_index)
-    : pose_(params.pose, random_stream(seed, run_index, RandomStream::PoseNoise), true),
-      velocity_(params.velocity, random_stream(seed, run_index, RandomStream::VelocityNoise),
+    : pose_(params.pose, channel_stream(params.pose, seed, run_index, RandomStream::PoseNoise),
+            true),
+      velocity_(params.velocity,
+                channel_stream(params.velocity, seed, run_index, RandomStream::VelocityNoise),
                 false) {}
 
 }  // namespace uuvtrack

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cstdio>
 #include <exception>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <memory>
@@ -152,7 +153,35 @@ class SharedInputsCache {
     return oscillators_;
   }
 
-  static std::string dump(const YAML::Node& node) { return node ? YAML::Dump(node) : "~"; }
+  /// The node's structure and scalars in an unambiguous text (scalars length-prefixed): two
+  /// nodes have the same key when, and only when, YAML::Dump would write them alike (up to
+  /// style), at a fraction of its cost (no emitter, which tests each scalar for quoting).
+  static std::string dump(const YAML::Node& node) {
+    std::string key;
+    append_key(node, key);
+    return key;
+  }
+  static void append_key(const YAML::Node& node, std::string& key) {
+    if (!node) {
+      key += '~';
+    } else if (node.IsScalar()) {
+      const std::string& v = node.Scalar();
+      fmt::format_to(std::back_inserter(key), "{}'{}", v.size(), v);
+    } else if (node.IsSequence()) {
+      key += '[';
+      for (const YAML::Node& item : node) append_key(item, key);
+      key += ']';
+    } else if (node.IsMap()) {
+      key += '{';
+      for (const auto& item : node) {
+        append_key(item.first, key);
+        append_key(item.second, key);
+      }
+      key += '}';
+    } else {
+      key += '0';  // null
+    }
+  }
   std::shared_ptr<const SharedReference> reference_;
   std::shared_ptr<SharedDisturbance> disturbance_;  // refilled in place when no run holds it
   bool disturbance_filled_ = false;                  // holds the values of disturbance_key_
