@@ -107,6 +107,8 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/src/plant_lanes.cpp PROPERTIES C
 # need not set errno either (as the observer's, above).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/ntsmc_lanes.cpp PROPERTIES COMPILE_OPTIONS
                             "-Wno-psabi;-fno-math-errno")
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/tracking_error_lanes.cpp PROPERTIES
+                            COMPILE_OPTIONS -Wno-psabi)
 target_compile_options(uuvtrack PRIVATE ${UUVTRACK_WARNINGS})
 
 add_executable(uuvtrack_cli apps/uuvtrack.cpp apps/progress.cpp apps/figures.cpp

@@ -98,8 +98,11 @@ ReferenceSample Simulation::reference_now(double t, const Attitude& attitude_d) 
 }
 
 void Simulation::error_now(TrackingError& e, double t, const Vec6& eta, const Attitude& attitude,
-                           const Vec6& nu, const Attitude& attitude_d) const {
-  set_tracking_error(e, nominal_, t, eta, attitude, nu, reference_now(t, attitude_d));
+                           const Vec6& nu, const Attitude& attitude_d, bool inputs_only) const {
+  if (inputs_only)
+    set_tracking_error_inputs(e, nominal_, t, eta, attitude, nu, reference_now(t, attitude_d));
+  else
+    set_tracking_error(e, nominal_, t, eta, attitude, nu, reference_now(t, attitude_d));
 }
 
 bool Simulation::step() {
@@ -113,11 +116,11 @@ bool Simulation::plant_steps_in_lanes() const {
          !actuation_.has_thrusters();
 }
 
-void Simulation::begin_control(ControlPeriod& p) {
+void Simulation::begin_control(ControlPeriod& p, bool errors_given_later) {
   if (finished_ || !plant_steps_in_lanes())
     throw std::logic_error("Simulation::begin_control: a finished run, or one not for lanes");
   p.attitude = Attitude(Vec6(x_.head<6>()));
-  control_error(p);
+  control_error(p, errors_given_later);
 }
 
 void Simulation::begin_plant_step(const ControlPeriod& p, PlantStepInputs& in,
@@ -152,7 +155,7 @@ Vec6 Simulation::control(const Attitude& attitude) {
   return p.tau;
 }
 
-void Simulation::control_error(ControlPeriod& p) {
+void Simulation::control_error(ControlPeriod& p, bool inputs_only) {
   const double t = time();
   const Vec6 eta = x_.head<6>(), nu = x_.tail<6>();
   p.attitude_d = trajectory_ || shared_reference_ ? Attitude() : Attitude(x_d_.head<6>());
@@ -165,9 +168,9 @@ void Simulation::control_error(ControlPeriod& p) {
     p.nu_m = sensors_.measure_velocity(nu).cwiseProduct(mask_);
   }
   if (sensors_identity_)
-    error_now(p.e, t, eta, p.attitude, nu, p.attitude_d);
+    error_now(p.e, t, eta, p.attitude, nu, p.attitude_d, inputs_only);
   else
-    error_now(p.e, t, p.eta_m, Attitude(p.eta_m), p.nu_m, p.attitude_d);
+    error_now(p.e, t, p.eta_m, Attitude(p.eta_m), p.nu_m, p.attitude_d, inputs_only);
 }
 
 void Simulation::actuate(ControlPeriod& p) {

@@ -5,6 +5,7 @@
 #include "uuvtrack/ntsmc_lanes.h"
 #include "uuvtrack/oscillator_lanes.h"
 #include "uuvtrack/plant_lanes.h"
+#include "uuvtrack/tracking_error_lanes.h"
 #include "vehicle_rhs.h"
 
 namespace uuvtrack {
@@ -25,6 +26,13 @@ void run_group(const std::vector<Simulation*>& group, double h) {
     if (l < n) controllers.push_back(&s->controller());
     same_period = same_period && s->control_period_s() == group[0]->control_period_s();
   }
+  // The tracking errors in lanes when the controllers' models are all of the paper's kind.
+  std::vector<const VehicleModel*> models;
+  for (int l = 0; l < n; ++l) models.push_back(&group[static_cast<size_t>(l)]->nominal());
+  const bool errors_in_lanes = TrackingErrorLanes::can_share(models);
+  TrackingErrorLanes errors;
+  if (errors_in_lanes)
+    for (int l = 0; l < kRunLanes; ++l) errors.set_model(l, *models[static_cast<size_t>(l < n ? l : 0)]);
   // The controllers' laws in lanes too when they are all NTSMC's of one kind.
   const bool law_in_lanes = same_period && NtsmcLanes::can_share(controllers);
   NtsmcLanes law;
@@ -55,7 +63,8 @@ void run_group(const std::vector<Simulation*>& group, double h) {
     for (int l = 0; l < kRunLanes && first < 0; ++l)
       if (active[l]) first = l;
     if (first < 0) return;
-    each_active([](Simulation& s, ControlPeriod& p) { s.begin_control(p); });
+    each_active([&](Simulation& s, ControlPeriod& p) { s.begin_control(p, errors_in_lanes); });
+    if (errors_in_lanes) errors.compute(period, active);
     if (law_in_lanes)
       law.compute(period, active);
     else

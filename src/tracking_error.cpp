@@ -16,9 +16,9 @@ TrackingError tracking_error(const VehicleModel& model, double t, const Vec6& et
   return e;
 }
 
-void set_tracking_error(TrackingError& e, const VehicleModel& model, double t, const Vec6& eta,
-                        const Attitude& attitude, const Vec6& nu,
-                        const ReferenceSample& reference) {
+void set_tracking_error_inputs(TrackingError& e, const VehicleModel& model, double t,
+                               const Vec6& eta, const Attitude& attitude, const Vec6& nu,
+                               const ReferenceSample& reference) {
   e.model = &model;
   e.dofs = model.dofs();
   e.t = t;
@@ -26,6 +26,12 @@ void set_tracking_error(TrackingError& e, const VehicleModel& model, double t, c
   e.nu = nu;
   e.attitude = attitude;
   e.reference = reference;
+}
+
+void set_tracking_error(TrackingError& e, const VehicleModel& model, double t, const Vec6& eta,
+                        const Attitude& attitude, const Vec6& nu,
+                        const ReferenceSample& reference) {
+  set_tracking_error_inputs(e, model, t, eta, attitude, nu, reference);
   e.eta_e = pose_error(eta, reference.eta_d);
   e.omega_e = model.J_times(attitude, nu) - reference.eta_d_dot;
   e.Theta_e = model.Theta(attitude, nu) - reference.eta_d_ddot;

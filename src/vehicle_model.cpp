@@ -236,28 +236,9 @@ Vec6 VehicleModel::Theta(const Attitude& a, const Vec6& nu) const {
 }
 
 Vec6 VehicleModel::paper_theta(const Attitude& a, const Vec6& nu) const {
-  // Theta's general composition for the paper's vehicle, each operation as J_times,
-  // coriolis_damping, restoring, M_inv_times and J_dot_times do it with phi = 0 (the same
-  // bits), in one straight line.
-  const double st = a.st, ct = a.ct, sp = a.sp, cp = a.cp;
-  const double u = nu[0], v = nu[1], w = nu[2], q = nu[4], r = nu[5];
-  double f[6], g[6];
-  paper_forces(paper_, pitch_yaw(a), nu.data(), f, g);
-  double acc[6];  // -M^-1 (C nu + D nu + g)
-  for (int i = 0; i < kMaxDofs; ++i) acc[i] = -(m_inv_diag_[i] * (f[i] + g[i]));
-  // J(eta) acc
-  const double j0 = cp * ct * acc[0] - sp * acc[1] + cp * st * acc[2];
-  const double j1 = sp * ct * acc[0] + cp * acc[1] + sp * st * acc[2];
-  const double j2 = -st * acc[0] + ct * acc[2];
-  const double j5 = acc[5] / ct;
-  // J_dot(eta, J nu) nu: the pitch and yaw rates of J nu
-  const double td = q, pd = r / ct;
-  Vec6 theta;
-  theta << j0 + ((-cp * st * td - sp * ct * pd) * u - cp * pd * v +
-                 (cp * ct * td - sp * st * pd) * w),
-      j1 + ((-sp * st * td + cp * ct * pd) * u - sp * pd * v + (sp * ct * td + cp * st * pd) * w),
-      j2 + (-ct * td * u - st * td * w), 0.0 + 0.0, acc[4] + 0.0, j5 + st / (ct * ct) * td * r;
-  return theta;
+  double theta[6];
+  uuvtrack::paper_theta(paper_, pitch_yaw(a), nu.data(), theta);
+  return Eigen::Map<const Vec6>(theta);
 }
 
 Vec6 VehicleModel::J_times(const Attitude& a, const Vec6& v) const {

@@ -78,6 +78,47 @@ template <typename T>
   g[5] = -c.gm[1] * a.st;
 }
 
+/// J(eta) v (roll held), as VehicleModel::J_times does it (the same bits).
+template <typename T>
+[[gnu::always_inline]] inline void paper_J_times(const PitchYaw<T>& a, const T* v, T (&out)[6]) {
+  const T st = a.st, ct = a.ct, sp = a.sp, cp = a.cp;
+  out[0] = cp * ct * v[0] - sp * v[1] + cp * st * v[2];
+  out[1] = sp * ct * v[0] + cp * v[1] + sp * st * v[2];
+  out[2] = -st * v[0] + ct * v[2];
+  out[3] = T{};
+  out[4] = v[4];
+  out[5] = v[5] / ct;
+}
+
+/// Theta(eta, nu) = J(eta) M^-1 (-(C nu + D nu) - g) + J_dot(eta, J nu) nu, in the operations
+/// and order of VehicleModel's general composition (J_times, coriolis_damping, restoring,
+/// M_inv_times, J_dot_times) with phi = 0: the same bits.
+template <typename T>
+[[gnu::always_inline]] inline void paper_theta(const PaperPlantCoefficients<T>& c,
+                                               const PitchYaw<T>& a, const T* nu, T (&theta)[6]) {
+  const T st = a.st, ct = a.ct, sp = a.sp, cp = a.cp;
+  const T u = nu[0], v = nu[1], w = nu[2], q = nu[4], r = nu[5];
+  T f[6], g[6];
+  paper_forces(c, a, nu, f, g);
+  T acc[6];  // -M^-1 (C nu + D nu + g)
+  for (int i = 0; i < 6; ++i) acc[i] = -(c.m_inv[i] * (f[i] + g[i]));
+  // J(eta) acc
+  const T j0 = cp * ct * acc[0] - sp * acc[1] + cp * st * acc[2];
+  const T j1 = sp * ct * acc[0] + cp * acc[1] + sp * st * acc[2];
+  const T j2 = -st * acc[0] + ct * acc[2];
+  const T j5 = acc[5] / ct;
+  // J_dot(eta, J nu) nu: the pitch and yaw rates of J nu
+  const T td = q, pd = r / ct;
+  theta[0] = j0 + ((-cp * st * td - sp * ct * pd) * u - cp * pd * v +
+                   (cp * ct * td - sp * st * pd) * w);
+  theta[1] =
+      j1 + ((-sp * st * td + cp * ct * pd) * u - sp * pd * v + (sp * ct * td + cp * st * pd) * w);
+  theta[2] = j2 + (-ct * td * u - st * td * w);
+  theta[3] = T{} + 0.0 + 0.0;
+  theta[4] = acc[4] + 0.0;
+  theta[5] = j5 + st / (ct * ct) * td * r;
+}
+
 /// [J(eta) nu; M^-1 (tau - (C nu + D nu) - g) + J^-1 delta] into x_dot (12 values), each
 /// operation as VehicleModel's J_times and nu_dot do it (the same bits).
 template <typename T>

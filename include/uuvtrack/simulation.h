@@ -122,7 +122,9 @@ class Simulation {
   /// end_period returns what step() returns. Together they give step()'s bits. begin_control
   /// only when plant_steps_in_lanes() and !finished(), end_period only after a
   /// begin_plant_step (each throws std::logic_error otherwise).
-  void begin_control(ControlPeriod& p);
+  /// With errors_given_later, p.e gets only its inputs: the caller computes eta_e, omega_e and
+  /// Theta_e as this run would (tracking_error_lanes.h) before the law.
+  void begin_control(ControlPeriod& p, bool errors_given_later = false);
   void actuate(ControlPeriod& p);
   /// With deltas_given, in.delta_mid and in.delta_end are taken as they are: the caller
   /// computed them as this run would (oscillator_lanes.h, from disturbance_oscillators()).
@@ -135,6 +137,8 @@ class Simulation {
   }
   /// The control instant k of the period in progress (t = k T).
   long control_step() const { return k_; }
+  /// The controller's own model.
+  const VehicleModel& nominal() const { return nominal_; }
   double control_period_s() const { return period_; }
   /// The truth's model, plant step h (s).
   const VehicleModel& plant() const { return plant_; }
@@ -152,15 +156,16 @@ class Simulation {
   /// The reference at the current control instant k_ (time t; the final row at k_ = K).
   ReferenceSample reference_now(double t, const Attitude& attitude_d) const;
   /// The tracking error of the pose eta (attitude its sin and cos) and velocity nu at time t,
-  /// in the controller's model, into e.
+  /// in the controller's model, into e (only its inputs with inputs_only).
   void error_now(TrackingError& e, double t, const Vec6& eta, const Attitude& attitude,
-                 const Vec6& nu, const Attitude& attitude_d) const;
+                 const Vec6& nu, const Attitude& attitude_d, bool inputs_only = false) const;
   /// The control at t = k_ T (the plant's attitude there given): measurement, tracking error,
   /// law, actuation, the control's metrics and log row. Returns the force of the first plant
   /// step.
   Vec6 control(const Attitude& attitude);
-  /// The measurement and tracking error at t = k_ T, from p.attitude.
-  void control_error(ControlPeriod& p);
+  /// The measurement and tracking error at t = k_ T, from p.attitude (only the error's inputs
+  /// with inputs_only).
+  void control_error(ControlPeriod& p, bool inputs_only = false);
   /// Integrates plant and reference over the control period from t = k_ T, the force of the
   /// first plant step `tau0` given (the later ones from the actuation), `attitude` the plant's
   /// at t. Returns false when the run diverged.

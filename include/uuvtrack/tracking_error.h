@@ -45,6 +45,11 @@ TrackingError tracking_error(const VehicleModel& model, double t, const Vec6& et
 void set_tracking_error(TrackingError& e, const VehicleModel& model, double t, const Vec6& eta,
                         const Attitude& attitude, const Vec6& nu,
                         const ReferenceSample& reference);
+/// Only its inputs (model, dofs, t, eta, nu, attitude, reference), without eta_e, omega_e and
+/// Theta_e: for runs whose errors are computed together (tracking_error_lanes.h).
+void set_tracking_error_inputs(TrackingError& e, const VehicleModel& model, double t,
+                               const Vec6& eta, const Attitude& attitude, const Vec6& nu,
+                               const ReferenceSample& reference);
 inline TrackingError tracking_error(const VehicleModel& model, double t, const Vec6& eta,
                                     const Vec6& nu, const ReferenceSample& reference) {
   return tracking_error(model, t, eta, Attitude(eta), nu, reference);
