@@ -6,6 +6,7 @@
 #include "uuvtrack/cpu_features.h"
 #include "uuvtrack/fractional_powers.h"
 #include "uuvtrack/ntsmc_law.h"
+#include "uuvtrack/paper_plant.h"
 
 namespace uuvtrack {
 
@@ -19,17 +20,32 @@ using lane_moves::store_lanes;
 using Rows = const double* [kRunLanes];
 using OutRows = double* [kRunLanes];
 
-/// The law's inputs and outputs, lane by lane: each run's six-vectors.
+/// The law's inputs and outputs, lane by lane: each run's six-vectors, and its attitude's
+/// st, ct, sp, cp (contiguous in Attitude).
 struct LawRows {
-  Rows eta_e, omega_e, Theta_e, z1, dof_mask;
-  OutRows s, a;  ///< s read and written; a written
+  Rows eta_e, omega_e, Theta_e, z1, dof_mask, pitch_yaw;
+  OutRows s, tau_cmd;  ///< s read and written; tau_cmd written
 };
 
 /// The observer's, lane by lane.
 struct ObserverRows {
-  Rows omega_e, input, dof_mask;
+  Rows omega_e, Theta_e, tau, dof_mask, pitch_yaw;
   OutRows z0, z1, z2;
 };
+
+/// The four runs' attitudes (pitch and yaw) in lanes.
+template <bool kShuffle>
+[[gnu::always_inline]] inline PitchYaw<Lanes> attitudes(const double* const (&rows)[kRunLanes]) {
+  Lanes sc[4];
+  if constexpr (kShuffle) {
+    for (int l = 0; l < kRunLanes; ++l) sc[l] = load_lanes(rows[l]);
+    lane_moves::transpose(sc);
+  } else {
+    for (int l = 0; l < kRunLanes; ++l)
+      for (int j = 0; j < 4; ++j) sc[j][l] = rows[l][j];
+  }
+  return {sc[0], sc[1], sc[2], sc[3]};
+}
 
 /// |x|^y lane by lane for the lanes of a DOF some run has (dof_in_use), else 1 (unused).
 [[gnu::always_inline]] inline Lanes powers(Lanes x, const double* y, bool dof_in_use) {
@@ -62,8 +78,12 @@ template <bool kShuffle>
                                          Theta_e[d], load_lanes(g.kappa[d]), pow_alpha, s[d]);
     a[d] = moves ? a_d : Lanes{};
   }
+  // tau = M J(eta)^-1 a: TrackingError::force_for in the model's operations.
+  Lanes j_inv_a[6], tau[6];
+  paper_J_inv_times(attitudes<kShuffle>(r.pitch_yaw), a, j_inv_a);
+  for (int i = 0; i < 6; ++i) tau[i] = load_lanes(g.m[i]) * j_inv_a[i];
   six_rows<kShuffle>(s, r.s, keep);
-  six_rows<kShuffle>(a, r.a, keep);
+  six_rows<kShuffle>(tau, r.tau_cmd, keep);
 }
 
 /// FiniteTimeDisturbanceObserver::update, DOF by DOF for the four lanes.
@@ -71,13 +91,19 @@ template <bool kShuffle>
 [[gnu::always_inline]] inline void observer_lanes(const ObserverRows& r, const NtsmcLaneGains& g,
                                                   unsigned dofs, double dt,
                                                   const bool (&keep)[kRunLanes]) {
-  Lanes z0[6], z1[6], z2[6], omega_e[6], input[6], dof_mask[6];
+  Lanes z0[6], z1[6], z2[6], omega_e[6], Theta_e[6], tau[6], dof_mask[6];
   six_columns<kShuffle>(r.z0, z0);
   six_columns<kShuffle>(r.z1, z1);
   six_columns<kShuffle>(r.z2, z2);
   six_columns<kShuffle>(r.omega_e, omega_e);
-  six_columns<kShuffle>(r.input, input);
+  six_columns<kShuffle>(r.Theta_e, Theta_e);
+  six_columns<kShuffle>(r.tau, tau);
   six_columns<kShuffle>(r.dof_mask, dof_mask);
+  // input = J(eta) M^-1 tau + Theta_e: TrackingError::acceleration_of in the model's operations.
+  Lanes m_inv_tau[6], input[6];
+  for (int i = 0; i < 6; ++i) m_inv_tau[i] = load_lanes(g.m_inv[i]) * tau[i];
+  paper_J_times(attitudes<kShuffle>(r.pitch_yaw), m_inv_tau, input);
+  for (int i = 0; i < 6; ++i) input[i] = input[i] + Theta_e[i];
   for (int d = 0; d < 6; ++d) {
     if (!((dofs >> d) & 1u)) continue;  // no lane observes it: the estimates kept
     const Lanes e0 = z0[d] - omega_e[d];
@@ -144,9 +170,13 @@ bool NtsmcLanes::can_share(const std::vector<Controller*>& controllers) {
   return true;
 }
 
-void NtsmcLanes::set_controller(int lane, NtsmcController* c) {
+void NtsmcLanes::set_controller(int lane, NtsmcController* c, const VehicleModel& model) {
   if (lane < 0 || lane >= kRunLanes) throw std::invalid_argument("NtsmcLanes: no such lane");
+  if (!model.paper_straight_line())
+    throw std::invalid_argument("NtsmcLanes: the controller's model is not of the paper's kind");
   c_[lane] = c;
+  const PaperPlantCoefficients<double>& m = model.paper_coefficients();
+  for (int d = 0; d < 6; ++d) g_.m[d][lane] = m.m[d], g_.m_inv[d][lane] = m.m_inv[d];
   for (int d = 0; d < 6; ++d) {
     g_.k[d][lane] = c->gains_.k[d];
     g_.q_over_p[d][lane] = c->q_over_p_[d];
@@ -165,7 +195,6 @@ void NtsmcLanes::compute(ControlPeriod (&p)[kRunLanes], const bool (&active)[kRu
   if (lane_sources(active, src) < 0) return;
   unsigned dofs = 0;
   LawRows r;
-  Vec6 a[kRunLanes];
   for (int l = 0; l < kRunLanes; ++l) {
     NtsmcController& c = *c_[src[l]];
     const TrackingError& e = p[src[l]].e;
@@ -185,8 +214,9 @@ void NtsmcLanes::compute(ControlPeriod (&p)[kRunLanes], const bool (&active)[kRu
     r.Theta_e[l] = e.Theta_e.data();
     r.z1[l] = c.fdo_ ? c.fdo_->z1_.data() : kZero.data();
     r.dof_mask[l] = c.dof_mask_.data();
+    r.pitch_yaw[l] = &e.attitude.st;
     r.s[l] = c.s_.data();
-    r.a[l] = a[l].data();
+    r.tau_cmd[l] = p[l].tau_cmd.data();
   }
 #if defined(__x86_64__)
   if (widest_ && processor_has_avx2()) {
@@ -194,8 +224,6 @@ void NtsmcLanes::compute(ControlPeriod (&p)[kRunLanes], const bool (&active)[kRu
   } else
 #endif
     law_lanes_sse2(r, g_, dofs, active);
-  for (int l = 0; l < kRunLanes; ++l)
-    if (active[l]) p[l].tau_cmd = p[l].e.force_for(a[l]);
 }
 
 void NtsmcLanes::applied(const ControlPeriod (&p)[kRunLanes], const bool (&active)[kRunLanes],
@@ -204,15 +232,15 @@ void NtsmcLanes::applied(const ControlPeriod (&p)[kRunLanes], const bool (&activ
   if (lane_sources(active, src) < 0 || !c_[src[0]]->fdo_) return;
   unsigned dofs = 0;
   ObserverRows r;
-  Vec6 input[kRunLanes];  // J M^-1 tau + Theta_e, as NtsmcController::applied gives it
-  for (int l = 0; l < kRunLanes; ++l)
-    if (active[l]) input[l] = p[l].e.acceleration_of(p[l].tau) + p[l].e.Theta_e;
   for (int l = 0; l < kRunLanes; ++l) {
     FiniteTimeDisturbanceObserver& fdo = *c_[src[l]]->fdo_;
     if (active[l])
       for (int d : fdo.dofs_) dofs |= 1u << d;
-    r.omega_e[l] = p[src[l]].e.omega_e.data();
-    r.input[l] = input[src[l]].data();
+    const TrackingError& e = p[src[l]].e;
+    r.omega_e[l] = e.omega_e.data();
+    r.Theta_e[l] = e.Theta_e.data();
+    r.tau[l] = p[src[l]].tau.data();
+    r.pitch_yaw[l] = &e.attitude.st;
     r.dof_mask[l] = fdo.dof_mask_.data();
     r.z0[l] = fdo.z0_.data();
     r.z1[l] = fdo.z1_.data();

@@ -34,11 +34,13 @@ void run_group(const std::vector<Simulation*>& group, double h) {
   if (errors_in_lanes)
     for (int l = 0; l < kRunLanes; ++l) errors.set_model(l, *models[static_cast<size_t>(l < n ? l : 0)]);
   // The controllers' laws in lanes too when they are all NTSMC's of one kind.
-  const bool law_in_lanes = same_period && NtsmcLanes::can_share(controllers);
+  const bool law_in_lanes = same_period && errors_in_lanes && NtsmcLanes::can_share(controllers);
   NtsmcLanes law;
   if (law_in_lanes)
-    for (int l = 0; l < kRunLanes; ++l)
-      law.set_controller(l, static_cast<NtsmcController*>(controllers[l < n ? l : 0]));
+    for (int l = 0; l < kRunLanes; ++l) {
+      const size_t i = static_cast<size_t>(l < n ? l : 0);
+      law.set_controller(l, static_cast<NtsmcController*>(controllers[i]), *models[i]);
+    }
   const double period_s = group[0]->control_period_s();
   // The disturbances in lanes when they come from the same oscillators with the same terms.
   std::vector<const OscillatorDisturbance*> disturbances;

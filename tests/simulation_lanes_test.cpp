@@ -283,7 +283,8 @@ TEST(NtsmcLanes, BothBuildsGiveEachControllerItsOwnBits) {
       const ControllerConfig& config = *scenarios[l].find_controller("fdo-ntsmc");
       sims.push_back(std::make_unique<Simulation>(scenarios[l], config));
       twins.push_back(make_controller(config));
-      lanes.set_controller(l, static_cast<NtsmcController*>(twins.back().get()));
+      lanes.set_controller(l, static_cast<NtsmcController*>(twins.back().get()),
+                           sims.back()->nominal());
     }
     const bool active[kRunLanes] = {true, true, false, true};  // a lane left out is untouched
     const auto plant_step = [](Simulation& s, const ControlPeriod& p) {

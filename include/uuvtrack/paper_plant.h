@@ -90,6 +90,19 @@ template <typename T>
   out[5] = v[5] / ct;
 }
 
+/// J(eta)^-1 v (roll held), as VehicleModel::J_inv_times does it (the same bits).
+template <typename T>
+[[gnu::always_inline]] inline void paper_J_inv_times(const PitchYaw<T>& a, const T* v,
+                                                     T (&out)[6]) {
+  const T st = a.st, ct = a.ct, sp = a.sp, cp = a.cp;
+  out[0] = cp * ct * v[0] + sp * ct * v[1] - st * v[2];
+  out[1] = -sp * v[0] + cp * v[1];
+  out[2] = cp * st * v[0] + sp * st * v[1] + ct * v[2];
+  out[3] = T{};
+  out[4] = v[4];
+  out[5] = v[5] * ct;
+}
+
 /// Theta(eta, nu) = J(eta) M^-1 (-(C nu + D nu) - g) + J_dot(eta, J nu) nu, in the operations
 /// and order of VehicleModel's general composition (J_times, coriolis_damping, restoring,
 /// M_inv_times, J_dot_times) with phi = 0: the same bits.
