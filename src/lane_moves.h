@@ -66,4 +66,17 @@ template <bool kShuffle>
     if (keep[l]) rows[l][4] = col[4][l], rows[l][5] = col[5][l];
 }
 
+/// One run's vehicle constants into lane `lane` of the lanes' constants.
+inline void set_lane(PaperPlantCoefficients<Lanes>& c, int lane,
+                     const PaperPlantCoefficients<double>& p) {
+  for (int i = 0; i < 6; ++i) {
+    c.m[i][lane] = p.m[i];
+    c.m_inv[i][lane] = p.m_inv[i];
+    c.d_lin[i][lane] = p.d_lin[i];
+    c.d_quad[i][lane] = p.d_quad[i];
+  }
+  c.net[lane] = p.net;
+  for (int i = 0; i < 3; ++i) c.gm[i][lane] = p.gm[i];
+}
+
 }  // namespace uuvtrack::lane_moves

@@ -91,15 +91,7 @@ void TrackingErrorLanes::set_model(int lane, const VehicleModel& model) {
   if (lane < 0 || lane >= kRunLanes) throw std::invalid_argument("TrackingErrorLanes: no lane");
   if (!model.paper_straight_line())
     throw std::invalid_argument("TrackingErrorLanes: the model is not of the paper's kind");
-  const PaperPlantCoefficients<double>& p = model.paper_coefficients();
-  for (int i = 0; i < 6; ++i) {
-    c_.m[i][lane] = p.m[i];
-    c_.m_inv[i][lane] = p.m_inv[i];
-    c_.d_lin[i][lane] = p.d_lin[i];
-    c_.d_quad[i][lane] = p.d_quad[i];
-  }
-  c_.net[lane] = p.net;
-  for (int i = 0; i < 3; ++i) c_.gm[i][lane] = p.gm[i];
+  lane_moves::set_lane(c_, lane, model.paper_coefficients());
 }
 
 void TrackingErrorLanes::compute(ControlPeriod (&p)[kRunLanes],
