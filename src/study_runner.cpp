@@ -218,6 +218,12 @@ class RunControllers {
     return r;
   }
 
+  /// Whether `name` is a controller given to the study rather than the scenario's.
+  bool is_extra(const std::string& name) const {
+    return std::any_of(extra_.begin(), extra_.end(),
+                       [&](const ExtraController& x) { return x.name == name; });
+  }
+
   /// The simulation of the controller `name` on the run's scenario, not yet started.
   std::unique_ptr<Simulation> simulation(const Scenario& scenario, const std::string& name,
                                          long index, const SharedInputs& inputs) const {
@@ -350,6 +356,20 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
           std::vector<std::vector<std::pair<std::string, double>>> times(count);
           std::vector<long> diverged(count, 0);
           for (const std::string& name : study.controllers) {
+            if (run_controllers.is_extra(name)) {
+              // A controller given to the study may be one object serving run after run (a
+              // Python one is, reset at each run's start): its runs one after another, never
+              // interleaved in lanes.
+              for (size_t b = 0; b < count; ++b) {
+                if (done.count({runs[b].index, name})) continue;
+                const RunResult r =
+                    run_controllers.simulate(scenarios[b], name, runs[b].index, inputs[b]);
+                rows[b] += runs_csv_row(runs[b], r);
+                times[b].push_back({name, r.wall_time_s});
+                diverged[b] += r.status == RunStatus::Diverged;
+              }
+              continue;
+            }
             std::vector<std::unique_ptr<Simulation>> sims;
             std::vector<Simulation*> group;
             std::vector<size_t> of;  // sims[i] runs on runs[of[i]]

@@ -127,6 +127,46 @@ TEST(StudyRunner, WorkersTakeEnoughIndicesForLanesButLeaveNoneIdle) {
   EXPECT_EQ(indices_per_take(100, 0), static_cast<size_t>(kRunLanes));  // jobs < 1 counts as 1
 }
 
+/// A controller that is one object shared by every run it is made for (as a Python controller
+/// given to a study is): it fails when a compute() follows a compute() without applied(), as
+/// runs interleaved step by step would make it do.
+class OneObjectController final : public Controller {
+ public:
+  struct State {
+    bool computed = false;
+    int resets = 0;
+  };
+  explicit OneObjectController(std::shared_ptr<State> state) : state_(std::move(state)) {}
+  void reset() override {
+    state_->computed = false;
+    ++state_->resets;
+  }
+  Vec6 compute(const TrackingError& e) override {
+    if (state_->computed) throw std::logic_error("compute() twice without applied()");
+    state_->computed = true;
+    return -10.0 * e.force_for(e.eta_e + e.omega_e);
+  }
+  void applied(const TrackingError&, const Vec6&, double) override { state_->computed = false; }
+
+ private:
+  std::shared_ptr<State> state_;
+};
+
+TEST(StudyRunner, AGivenControllersRunsGoOneAfterAnotherNotInLanes) {
+  Study study = small_study();
+  study.controllers = {"fdo-ntsmc", "mine"};
+  auto state = std::make_shared<OneObjectController::State>();
+  StudyOptions o;
+  o.extra_controllers.push_back(
+      {"mine", [state](const ControllerConfig&) -> std::unique_ptr<Controller> {
+         return std::make_unique<OneObjectController>(state);
+       }});
+  TempDir dir;
+  const StudyOutcome outcome = run_study(study, dir.path(), o);
+  EXPECT_EQ(outcome.rows_written, 2 * outcome.indices_run);
+  EXPECT_GE(state->resets, outcome.indices_run);  // reset at each run's start
+}
+
 TEST(StudyRunner, ShardsMergeToTheFullStudy) {
   const Study study = small_study();
   TempDir full, a, b, c, merged;
