@@ -74,8 +74,9 @@ template <bool kShuffle, typename Get>
 /// rk4_step_with_input (rk4.h) over paper_state_derivative for the four lanes: each stage's
 /// state x + (h/2) k, and x + (h/6) (((k1 + 2 k2) + 2 k3) + k4), in Eigen's order. kShuffle:
 /// the runs' vectors go in and out of lanes by 4 x 4 transposes (fast with AVX2; SSE2 does
-/// better element by element).
-template <bool kShuffle>
+/// better element by element). kTauVaries: some lane's tau varies over the step (a held
+/// lane's tau then serves as its tau_mid and tau_end too, the same bits).
+template <bool kShuffle, bool kTauVaries>
 [[gnu::always_inline]] inline void rk4_lanes(const PaperPlantCoefficients<Lanes>& c,
                                              const PlantStepInputs (&in)[kRunLanes], double h,
                                              Vec12 (&x_next)[kRunLanes]) {
@@ -85,6 +86,19 @@ template <bool kShuffle>
         in, i, [](const PlantStepInputs& s) { return s.x.data(); }, x);
   gather_six<kShuffle>(
       in, [](const PlantStepInputs& s) { return s.tau.data(); }, tau);
+  Lanes tau_mid_varying[6], tau_end_varying[6];
+  if constexpr (kTauVaries) {
+    gather_six<kShuffle>(
+        in,
+        [](const PlantStepInputs& s) { return s.tau_varies ? s.tau_mid.data() : s.tau.data(); },
+        tau_mid_varying);
+    gather_six<kShuffle>(
+        in,
+        [](const PlantStepInputs& s) { return s.tau_varies ? s.tau_end.data() : s.tau.data(); },
+        tau_end_varying);
+  }
+  const Lanes* tau_mid = kTauVaries ? tau_mid_varying : tau;
+  const Lanes* tau_end = kTauVaries ? tau_end_varying : tau;
   gather_six<kShuffle>(
       in, [](const PlantStepInputs& s) { return s.delta_start.data(); }, d_start);
   gather_six<kShuffle>(
@@ -110,11 +124,11 @@ template <bool kShuffle>
   Lanes k1[12], k2[12], k3[12], k4[12], stage[12];
   paper_state_derivative(c, base, x + 6, tau, d_start, k1);  // stage 1: x itself, its attitude
   for (int i = 0; i < 12; ++i) stage[i] = x[i] + half_h * k1[i];
-  paper_state_derivative(c, stage_attitude(base, x, stage, in), stage + 6, tau, d_mid, k2);
+  paper_state_derivative(c, stage_attitude(base, x, stage, in), stage + 6, tau_mid, d_mid, k2);
   for (int i = 0; i < 12; ++i) stage[i] = x[i] + half_h * k2[i];
-  paper_state_derivative(c, stage_attitude(base, x, stage, in), stage + 6, tau, d_mid, k3);
+  paper_state_derivative(c, stage_attitude(base, x, stage, in), stage + 6, tau_mid, d_mid, k3);
   for (int i = 0; i < 12; ++i) stage[i] = x[i] + h * k3[i];
-  paper_state_derivative(c, stage_attitude(base, x, stage, in), stage + 6, tau, d_end, k4);
+  paper_state_derivative(c, stage_attitude(base, x, stage, in), stage + 6, tau_end, d_end, k4);
   const double sixth_h = h / 6.0;
   for (int i = 0; i < 12; i += 4) {
     Lanes next[4];
@@ -130,16 +144,18 @@ template <bool kShuffle>
   }
 }
 
+template <bool kTauVaries>
 void rk4_lanes_sse2(const PaperPlantCoefficients<Lanes>& c, const PlantStepInputs (&in)[kRunLanes],
                     double h, Vec12 (&x_next)[kRunLanes]) {
-  rk4_lanes<false>(c, in, h, x_next);
+  rk4_lanes<false, kTauVaries>(c, in, h, x_next);
 }
 
 #if defined(__x86_64__)
+template <bool kTauVaries>
 __attribute__((target("avx2"))) void rk4_lanes_avx2(const PaperPlantCoefficients<Lanes>& c,
                                                     const PlantStepInputs (&in)[kRunLanes],
                                                     double h, Vec12 (&x_next)[kRunLanes]) {
-  rk4_lanes<true>(c, in, h, x_next);
+  rk4_lanes<true, kTauVaries>(c, in, h, x_next);
 }
 
 #endif
@@ -156,13 +172,21 @@ void PlantLanes::set_vehicle(int lane, const VehicleModel& model) {
 
 void PlantLanes::rk4_step(const PlantStepInputs (&in)[kRunLanes], double h,
                           Vec12 (&x_next)[kRunLanes]) const {
+  const bool tau_varies = in[0].tau_varies || in[1].tau_varies || in[2].tau_varies ||
+                          in[3].tau_varies;
 #if defined(__x86_64__)
   if (widest_ && processor_has_avx2()) {
-    rk4_lanes_avx2(c_, in, h, x_next);
+    if (tau_varies)
+      rk4_lanes_avx2<true>(c_, in, h, x_next);
+    else
+      rk4_lanes_avx2<false>(c_, in, h, x_next);
     return;
   }
 #endif
-  rk4_lanes_sse2(c_, in, h, x_next);
+  if (tau_varies)
+    rk4_lanes_sse2<true>(c_, in, h, x_next);
+  else
+    rk4_lanes_sse2<false>(c_, in, h, x_next);
 }
 
 }  // namespace uuvtrack

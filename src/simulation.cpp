@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <optional>
 
+#include "uuvtrack/cpu_features.h"
 #include "vehicle_rhs.h"
 
 namespace uuvtrack {
@@ -79,6 +80,14 @@ Simulation::Simulation(const Scenario& scenario, const ControllerConfig& control
     if (oscillator_disturbance_->times() != static_cast<size_t>(2 * control_steps_ * substeps_ + 1))
       throw std::invalid_argument("Simulation: shared inputs of another horizon or step");
   }
+  // Only with AVX2: the SSE2 build of the lanes made a run alone slower, not faster (README,
+  // Performance).
+  if (!trajectory_ && !shared_reference_ && plant_steps_in_lanes() &&
+      reference_model_.paper_straight_line() && processor_has_avx2()) {
+    reference_lanes_ = std::make_unique<PlantLanes>();
+    for (int lane = 0; lane < kRunLanes; ++lane)
+      reference_lanes_->set_vehicle(lane, lane % 2 == 0 ? plant_ : reference_model_);
+  }
   if (check_divergence(0, 0.0))
     metrics_.add_error(0.0, pose_error(x_.head<6>(), eta_d_at(0, 0.0)));
 }
@@ -107,8 +116,36 @@ void Simulation::error_now(TrackingError& e, double t, const Vec6& eta, const At
 
 bool Simulation::step() {
   if (finished_) return false;
-  const Attitude attitude(Vec6(x_.head<6>()));
-  return finish_period(integrate_period(control(attitude), attitude));
+  ControlPeriod p;
+  p.attitude = Attitude(Vec6(x_.head<6>()));
+  if (reference_lanes_) return step_beside_reference(p);
+  control(p);
+  return finish_period(integrate_period(p.tau, p.attitude));
+}
+
+bool Simulation::step_beside_reference(ControlPeriod& p) {
+  control(p);
+  PlantStepInputs in[kRunLanes];
+  begin_plant_step(p, in[0]);
+  // eq11_reference_step's inputs: its attitude is the control's attitude_d (the same x_d).
+  const detail::PlantStepTimes t = detail::plant_step_times(k_, 0, substeps_, period_, h_);
+  PlantStepInputs& reference = in[1];
+  reference.attitude = p.attitude_d;
+  reference.x = x_d_;
+  reference.tau = tau_d_now_;
+  reference.tau_varies = true;
+  reference.tau_mid = scenario_.reference.tau_d(t.mid).cwiseProduct(mask_);
+  reference.tau_end = scenario_.reference.tau_d(t.end).cwiseProduct(mask_);
+  in[2] = in[0];  // unused lanes that take the same branches as the used ones
+  in[3] = in[1];
+  Vec12 x_next[kRunLanes];
+  reference_lanes_->rk4_step(in, h_, x_next);
+  x_d_ = x_next[1];
+  tau_d_now_ = reference.tau_end;
+  const Vec6 delta_end = in[0].delta_end;
+  delta_end_of_begun_period_.reset();
+  x_ = x_next[0];
+  return finish_period(after_plant_step(k_ * substeps_, t, delta_end, true));
 }
 
 bool Simulation::plant_steps_in_lanes() const {
@@ -145,14 +182,11 @@ bool Simulation::end_period(const Vec12& x_next) {
       k_ * substeps_, detail::plant_step_times(k_, 0, substeps_, period_, h_), delta_end));
 }
 
-Vec6 Simulation::control(const Attitude& attitude) {
-  ControlPeriod p;
-  p.attitude = attitude;
+void Simulation::control(ControlPeriod& p) {
   control_error(p);
   p.tau_cmd = controller_->compute(p.e);
   actuate(p);
   controller_->applied(p.e, p.tau, period_);
-  return p.tau;
 }
 
 void Simulation::control_error(ControlPeriod& p, bool inputs_only) {
@@ -279,9 +313,9 @@ void Simulation::disturbance_over(long n, const detail::PlantStepTimes& times, V
 }
 
 bool Simulation::after_plant_step(long n, const detail::PlantStepTimes& times,
-                                  const Vec6& delta_end) {
+                                  const Vec6& delta_end, bool reference_stepped) {
   delta_now_ = delta_end;
-  if (!trajectory_ && !shared_reference_)
+  if (!trajectory_ && !shared_reference_ && !reference_stepped)
     detail::eq11_reference_step(reference_model_, scenario_.reference.tau_d, mask_, h_,
                                 times.mid, times.end, x_d_, tau_d_now_);
   if (!check_divergence(n + 1, times.end)) return false;

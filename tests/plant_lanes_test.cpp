@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "test_support.h"
+#include "uuvtrack/rk4.h"
 
 namespace uuvtrack {
 namespace {
@@ -96,6 +97,63 @@ TEST(PlantLanes, LanesWhoseStagesDoNotTurnOrTurnFarGiveTheirBitsToo) {
   // anew); a lane without pitch and yaw rates does not turn at all.
   expect_lanes_match(false, 0.05, 1.0, true);
   expect_lanes_match(true, 0.05, 1.0, true);
+}
+
+/// One RK4 step of the Eq. 11 reference as the simulation takes it (vehicle_rhs.h's
+/// eq11_reference_step): tau_d at the start, middle and end, no delta, the stages' attitudes
+/// turned from the start's.
+Vec12 reference_step_alone(const VehicleModel& model, const PlantStepInputs& in, double h) {
+  const Vec6 eta_start = in.x.head<6>();
+  const auto rhs = [&](const Vec12& x, const Vec6& tau) {
+    return model.state_derivative(Attitude(in.attitude, eta_start, x.head<6>()), x.tail<6>(),
+                                  tau, Vec6::Zero());
+  };
+  return rk4_step_with_input(rhs, in.x, h, in.tau, in.tau_mid, in.tau_end);
+}
+
+TEST(PlantLanes, LanesStepReferencesWhoseForceVariesBesidePlants) {
+  // Lanes 1 and 2 step Eq. 11 references (tau varies, deltas zero), lanes 0 and 3 plants: each
+  // gets its own bits, in both builds.
+  for (const bool widest : {false, true}) {
+    std::mt19937_64 rng(widest ? 21 : 22);
+    for (int trial = 0; trial < 300; ++trial) {
+      std::vector<VehicleModel> models;
+      PlantLanes lanes;
+      lanes.use_widest(widest);
+      PlantStepInputs in[kRunLanes];
+      for (int l = 0; l < kRunLanes; ++l) {
+        models.emplace_back(varied_paper_vehicle(rng));
+        lanes.set_vehicle(l, models.back());
+        in[l] = random_inputs(rng, models.back().dofs().mask(), 0.5);
+        if (l == 1 || l == 2) {
+          in[l].tau_varies = true;
+          in[l].tau_mid = 1.3 * in[l].tau + Vec6::Constant(0.25).cwiseProduct(in[l].tau.cwiseSign());
+          in[l].tau_end = 0.7 * in[l].tau;
+          in[l].delta_start = in[l].delta_mid = in[l].delta_end = Vec6::Zero();
+        }
+      }
+      Vec12 out[kRunLanes];
+      lanes.rk4_step(in, 1e-3, out);
+      for (int l = 0; l < kRunLanes; ++l) {
+        const VehicleModel& m = models[static_cast<size_t>(l)];
+        const Vec12 alone = in[l].tau_varies
+                                ? reference_step_alone(m, in[l], 1e-3)
+                                : m.rk4_step(in[l].attitude, in[l].x, in[l].tau,
+                                             in[l].delta_start, in[l].delta_mid,
+                                             in[l].delta_end, 1e-3);
+        ASSERT_TRUE(same_bits(out[l], alone))
+            << (widest ? "widest" : "sse2") << ", trial " << trial << ", lane " << l
+            << "\nlanes: " << out[l].transpose() << "\nalone: " << alone.transpose();
+      }
+      // The varying force is used: holding it changes the reference lanes' steps.
+      PlantStepInputs held[kRunLanes] = {in[0], in[1], in[2], in[3]};
+      held[1].tau_varies = false;
+      Vec12 out_held[kRunLanes];
+      lanes.rk4_step(held, 1e-3, out_held);
+      ASSERT_FALSE(same_bits(out_held[1], out[1]));
+      ASSERT_TRUE(same_bits(out_held[2], out[2]));
+    }
+  }
 }
 
 TEST(PlantLanes, TheLanesAreIndependent) {

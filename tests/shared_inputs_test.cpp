@@ -1,7 +1,9 @@
 // Shared inputs (the precomputed reference and disturbance, or the disturbance's oscillators)
 // change nothing: a run that reads them gives the same bits as one that computes them itself,
 // for Eq. 11 and geometric references, with one or several plant steps per control period,
-// with the real plant's noise and current, and up to the same divergence.
+// with the real plant's noise and current, and up to the same divergence. (A run alone with an
+// Eq. 11 reference steps it beside its plant, in vector lanes, where the processor has AVX2:
+// against the shared reference, which make_shared_inputs steps alone, that is checked too.)
 
 #include "uuvtrack/shared_inputs.h"
 

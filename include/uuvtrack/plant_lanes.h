@@ -16,12 +16,16 @@ namespace uuvtrack {
 using RunLanes = double __attribute__((vector_size(32)));
 inline constexpr int kRunLanes = 4;
 
-/// What one run's plant step takes: VehicleModel::rk4_step's arguments.
+/// What one run's plant step takes: VehicleModel::rk4_step's arguments. A lane may instead
+/// step an Eq. 11 reference (vehicle_rhs.h's eq11_reference_step): its force tau_d varies over
+/// the step (tau at the start, tau_mid and tau_end) and its deltas are zero.
 struct PlantStepInputs {
   Attitude attitude;  ///< the attitude of x
   Vec12 x = Vec12::Zero();
   Vec6 tau = Vec6::Zero(), delta_start = Vec6::Zero(), delta_mid = Vec6::Zero(),
        delta_end = Vec6::Zero();
+  bool tau_varies = false;  ///< tau_mid and tau_end are used (else tau is held over the step)
+  Vec6 tau_mid = Vec6::Zero(), tau_end = Vec6::Zero();
 };
 
 class PlantLanes {
@@ -31,7 +35,9 @@ class PlantLanes {
 
   /// One RK4 step h (s) of every lane's plant: x_next[l] gets the bits of
   /// model.rk4_step(in[l].attitude, in[l].x, in[l].tau, in[l].delta_start, in[l].delta_mid,
-  /// in[l].delta_end, h) for lane l's model. A lane nobody uses may hold another's inputs.
+  /// in[l].delta_end, h) for lane l's model, or, for a lane whose tau varies, those of
+  /// rk4_step_with_input over vehicle_rhs with the three forces and the three deltas (with zero
+  /// deltas: eq11_reference_step's). A lane nobody uses may hold another's inputs.
   void rk4_step(const PlantStepInputs (&in)[kRunLanes], double h, Vec12 (&x_next)[kRunLanes]) const;
 
   /// Forces the SSE2 build (false) or the widest one this processor runs (true), for tests and

@@ -159,10 +159,10 @@ class Simulation {
   /// in the controller's model, into e (only its inputs with inputs_only).
   void error_now(TrackingError& e, double t, const Vec6& eta, const Attitude& attitude,
                  const Vec6& nu, const Attitude& attitude_d, bool inputs_only = false) const;
-  /// The control at t = k_ T (the plant's attitude there given): measurement, tracking error,
-  /// law, actuation, the control's metrics and log row. Returns the force of the first plant
-  /// step.
-  Vec6 control(const Attitude& attitude);
+  /// The control at t = k_ T (the plant's attitude there in p.attitude): measurement, tracking
+  /// error, law, actuation, the control's metrics and log row; p.tau is the force of the first
+  /// plant step.
+  void control(ControlPeriod& p);
   /// The measurement and tracking error at t = k_ T, from p.attitude (only the error's inputs
   /// with inputs_only).
   void control_error(ControlPeriod& p, bool inputs_only = false);
@@ -173,9 +173,14 @@ class Simulation {
   /// delta at the middle and end of plant step n (times: its times).
   void disturbance_over(long n, const detail::PlantStepTimes& times, Vec6& delta_mid,
                         Vec6& delta_end) const;
-  /// After plant step n reached x_: delta moves on, the Eq. 11 reference steps, the state is
-  /// checked and the errors taken. Returns false when the run diverged.
-  bool after_plant_step(long n, const detail::PlantStepTimes& times, const Vec6& delta_end);
+  /// A run alone (step()) whose Eq. 11 reference steps beside its plant, in two lanes of one
+  /// vector (reference_lanes_): the period's control, then both steps at once.
+  bool step_beside_reference(ControlPeriod& p);
+  /// After plant step n reached x_: delta moves on, the Eq. 11 reference steps (unless it
+  /// already has, beside the plant), the state is checked and the errors taken. Returns false
+  /// when the run diverged.
+  bool after_plant_step(long n, const detail::PlantStepTimes& times, const Vec6& delta_end,
+                        bool reference_stepped = false);
   /// The period's end: the force held, k_ moves on, the final row at the horizon. `ok`: the
   /// period did not diverge. Returns what step() returns.
   bool finish_period(bool ok);
@@ -189,6 +194,9 @@ class Simulation {
   std::shared_ptr<const SharedReference> shared_reference_;      ///< or nullptr: computed here
   std::shared_ptr<const SharedDisturbance> shared_disturbance_;  ///< or nullptr: computed here
   std::optional<OscillatorDisturbance> oscillator_disturbance_;   ///< delta from shared oscillators
+  /// For step(): the plant in lane 0 and its Eq. 11 reference in lane 1 (lanes 2 and 3 repeat
+  /// them), when both are of the paper's kind and the plant can step in lanes; else nullptr.
+  std::unique_ptr<PlantLanes> reference_lanes_;
   VehicleModel plant_;            ///< the truth
   VehicleModel nominal_;          ///< the controller's own model
   VehicleModel reference_model_;  ///< the model tau_d drives (Eq. 11 references)
