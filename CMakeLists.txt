@@ -107,7 +107,10 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/src/plant_lanes.cpp PROPERTIES C
 # need not set errno either (as the observer's, above).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/ntsmc_lanes.cpp PROPERTIES COMPILE_OPTIONS
                             "-Wno-psabi;-fno-math-errno")
-set_source_files_properties(${CMAKE_SOURCE_DIR}/src/tracking_error_lanes.cpp PROPERTIES
+# And for every other file that includes src/lane_moves.h.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/tracking_error_lanes.cpp
+                            ${CMAKE_SOURCE_DIR}/src/oscillator_lanes.cpp
+                            ${CMAKE_SOURCE_DIR}/src/simulation_lanes.cpp PROPERTIES
                             COMPILE_OPTIONS -Wno-psabi)
 target_compile_options(uuvtrack PRIVATE ${UUVTRACK_WARNINGS})
 

@@ -12,7 +12,6 @@ namespace uuvtrack {
 namespace {
 
 constexpr std::size_t kOscillatorsLimitBytes = std::size_t{512} << 20;
-constexpr std::size_t kConstant = static_cast<std::size_t>(-1);
 
 bool periodic(const SignalTerm& t) {
   return t.kind == SignalTerm::Kind::Cos || t.kind == SignalTerm::Kind::Cos2;

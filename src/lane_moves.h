@@ -3,8 +3,10 @@
 // and the 4 x 4 transpose, moves only, so the values' bits are kept. Private to the library.
 // Always inlined: the callers are AVX2 and SSE2 functions (paper_plant.h says why).
 
+#include <cstddef>
 #include <cstring>
 
+#include "uuvtrack/paper_plant.h"
 #include "uuvtrack/plant_lanes.h"
 
 namespace uuvtrack::lane_moves {
@@ -64,6 +66,38 @@ template <bool kShuffle>
   }
   for (int l = 0; l < kRunLanes; ++l)
     if (keep[l]) rows[l][4] = col[4][l], rows[l][5] = col[5][l];
+}
+
+/// Four runs' pitch and yaw in lanes: rows[l] points at run l's st, ct, sp, cp (contiguous, as
+/// in Attitude: &attitude.st).
+template <bool kShuffle>
+[[gnu::always_inline]] inline PitchYaw<Lanes> pitch_yaw_columns(
+    const double* const (&rows)[kRunLanes]) {
+  static_assert(offsetof(Attitude, cp) == offsetof(Attitude, st) + 3 * sizeof(double));
+  Lanes sc[4];
+  if constexpr (kShuffle) {
+    for (int l = 0; l < kRunLanes; ++l) sc[l] = load_lanes(rows[l]);
+    transpose(sc);
+  } else {
+    for (int l = 0; l < kRunLanes; ++l)
+      for (int j = 0; j < 4; ++j) sc[j][l] = rows[l][j];
+  }
+  return {sc[0], sc[1], sc[2], sc[3]};
+}
+
+/// The first active lane, or -1 when none is.
+inline int first_active(const bool (&active)[kRunLanes]) {
+  for (int l = 0; l < kRunLanes; ++l)
+    if (active[l]) return l;
+  return -1;
+}
+
+/// src[l] = l for an active lane, else the first active lane (-1 when none is active): every
+/// lane then computes on finite inputs, and only the active ones are kept. Returns the first.
+inline int lane_sources(const bool (&active)[kRunLanes], int (&src)[kRunLanes]) {
+  const int first = first_active(active);
+  for (int l = 0; l < kRunLanes; ++l) src[l] = active[l] ? l : first;
+  return first;
 }
 
 /// One run's vehicle constants into lane `lane` of the lanes' constants.

@@ -13,7 +13,9 @@ namespace uuvtrack {
 namespace {
 
 using Lanes = RunLanes;
+using lane_moves::lane_sources;
 using lane_moves::load_lanes;
+using lane_moves::pitch_yaw_columns;
 using lane_moves::six_columns;
 using lane_moves::six_rows;
 using lane_moves::store_lanes;
@@ -32,20 +34,6 @@ struct ObserverRows {
   Rows omega_e, Theta_e, tau, dof_mask, pitch_yaw;
   OutRows z0, z1, z2;
 };
-
-/// The four runs' attitudes (pitch and yaw) in lanes.
-template <bool kShuffle>
-[[gnu::always_inline]] inline PitchYaw<Lanes> attitudes(const double* const (&rows)[kRunLanes]) {
-  Lanes sc[4];
-  if constexpr (kShuffle) {
-    for (int l = 0; l < kRunLanes; ++l) sc[l] = load_lanes(rows[l]);
-    lane_moves::transpose(sc);
-  } else {
-    for (int l = 0; l < kRunLanes; ++l)
-      for (int j = 0; j < 4; ++j) sc[j][l] = rows[l][j];
-  }
-  return {sc[0], sc[1], sc[2], sc[3]};
-}
 
 /// |x|^y lane by lane for the lanes of a DOF some run has (dof_in_use), else 1 (unused).
 [[gnu::always_inline]] inline Lanes powers(Lanes x, const double* y, bool dof_in_use) {
@@ -80,7 +68,7 @@ template <bool kShuffle>
   }
   // tau = M J(eta)^-1 a: TrackingError::force_for in the model's operations.
   Lanes j_inv_a[6], tau[6];
-  paper_J_inv_times(attitudes<kShuffle>(r.pitch_yaw), a, j_inv_a);
+  paper_J_inv_times(pitch_yaw_columns<kShuffle>(r.pitch_yaw), a, j_inv_a);
   for (int i = 0; i < 6; ++i) tau[i] = load_lanes(g.m[i]) * j_inv_a[i];
   six_rows<kShuffle>(s, r.s, keep);
   six_rows<kShuffle>(tau, r.tau_cmd, keep);
@@ -102,7 +90,7 @@ template <bool kShuffle>
   // input = J(eta) M^-1 tau + Theta_e: TrackingError::acceleration_of in the model's operations.
   Lanes m_inv_tau[6], input[6];
   for (int i = 0; i < 6; ++i) m_inv_tau[i] = load_lanes(g.m_inv[i]) * tau[i];
-  paper_J_times(attitudes<kShuffle>(r.pitch_yaw), m_inv_tau, input);
+  paper_J_times(pitch_yaw_columns<kShuffle>(r.pitch_yaw), m_inv_tau, input);
   for (int i = 0; i < 6; ++i) input[i] = input[i] + Theta_e[i];
   for (int d = 0; d < 6; ++d) {
     if (!((dofs >> d) & 1u)) continue;  // no lane observes it: the estimates kept
@@ -143,16 +131,6 @@ __attribute__((target("avx2"))) void observer_lanes_avx2(const ObserverRows& r,
   observer_lanes<true>(r, g, dofs, dt, keep);
 }
 #endif
-
-/// src[l] = l for an active lane, else the first active lane (-1 when none is active): every
-/// lane then computes on finite inputs, and only the active ones are kept.
-int lane_sources(const bool (&active)[kRunLanes], int (&src)[kRunLanes]) {
-  int first = -1;
-  for (int l = 0; l < kRunLanes && first < 0; ++l)
-    if (active[l]) first = l;
-  for (int l = 0; l < kRunLanes; ++l) src[l] = active[l] ? l : first;
-  return first;
-}
 
 const Vec6 kZero = Vec6::Zero();
 

@@ -1,7 +1,8 @@
 #include "uuvtrack/oscillator_lanes.h"
 
-#include <cstring>
 #include <stdexcept>
+
+#include "lane_moves.h"
 
 namespace uuvtrack {
 
@@ -47,14 +48,13 @@ void OscillatorLanes::at(std::size_t n, double t, const bool (&active)[kRunLanes
   const double* sin_wt = o.sin_wt.data() + n * m;
   RunLanes d[6] = {};
   for (const LaneTerm& k : terms_) {
-    RunLanes a, cos_phi, sin_phi;
-    std::memcpy(&a, k.a, sizeof a);
-    if (k.j == static_cast<std::size_t>(-1)) {
+    const RunLanes a = lane_moves::load_lanes(k.a);
+    if (k.j == OscillatorDisturbance::kConstant) {
       d[k.dof] += a;
       continue;
     }
-    std::memcpy(&cos_phi, k.cos_phi, sizeof cos_phi);
-    std::memcpy(&sin_phi, k.sin_phi, sizeof sin_phi);
+    const RunLanes cos_phi = lane_moves::load_lanes(k.cos_phi);
+    const RunLanes sin_phi = lane_moves::load_lanes(k.sin_phi);
     const RunLanes c = cos_wt[k.j] * cos_phi - sin_wt[k.j] * sin_phi;  // shifted_cos
     d[k.dof] += k.squared ? a * c * c : a * c;
   }

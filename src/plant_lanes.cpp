@@ -105,21 +105,9 @@ template <bool kShuffle, bool kTauVaries>
       in, [](const PlantStepInputs& s) { return s.delta_mid.data(); }, d_mid);
   gather_six<kShuffle>(
       in, [](const PlantStepInputs& s) { return s.delta_end.data(); }, d_end);
-  PitchYaw<Lanes> base;
-  if constexpr (kShuffle) {
-    Lanes sc[4];  // each run's st, ct, sp, cp (contiguous in Attitude), transposed
-    static_assert(offsetof(Attitude, cp) == offsetof(Attitude, st) + 3 * sizeof(double));
-    for (int l = 0; l < kRunLanes; ++l)
-      sc[l] = load_lanes(reinterpret_cast<const double*>(
-          reinterpret_cast<const char*>(&in[l].attitude) + offsetof(Attitude, st)));
-    transpose(sc);
-    base = {sc[0], sc[1], sc[2], sc[3]};
-  } else {
-    for (int l = 0; l < kRunLanes; ++l) {
-      base.st[l] = in[l].attitude.st, base.ct[l] = in[l].attitude.ct;
-      base.sp[l] = in[l].attitude.sp, base.cp[l] = in[l].attitude.cp;
-    }
-  }
+  const double* const attitude_rows[kRunLanes] = {&in[0].attitude.st, &in[1].attitude.st,
+                                                   &in[2].attitude.st, &in[3].attitude.st};
+  const PitchYaw<Lanes> base = lane_moves::pitch_yaw_columns<kShuffle>(attitude_rows);
   const double half_h = 0.5 * h;
   Lanes k1[12], k2[12], k3[12], k4[12], stage[12];
   paper_state_derivative(c, base, x + 6, tau, d_start, k1);  // stage 1: x itself, its attitude

@@ -6,6 +6,7 @@
 #include "uuvtrack/oscillator_lanes.h"
 #include "uuvtrack/plant_lanes.h"
 #include "uuvtrack/tracking_error_lanes.h"
+#include "lane_moves.h"
 #include "vehicle_rhs.h"
 
 namespace uuvtrack {
@@ -32,7 +33,8 @@ void run_group(const std::vector<Simulation*>& group, double h) {
   const bool errors_in_lanes = TrackingErrorLanes::can_share(models);
   TrackingErrorLanes errors;
   if (errors_in_lanes)
-    for (int l = 0; l < kRunLanes; ++l) errors.set_model(l, *models[static_cast<size_t>(l < n ? l : 0)]);
+    for (int l = 0; l < kRunLanes; ++l)
+      errors.set_model(l, *models[static_cast<size_t>(l < n ? l : 0)]);
   // The controllers' laws in lanes too when they are all NTSMC's of one kind.
   const bool law_in_lanes = same_period && errors_in_lanes && NtsmcLanes::can_share(controllers);
   NtsmcLanes law;
@@ -51,7 +53,8 @@ void run_group(const std::vector<Simulation*>& group, double h) {
                                     OscillatorLanes::can_share(disturbances);
   OscillatorLanes oscillators;
   if (disturbance_in_lanes)
-    for (int l = 0; l < kRunLanes; ++l) oscillators.set_disturbance(l, *disturbances[l < n ? l : 0]);
+    for (int l = 0; l < kRunLanes; ++l)
+      oscillators.set_disturbance(l, *disturbances[l < n ? l : 0]);
   Vec6 delta_mid[kRunLanes], delta_end[kRunLanes];
   ControlPeriod period[kRunLanes];
   PlantStepInputs in[kRunLanes];
@@ -61,9 +64,7 @@ void run_group(const std::vector<Simulation*>& group, double h) {
       if (active[l]) f(*group[static_cast<size_t>(l)], period[l]);
   };
   for (;;) {
-    int first = -1;
-    for (int l = 0; l < kRunLanes && first < 0; ++l)
-      if (active[l]) first = l;
+    const int first = lane_moves::first_active(active);
     if (first < 0) return;
     each_active([&](Simulation& s, ControlPeriod& p) { s.begin_control(p, errors_in_lanes); });
     if (errors_in_lanes) errors.compute(period, active);
@@ -83,12 +84,14 @@ void run_group(const std::vector<Simulation*>& group, double h) {
     bool deltas_given = disturbance_in_lanes;
     const long k = group[static_cast<size_t>(first)]->control_step();
     for (int l = 0; l < kRunLanes; ++l)
-      deltas_given = deltas_given && (!active[l] || group[static_cast<size_t>(l)]->control_step() == k);
+      deltas_given =
+          deltas_given && (!active[l] || group[static_cast<size_t>(l)]->control_step() == k);
     if (deltas_given) {
       const detail::PlantStepTimes times = detail::plant_step_times(k, 0, 1, period_s, h);
       oscillators.at(static_cast<size_t>(2 * k + 1), times.mid, active, delta_mid);
       oscillators.at(static_cast<size_t>(2 * k + 2), times.end, active, delta_end);
-      for (int l = 0; l < kRunLanes; ++l) in[l].delta_mid = delta_mid[l], in[l].delta_end = delta_end[l];
+      for (int l = 0; l < kRunLanes; ++l)
+        in[l].delta_mid = delta_mid[l], in[l].delta_end = delta_end[l];
     }
     for (int l = 0; l < kRunLanes; ++l)
       if (active[l])
@@ -97,8 +100,7 @@ void run_group(const std::vector<Simulation*>& group, double h) {
       if (!active[l]) in[l] = in[first];  // finite inputs: an ended run's may not be
     lanes.rk4_step(in, h, x_next);
     for (int l = 0; l < kRunLanes; ++l)
-      if (active[l])
-        active[l] = group[static_cast<size_t>(l)]->end_period(x_next[l]);
+      if (active[l]) active[l] = group[static_cast<size_t>(l)]->end_period(x_next[l]);
   }
 }
 

@@ -11,10 +11,8 @@ namespace uuvtrack {
 namespace {
 
 using Lanes = RunLanes;
-using lane_moves::load_lanes;
 using lane_moves::six_columns;
 using lane_moves::six_rows;
-using lane_moves::transpose;
 
 /// The errors' inputs and outputs, lane by lane.
 struct ErrorRows {
@@ -35,18 +33,7 @@ template <bool kShuffle>
   six_columns<kShuffle>(r.eta_d, eta_d);
   six_columns<kShuffle>(r.eta_d_dot, eta_d_dot);
   six_columns<kShuffle>(r.eta_d_ddot, eta_d_ddot);
-  PitchYaw<Lanes> a;
-  if constexpr (kShuffle) {
-    Lanes sc[4];
-    for (int l = 0; l < kRunLanes; ++l) sc[l] = load_lanes(r.pitch_yaw[l]);
-    transpose(sc);
-    a = {sc[0], sc[1], sc[2], sc[3]};
-  } else {
-    for (int l = 0; l < kRunLanes; ++l) {
-      a.st[l] = r.pitch_yaw[l][0], a.ct[l] = r.pitch_yaw[l][1];
-      a.sp[l] = r.pitch_yaw[l][2], a.cp[l] = r.pitch_yaw[l][3];
-    }
-  }
+  const PitchYaw<Lanes> a = lane_moves::pitch_yaw_columns<kShuffle>(r.pitch_yaw);
   Lanes eta_e[6], omega_e[6], Theta_e[6], j_nu[6], theta[6];
   for (int i = 0; i < 6; ++i) eta_e[i] = eta[i] - eta_d[i];  // pose_error
   for (int i = kPhi; i <= kPsi; ++i) {
@@ -96,9 +83,7 @@ void TrackingErrorLanes::set_model(int lane, const VehicleModel& model) {
 
 void TrackingErrorLanes::compute(ControlPeriod (&p)[kRunLanes],
                                  const bool (&active)[kRunLanes]) const {
-  int first = -1;
-  for (int l = 0; l < kRunLanes && first < 0; ++l)
-    if (active[l]) first = l;
+  const int first = lane_moves::first_active(active);
   if (first < 0) return;
   static_assert(offsetof(Attitude, cp) == offsetof(Attitude, st) + 3 * sizeof(double));
   ErrorRows r;

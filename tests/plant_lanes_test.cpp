@@ -127,7 +127,8 @@ TEST(PlantLanes, LanesStepReferencesWhoseForceVariesBesidePlants) {
         in[l] = random_inputs(rng, models.back().dofs().mask(), 0.5);
         if (l == 1 || l == 2) {
           in[l].tau_varies = true;
-          in[l].tau_mid = 1.3 * in[l].tau + Vec6::Constant(0.25).cwiseProduct(in[l].tau.cwiseSign());
+          in[l].tau_mid =
+              1.3 * in[l].tau + Vec6::Constant(0.25).cwiseProduct(in[l].tau.cwiseSign());
           in[l].tau_end = 0.7 * in[l].tau;
           in[l].delta_start = in[l].delta_mid = in[l].delta_end = Vec6::Zero();
         }
@@ -138,9 +139,8 @@ TEST(PlantLanes, LanesStepReferencesWhoseForceVariesBesidePlants) {
         const VehicleModel& m = models[static_cast<size_t>(l)];
         const Vec12 alone = in[l].tau_varies
                                 ? reference_step_alone(m, in[l], 1e-3)
-                                : m.rk4_step(in[l].attitude, in[l].x, in[l].tau,
-                                             in[l].delta_start, in[l].delta_mid,
-                                             in[l].delta_end, 1e-3);
+                                : m.rk4_step(in[l].attitude, in[l].x, in[l].tau, in[l].delta_start,
+                                             in[l].delta_mid, in[l].delta_end, 1e-3);
         ASSERT_TRUE(same_bits(out[l], alone))
             << (widest ? "widest" : "sse2") << ", trial " << trial << ", lane " << l
             << "\nlanes: " << out[l].transpose() << "\nalone: " << alone.transpose();

@@ -49,16 +49,17 @@ class OscillatorDisturbance {
 
  private:
   friend class OscillatorLanes;  // the same for four runs at once (oscillator_lanes.h)
+  static constexpr std::size_t kConstant = static_cast<std::size_t>(-1);  // Term::j: none
   struct Term {
     int dof;
     bool squared;   // cos^2 rather than cos
-    std::size_t j;  // the oscillator (constants: none)
+    std::size_t j;  // the oscillator, or kConstant for a constant term
     SignalTerm term;
   };
   const Disturbance* disturbance_;
   Vec6 mask_;
   std::shared_ptr<const SharedOscillators> oscillators_;
-  std::vector<Term> terms_;  // in Disturbance::operator()'s order, constants as j = npos
+  std::vector<Term> terms_;  // in Disturbance::operator()'s order
 };
 
 }  // namespace uuvtrack

@@ -28,7 +28,7 @@ class OscillatorLanes {
   struct LaneTerm {
     int dof;
     bool squared;   // cos^2 rather than cos
-    std::size_t j;  // the oscillator, or npos for a constant
+    std::size_t j;  // the oscillator, or OscillatorDisturbance::kConstant for a constant
     double a[kRunLanes], cos_phi[kRunLanes], sin_phi[kRunLanes];
   };
   const OscillatorDisturbance* d_[kRunLanes] = {};
