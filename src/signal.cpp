@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <muParser.h>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -122,43 +123,49 @@ bool Signal::uses_expressions() const {
   return false;
 }
 
-Vec6 VectorSignal::operator()(double t) const {
-  // Terms often share their frequency (the paper's tau_d: four cos^2(0.1 pi t)); cos(w t) and
-  // sin(w t) of each distinct w are computed once per call.
-  constexpr int kCacheSize = 8;
-  std::array<double, kCacheSize> cached_w{}, cached_cos{}, cached_sin{};
-  int cached = 0;
-  const auto phase_shifted = [&](const SignalTerm& term) {
-    for (int j = 0; j < cached; ++j)
-      if (cached_w[static_cast<size_t>(j)] == term.w)
-        return shifted_cos(term, cached_cos[static_cast<size_t>(j)],
-                           cached_sin[static_cast<size_t>(j)]);
-    double sin_wt = 0, cos_wt = 1;
-    ::sincos(term.w * t, &sin_wt, &cos_wt);
-    if (cached < kCacheSize) {
-      cached_w[static_cast<size_t>(cached)] = term.w;
-      cached_cos[static_cast<size_t>(cached)] = cos_wt;
-      cached_sin[static_cast<size_t>(cached)] = sin_wt;
-      ++cached;
-    }
-    return shifted_cos(term, cos_wt, sin_wt);
-  };
-  Vec6 out = Vec6::Zero();
+VectorSignal::VectorSignal(std::array<Signal, kMaxDofs> components) : c_(std::move(components)) {
   for (int i = 0; i < kMaxDofs; ++i)
     for (const SignalTerm& term : c_[static_cast<size_t>(i)].terms()) {
-      switch (term.kind) {
-        case SignalTerm::Kind::Cos:
-          out[i] += term.a * phase_shifted(term);
-          break;
-        case SignalTerm::Kind::Cos2: {
-          const double c = phase_shifted(term);
-          out[i] += term.a * c * c;
-          break;
-        }
-        default:
-          out[i] += term(t);
+      std::size_t j = 0;
+      if (term.kind == SignalTerm::Kind::Cos || term.kind == SignalTerm::Kind::Cos2) {
+        j = static_cast<std::size_t>(std::find(w_.begin(), w_.end(), term.w) - w_.begin());
+        if (j == w_.size()) w_.push_back(term.w);
       }
+      SignalTerm flat = term;
+      flat.text.clear();
+      terms_.push_back({i, j, std::move(flat)});
     }
+}
+
+Vec6 VectorSignal::operator()(double t) const {
+  // cos(w t) and sin(w t) of each distinct w once; past kHeld frequencies, once per term (the
+  // same bits: sincos is a function).
+  constexpr std::size_t kHeld = 16;
+  double cos_wt[kHeld], sin_wt[kHeld];
+  const std::size_t held = std::min(w_.size(), kHeld);
+  for (std::size_t j = 0; j < held; ++j) ::sincos(w_[j] * t, &sin_wt[j], &cos_wt[j]);
+  const auto phase_shifted = [&](const FlatTerm& k) {
+    if (k.j < held) return shifted_cos(k.term, cos_wt[k.j], sin_wt[k.j]);
+    double s = 0, c = 1;
+    ::sincos(w_[k.j] * t, &s, &c);
+    return shifted_cos(k.term, c, s);
+  };
+  Vec6 out = Vec6::Zero();
+  for (const FlatTerm& k : terms_) {
+    const SignalTerm& term = k.term;
+    switch (term.kind) {
+      case SignalTerm::Kind::Cos:
+        out[k.dof] += term.a * phase_shifted(k);
+        break;
+      case SignalTerm::Kind::Cos2: {
+        const double c = phase_shifted(k);
+        out[k.dof] += term.a * c * c;
+        break;
+      }
+      default:
+        out[k.dof] += term(t);
+    }
+  }
   return out;
 }
 

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstring>
 #include <numbers>
+#include <vector>
 
 #include "uuvtrack/builtin.h"
 
@@ -45,6 +48,36 @@ TEST(Signal, VectorSignalSumsTermsPerDof) {
   EXPECT_DOUBLE_EQ(at[4], 2 * std::cos(0.8) * std::cos(0.8));
   EXPECT_EQ(v.describe()[0], "50 + 1*cos(2*t)");
   EXPECT_EQ(v.describe()[1], "0");
+}
+
+TEST(Signal, VectorSignalGivesEachComponentsOwnSumBitForBit) {
+  // Frequencies shared within and across DOF, more distinct ones (20) than the evaluation holds
+  // at once (16), constants and an expression between them: each component must be exactly
+  // what its Signal sums term by term, in a copy of the vector signal too.
+  std::array<Signal, kMaxDofs> c;
+  for (int i = 0; i < kMaxDofs; ++i) {
+    std::vector<SignalTerm> terms;
+    terms.push_back(constant_term(0.5 * i, "c"));
+    for (int k = 0; k < 5; ++k) {
+      const double w = 0.1 * pi * (1 + (3 * i + k) % 20);  // 20 distinct, shared across DOF
+      const double phi = -0.3 * k + 0.1 * i;
+      terms.push_back(k % 2 ? cos2_term(1.5 + k, w, phi, "a", "w", "phi")
+                            : cos_term(0.7 - k, w, phi, "a", "w", "phi"));
+    }
+    if (i == 2) terms.push_back(expression_term("sqrt(t + 1)"));
+    c[static_cast<size_t>(i)] = Signal(terms);
+  }
+  const VectorSignal v(c);
+  const VectorSignal copy = v;
+  for (double t : {0.0, 0.37, 12.5, 59.999}) {
+    const Vec6 at = v(t), again = copy(t);
+    for (int i = 0; i < kMaxDofs; ++i) {
+      const double own = c[static_cast<size_t>(i)](t);
+      EXPECT_EQ(std::memcmp(&at[i], &own, sizeof own), 0) << "DOF " << i << ", t = " << t;
+      EXPECT_EQ(std::memcmp(&again[i], &own, sizeof own), 0) << "DOF " << i << ", t = " << t;
+    }
+  }
+  EXPECT_EQ(v.describe(), copy.describe());
 }
 
 TEST(Signal, StepWindowsAreHalfOpen) {

@@ -4,6 +4,7 @@
 /// or of user-written expressions in t (muParser; general but slower).
 
 #include <array>
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
@@ -70,13 +71,24 @@ class Signal {
 class VectorSignal {
  public:
   VectorSignal() = default;
-  explicit VectorSignal(std::array<Signal, kMaxDofs> components) : c_(std::move(components)) {}
+  explicit VectorSignal(std::array<Signal, kMaxDofs> components);
+  /// Each component's sum, its terms added in their order. cos(w t) and sin(w t) are computed
+  /// once for each distinct frequency w (the paper's tau_d has four cos^2(0.1 pi t)).
   Vec6 operator()(double t) const;
   const Signal& operator[](int i) const { return c_[static_cast<size_t>(i)]; }
   std::array<std::string, kMaxDofs> describe() const;
 
  private:
+  /// A term as operator() reads it: its DOF and, for a periodic term, its frequency's index
+  /// in w_ (the term's text left out).
+  struct FlatTerm {
+    int dof;
+    std::size_t j;
+    SignalTerm term;
+  };
   std::array<Signal, kMaxDofs> c_;
+  std::vector<double> w_;        ///< the periodic terms' distinct frequencies, first seen first
+  std::vector<FlatTerm> terms_;  ///< every component's terms, DOF by DOF
 };
 
 /// A component of a vector signal that is not finite at some time.
