@@ -14,6 +14,7 @@ namespace uuvtrack {
 namespace {
 
 using Lanes = RunLanes;
+using Inputs = const PlantStepInputs* const[kRunLanes];  // each lane's, by pointer
 using lane_moves::load_lanes;
 using lane_moves::store_lanes;
 using lane_moves::transpose;
@@ -25,7 +26,7 @@ using lane_moves::transpose;
 /// the constructor's (only its roll's sine and cosine, unused here, would differ).
 [[gnu::always_inline]] inline PitchYaw<Lanes> stage_attitude(
     const PitchYaw<Lanes>& base, const Lanes* eta_base, const Lanes* eta,
-    const PlantStepInputs (&in)[kRunLanes]) {
+    const Inputs& in) {
   PitchYaw<Lanes> a;
   rotate_small(base.st, base.ct, eta[kTheta] - eta_base[kTheta], a.st, a.ct);
   rotate_small(base.sp, base.cp, eta[kPsi] - eta_base[kPsi], a.sp, a.cp);
@@ -39,7 +40,7 @@ using lane_moves::transpose;
     if (!other_branch[l]) continue;
     Vec6 from, to;
     for (int i = 0; i < 6; ++i) from[i] = eta_base[i][l], to[i] = eta[i][l];
-    const Attitude own(in[l].attitude, from, to);
+    const Attitude own(in[l]->attitude, from, to);
     a.st[l] = own.st, a.ct[l] = own.ct, a.sp[l] = own.sp, a.cp[l] = own.cp;
   }
   return a;
@@ -47,27 +48,27 @@ using lane_moves::transpose;
 
 /// Components [i, i + 4) of the four runs' vectors `member` as four lanes each, into out.
 template <bool kShuffle, typename Get>
-[[gnu::always_inline]] inline void gather_four(const PlantStepInputs (&in)[kRunLanes], int i,
+[[gnu::always_inline]] inline void gather_four(const Inputs& in, int i,
                                                const Get& member, Lanes* out) {
   if constexpr (kShuffle) {
     Lanes r[4];
-    for (int l = 0; l < kRunLanes; ++l) r[l] = load_lanes(member(in[l]) + i);
+    for (int l = 0; l < kRunLanes; ++l) r[l] = load_lanes(member(*in[l]) + i);
     transpose(r);
     for (int j = 0; j < 4; ++j) out[i + j] = r[j];
   } else {
     for (int l = 0; l < kRunLanes; ++l)
-      for (int j = 0; j < 4; ++j) out[i + j][l] = member(in[l])[i + j];
+      for (int j = 0; j < 4; ++j) out[i + j][l] = member(*in[l])[i + j];
   }
 }
 
 /// The four runs' six-vectors `member` as six lanes.
 template <bool kShuffle, typename Get>
-[[gnu::always_inline]] inline void gather_six(const PlantStepInputs (&in)[kRunLanes],
+[[gnu::always_inline]] inline void gather_six(const Inputs& in,
                                               const Get& member, Lanes (&out)[6]) {
   gather_four<kShuffle>(in, 0, member, out);
   for (int l = 0; l < kRunLanes; ++l) {
-    out[4][l] = member(in[l])[4];
-    out[5][l] = member(in[l])[5];
+    out[4][l] = member(*in[l])[4];
+    out[5][l] = member(*in[l])[5];
   }
 }
 
@@ -78,7 +79,7 @@ template <bool kShuffle, typename Get>
 /// lane's tau then serves as its tau_mid and tau_end too, the same bits).
 template <bool kShuffle, bool kTauVaries>
 [[gnu::always_inline]] inline void rk4_lanes(const PaperPlantCoefficients<Lanes>& c,
-                                             const PlantStepInputs (&in)[kRunLanes], double h,
+                                             const Inputs& in, double h,
                                              Vec12 (&x_next)[kRunLanes]) {
   Lanes x[12], tau[6], d_start[6], d_mid[6], d_end[6];
   for (int i = 0; i < 12; i += 4)
@@ -105,8 +106,8 @@ template <bool kShuffle, bool kTauVaries>
       in, [](const PlantStepInputs& s) { return s.delta_mid.data(); }, d_mid);
   gather_six<kShuffle>(
       in, [](const PlantStepInputs& s) { return s.delta_end.data(); }, d_end);
-  const double* const attitude_rows[kRunLanes] = {&in[0].attitude.st, &in[1].attitude.st,
-                                                   &in[2].attitude.st, &in[3].attitude.st};
+  const double* const attitude_rows[kRunLanes] = {&in[0]->attitude.st, &in[1]->attitude.st,
+                                                   &in[2]->attitude.st, &in[3]->attitude.st};
   const PitchYaw<Lanes> base = lane_moves::pitch_yaw_columns<kShuffle>(attitude_rows);
   const double half_h = 0.5 * h;
   Lanes k1[12], k2[12], k3[12], k4[12], stage[12];
@@ -133,7 +134,7 @@ template <bool kShuffle, bool kTauVaries>
 }
 
 template <bool kTauVaries>
-void rk4_lanes_sse2(const PaperPlantCoefficients<Lanes>& c, const PlantStepInputs (&in)[kRunLanes],
+void rk4_lanes_sse2(const PaperPlantCoefficients<Lanes>& c, const Inputs& in,
                     double h, Vec12 (&x_next)[kRunLanes]) {
   rk4_lanes<false, kTauVaries>(c, in, h, x_next);
 }
@@ -141,7 +142,7 @@ void rk4_lanes_sse2(const PaperPlantCoefficients<Lanes>& c, const PlantStepInput
 #if defined(__x86_64__)
 template <bool kTauVaries>
 __attribute__((target("avx2"))) void rk4_lanes_avx2(const PaperPlantCoefficients<Lanes>& c,
-                                                    const PlantStepInputs (&in)[kRunLanes],
+                                                    const Inputs& in,
                                                     double h, Vec12 (&x_next)[kRunLanes]) {
   rk4_lanes<true, kTauVaries>(c, in, h, x_next);
 }
@@ -160,8 +161,13 @@ void PlantLanes::set_vehicle(int lane, const VehicleModel& model) {
 
 void PlantLanes::rk4_step(const PlantStepInputs (&in)[kRunLanes], double h,
                           Vec12 (&x_next)[kRunLanes]) const {
-  const bool tau_varies = in[0].tau_varies || in[1].tau_varies || in[2].tau_varies ||
-                          in[3].tau_varies;
+  const PlantStepInputs* const by_pointer[kRunLanes] = {&in[0], &in[1], &in[2], &in[3]};
+  rk4_step(by_pointer, h, x_next);
+}
+
+void PlantLanes::rk4_step(const Inputs& in, double h, Vec12 (&x_next)[kRunLanes]) const {
+  const bool tau_varies = in[0]->tau_varies || in[1]->tau_varies || in[2]->tau_varies ||
+                          in[3]->tau_varies;
 #if defined(__x86_64__)
   if (widest_ && processor_has_avx2()) {
     if (tau_varies)

@@ -84,9 +84,10 @@ Simulation::Simulation(const Scenario& scenario, const ControllerConfig& control
   // Performance).
   if (!trajectory_ && !shared_reference_ && plant_steps_in_lanes() &&
       reference_model_.paper_straight_line() && processor_has_avx2()) {
-    reference_lanes_ = std::make_unique<PlantLanes>();
+    reference_lanes_ = std::make_unique<ReferenceBesidePlant>();
     for (int lane = 0; lane < kRunLanes; ++lane)
-      reference_lanes_->set_vehicle(lane, lane % 2 == 0 ? plant_ : reference_model_);
+      reference_lanes_->lanes.set_vehicle(lane, lane % 2 == 0 ? plant_ : reference_model_);
+    reference_lanes_->reference.tau_varies = true;
   }
   if (check_divergence(0, 0.0))
     metrics_.add_error(0.0, pose_error(x_.head<6>(), eta_d_at(0, 0.0)));
@@ -125,24 +126,23 @@ bool Simulation::step() {
 
 bool Simulation::step_beside_reference(ControlPeriod& p) {
   control(p);
-  PlantStepInputs in[kRunLanes];
-  begin_plant_step(p, in[0]);
+  PlantStepInputs& plant = reference_lanes_->plant;
+  begin_plant_step(p, plant);
   // eq11_reference_step's inputs: its attitude is the control's attitude_d (the same x_d).
   const detail::PlantStepTimes t = detail::plant_step_times(k_, 0, substeps_, period_, h_);
-  PlantStepInputs& reference = in[1];
+  PlantStepInputs& reference = reference_lanes_->reference;
   reference.attitude = p.attitude_d;
   reference.x = x_d_;
   reference.tau = tau_d_now_;
-  reference.tau_varies = true;
   reference.tau_mid = scenario_.reference.tau_d(t.mid).cwiseProduct(mask_);
   reference.tau_end = scenario_.reference.tau_d(t.end).cwiseProduct(mask_);
-  in[2] = in[0];  // unused lanes that take the same branches as the used ones
-  in[3] = in[1];
+  // Lanes 2 and 3 repeat 0 and 1, so that they take the same branches as the used ones.
+  const PlantStepInputs* const in[kRunLanes] = {&plant, &reference, &plant, &reference};
   Vec12 x_next[kRunLanes];
-  reference_lanes_->rk4_step(in, h_, x_next);
+  reference_lanes_->lanes.rk4_step(in, h_, x_next);
   x_d_ = x_next[1];
   tau_d_now_ = reference.tau_end;
-  const Vec6 delta_end = in[0].delta_end;
+  const Vec6 delta_end = plant.delta_end;
   delta_end_of_begun_period_.reset();
   x_ = x_next[0];
   return finish_period(after_plant_step(k_ * substeps_, t, delta_end, true));

@@ -96,9 +96,11 @@ void run_group(const std::vector<Simulation*>& group, double h) {
     for (int l = 0; l < kRunLanes; ++l)
       if (active[l])
         group[static_cast<size_t>(l)]->begin_plant_step(period[l], in[l], deltas_given);
-    for (int l = 0; l < kRunLanes; ++l)
-      if (!active[l]) in[l] = in[first];  // finite inputs: an ended run's may not be
-    lanes.rk4_step(in, h, x_next);
+    // An ended run's lane computes a copy of the first active one's: its own inputs may not
+    // be finite.
+    const PlantStepInputs* lane_inputs[kRunLanes];
+    for (int l = 0; l < kRunLanes; ++l) lane_inputs[l] = &in[active[l] ? l : first];
+    lanes.rk4_step(lane_inputs, h, x_next);
     for (int l = 0; l < kRunLanes; ++l)
       if (active[l]) active[l] = group[static_cast<size_t>(l)]->end_period(x_next[l]);
   }

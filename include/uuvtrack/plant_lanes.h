@@ -39,6 +39,9 @@ class PlantLanes {
   /// rk4_step_with_input over vehicle_rhs with the three forces and the three deltas (with zero
   /// deltas: eq11_reference_step's). A lane nobody uses may hold another's inputs.
   void rk4_step(const PlantStepInputs (&in)[kRunLanes], double h, Vec12 (&x_next)[kRunLanes]) const;
+  /// The same with each lane's inputs by pointer: lanes may share one.
+  void rk4_step(const PlantStepInputs* const (&in)[kRunLanes], double h,
+                Vec12 (&x_next)[kRunLanes]) const;
 
   /// Forces the SSE2 build (false) or the widest one this processor runs (true), for tests and
   /// benchmarks of both.

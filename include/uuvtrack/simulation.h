@@ -194,9 +194,14 @@ class Simulation {
   std::shared_ptr<const SharedReference> shared_reference_;      ///< or nullptr: computed here
   std::shared_ptr<const SharedDisturbance> shared_disturbance_;  ///< or nullptr: computed here
   std::optional<OscillatorDisturbance> oscillator_disturbance_;   ///< delta from shared oscillators
-  /// For step(): the plant in lane 0 and its Eq. 11 reference in lane 1 (lanes 2 and 3 repeat
-  /// them), when both are of the paper's kind and the plant can step in lanes; else nullptr.
-  std::unique_ptr<PlantLanes> reference_lanes_;
+  /// For step(): the plant in lanes 0 and 2 and its Eq. 11 reference in lanes 1 and 3, with
+  /// their steps' inputs (the reference's deltas stay zero), when both are of the paper's kind
+  /// and the plant can step in lanes; else nullptr.
+  struct ReferenceBesidePlant {
+    PlantLanes lanes;
+    PlantStepInputs plant, reference;
+  };
+  std::unique_ptr<ReferenceBesidePlant> reference_lanes_;
   VehicleModel plant_;            ///< the truth
   VehicleModel nominal_;          ///< the controller's own model
   VehicleModel reference_model_;  ///< the model tau_d drives (Eq. 11 references)
