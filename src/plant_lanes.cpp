@@ -24,9 +24,9 @@ using lane_moves::transpose;
 /// move at all, or a move beyond 0.01 rad: sin and cos anew) gets the constructor's own answer.
 /// Roll, held, moves by nothing; were it to move, the rotation of pitch and yaw would still be
 /// the constructor's (only its roll's sine and cosine, unused here, would differ).
-[[gnu::always_inline]] inline PitchYaw<Lanes> stage_attitude(
-    const PitchYaw<Lanes>& base, const Lanes* eta_base, const Lanes* eta,
-    const Inputs& in) {
+[[gnu::always_inline]] inline PitchYaw<Lanes> stage_attitude(const PitchYaw<Lanes>& base,
+                                                             const Lanes* eta_base,
+                                                             const Lanes* eta, const Inputs& in) {
   PitchYaw<Lanes> a;
   rotate_small(base.st, base.ct, eta[kTheta] - eta_base[kTheta], a.st, a.ct);
   rotate_small(base.sp, base.cp, eta[kPsi] - eta_base[kPsi], a.sp, a.cp);
@@ -48,8 +48,8 @@ using lane_moves::transpose;
 
 /// Components [i, i + 4) of the four runs' vectors `member` as four lanes each, into out.
 template <bool kShuffle, typename Get>
-[[gnu::always_inline]] inline void gather_four(const Inputs& in, int i,
-                                               const Get& member, Lanes* out) {
+[[gnu::always_inline]] inline void gather_four(const Inputs& in, int i, const Get& member,
+                                               Lanes* out) {
   if constexpr (kShuffle) {
     Lanes r[4];
     for (int l = 0; l < kRunLanes; ++l) r[l] = load_lanes(member(*in[l]) + i);
@@ -63,8 +63,8 @@ template <bool kShuffle, typename Get>
 
 /// The four runs' six-vectors `member` as six lanes.
 template <bool kShuffle, typename Get>
-[[gnu::always_inline]] inline void gather_six(const Inputs& in,
-                                              const Get& member, Lanes (&out)[6]) {
+[[gnu::always_inline]] inline void gather_six(const Inputs& in, const Get& member,
+                                              Lanes (&out)[6]) {
   gather_four<kShuffle>(in, 0, member, out);
   for (int l = 0; l < kRunLanes; ++l) {
     out[4][l] = member(*in[l])[4];
@@ -90,12 +90,10 @@ template <bool kShuffle, bool kTauVaries>
   Lanes tau_mid_varying[6], tau_end_varying[6];
   if constexpr (kTauVaries) {
     gather_six<kShuffle>(
-        in,
-        [](const PlantStepInputs& s) { return s.tau_varies ? s.tau_mid.data() : s.tau.data(); },
+        in, [](const PlantStepInputs& s) { return s.tau_varies ? s.tau_mid.data() : s.tau.data(); },
         tau_mid_varying);
     gather_six<kShuffle>(
-        in,
-        [](const PlantStepInputs& s) { return s.tau_varies ? s.tau_end.data() : s.tau.data(); },
+        in, [](const PlantStepInputs& s) { return s.tau_varies ? s.tau_end.data() : s.tau.data(); },
         tau_end_varying);
   }
   const Lanes* tau_mid = kTauVaries ? tau_mid_varying : tau;
@@ -107,7 +105,7 @@ template <bool kShuffle, bool kTauVaries>
   gather_six<kShuffle>(
       in, [](const PlantStepInputs& s) { return s.delta_end.data(); }, d_end);
   const double* const attitude_rows[kRunLanes] = {&in[0]->attitude.st, &in[1]->attitude.st,
-                                                   &in[2]->attitude.st, &in[3]->attitude.st};
+                                                  &in[2]->attitude.st, &in[3]->attitude.st};
   const PitchYaw<Lanes> base = lane_moves::pitch_yaw_columns<kShuffle>(attitude_rows);
   const double half_h = 0.5 * h;
   Lanes k1[12], k2[12], k3[12], k4[12], stage[12];
@@ -134,16 +132,16 @@ template <bool kShuffle, bool kTauVaries>
 }
 
 template <bool kTauVaries>
-void rk4_lanes_sse2(const PaperPlantCoefficients<Lanes>& c, const Inputs& in,
-                    double h, Vec12 (&x_next)[kRunLanes]) {
+void rk4_lanes_sse2(const PaperPlantCoefficients<Lanes>& c, const Inputs& in, double h,
+                    Vec12 (&x_next)[kRunLanes]) {
   rk4_lanes<false, kTauVaries>(c, in, h, x_next);
 }
 
 #if defined(__x86_64__)
 template <bool kTauVaries>
 __attribute__((target("avx2"))) void rk4_lanes_avx2(const PaperPlantCoefficients<Lanes>& c,
-                                                    const Inputs& in,
-                                                    double h, Vec12 (&x_next)[kRunLanes]) {
+                                                    const Inputs& in, double h,
+                                                    Vec12 (&x_next)[kRunLanes]) {
   rk4_lanes<true, kTauVaries>(c, in, h, x_next);
 }
 
@@ -166,8 +164,8 @@ void PlantLanes::rk4_step(const PlantStepInputs (&in)[kRunLanes], double h,
 }
 
 void PlantLanes::rk4_step(const Inputs& in, double h, Vec12 (&x_next)[kRunLanes]) const {
-  const bool tau_varies = in[0]->tau_varies || in[1]->tau_varies || in[2]->tau_varies ||
-                          in[3]->tau_varies;
+  const bool tau_varies =
+      in[0]->tau_varies || in[1]->tau_varies || in[2]->tau_varies || in[3]->tau_varies;
 #if defined(__x86_64__)
   if (widest_ && processor_has_avx2()) {
     if (tau_varies)

@@ -80,8 +80,8 @@ Simulation::Simulation(const Scenario& scenario, const ControllerConfig& control
     if (oscillator_disturbance_->times() != static_cast<size_t>(2 * control_steps_ * substeps_ + 1))
       throw std::invalid_argument("Simulation: shared inputs of another horizon or step");
   }
-  // Only with AVX2: the SSE2 build of the lanes made a run alone slower, not faster (README,
-  // Performance).
+  // Only with AVX2: with SSE2, two used lanes of four cost what the two steps cost alone, and
+  // the run measured slower (README, Performance).
   if (!trajectory_ && !shared_reference_ && plant_steps_in_lanes() &&
       reference_model_.paper_straight_line() && processor_has_avx2()) {
     reference_lanes_ = std::make_unique<ReferenceBesidePlant>();

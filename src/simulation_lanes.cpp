@@ -2,11 +2,11 @@
 
 #include <map>
 
+#include "lane_moves.h"
 #include "uuvtrack/ntsmc_lanes.h"
 #include "uuvtrack/oscillator_lanes.h"
 #include "uuvtrack/plant_lanes.h"
 #include "uuvtrack/tracking_error_lanes.h"
-#include "lane_moves.h"
 #include "vehicle_rhs.h"
 
 namespace uuvtrack {

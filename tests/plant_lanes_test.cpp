@@ -105,8 +105,8 @@ TEST(PlantLanes, LanesWhoseStagesDoNotTurnOrTurnFarGiveTheirBitsToo) {
 Vec12 reference_step_alone(const VehicleModel& model, const PlantStepInputs& in, double h) {
   const Vec6 eta_start = in.x.head<6>();
   const auto rhs = [&](const Vec12& x, const Vec6& tau) {
-    return model.state_derivative(Attitude(in.attitude, eta_start, x.head<6>()), x.tail<6>(),
-                                  tau, Vec6::Zero());
+    return model.state_derivative(Attitude(in.attitude, eta_start, x.head<6>()), x.tail<6>(), tau,
+                                  Vec6::Zero());
   };
   return rk4_step_with_input(rhs, in.x, h, in.tau, in.tau_mid, in.tau_end);
 }
