@@ -142,10 +142,7 @@ bool Simulation::step_beside_reference(ControlPeriod& p) {
   reference_lanes_->lanes.rk4_step(in, h_, x_next);
   x_d_ = x_next[1];
   tau_d_now_ = reference.tau_end;
-  const Vec6 delta_end = plant.delta_end;
-  delta_end_of_begun_period_.reset();
-  x_ = x_next[0];
-  return finish_period(after_plant_step(k_ * substeps_, t, delta_end, true));
+  return end_plant_step(x_next[0], true);
 }
 
 bool Simulation::plant_steps_in_lanes() const {
@@ -175,11 +172,16 @@ void Simulation::begin_plant_step(const ControlPeriod& p, PlantStepInputs& in,
 bool Simulation::end_period(const Vec12& x_next) {
   if (!delta_end_of_begun_period_)
     throw std::logic_error("Simulation::end_period: no plant step begun");
+  return end_plant_step(x_next, false);
+}
+
+bool Simulation::end_plant_step(const Vec12& x_next, bool reference_stepped) {
   const Vec6 delta_end = *delta_end_of_begun_period_;
   delta_end_of_begun_period_.reset();
   x_ = x_next;
-  return finish_period(after_plant_step(
-      k_ * substeps_, detail::plant_step_times(k_, 0, substeps_, period_, h_), delta_end));
+  return finish_period(after_plant_step(k_ * substeps_,
+                                        detail::plant_step_times(k_, 0, substeps_, period_, h_),
+                                        delta_end, reference_stepped));
 }
 
 void Simulation::control(ControlPeriod& p) {

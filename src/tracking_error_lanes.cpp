@@ -85,7 +85,6 @@ void TrackingErrorLanes::compute(ControlPeriod (&p)[kRunLanes],
                                  const bool (&active)[kRunLanes]) const {
   const int first = lane_moves::first_active(active);
   if (first < 0) return;
-  static_assert(offsetof(Attitude, cp) == offsetof(Attitude, st) + 3 * sizeof(double));
   ErrorRows r;
   for (int l = 0; l < kRunLanes; ++l) {
     TrackingError& e = p[active[l] ? l : first].e;  // a spare lane computes a copy

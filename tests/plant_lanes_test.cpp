@@ -56,28 +56,40 @@ bool same_bits(const Vec12& a, const Vec12& b) {
   return std::memcmp(a.data(), b.data(), sizeof(double) * 12) == 0;
 }
 
-void expect_lanes_match(bool widest, double h, double angular_rate, bool hold_attitude) {
-  std::mt19937_64 rng(widest ? 11 : 12);
-  for (int trial = 0; trial < 300; ++trial) {
-    std::vector<VehicleModel> models;
-    PlantLanes lanes;
+/// Four lanes of varied vehicles with random inputs (SSE2 or the widest build).
+struct RandomLanes {
+  std::vector<VehicleModel> models;
+  PlantLanes lanes;
+  PlantStepInputs in[kRunLanes];
+  RandomLanes(std::mt19937_64& rng, bool widest, double angular_rate) {
     lanes.use_widest(widest);
-    PlantStepInputs in[kRunLanes];
     for (int l = 0; l < kRunLanes; ++l) {
       models.emplace_back(varied_paper_vehicle(rng));
       lanes.set_vehicle(l, models.back());
       in[l] = random_inputs(rng, models.back().dofs().mask(), angular_rate);
-      if (hold_attitude && l == 1) {  // no pitch or yaw rate: the stages do not turn at all
-        in[l].x[10] = 0.0;
-        in[l].x[11] = 0.0;
-      }
+    }
+  }
+};
+
+/// Lane l's plant step as VehicleModel::rk4_step takes it alone.
+Vec12 plant_step_alone(const VehicleModel& model, const PlantStepInputs& in, double h) {
+  return model.rk4_step(in.attitude, in.x, in.tau, in.delta_start, in.delta_mid, in.delta_end, h);
+}
+
+void expect_lanes_match(bool widest, double h, double angular_rate, bool hold_attitude) {
+  std::mt19937_64 rng(widest ? 11 : 12);
+  for (int trial = 0; trial < 300; ++trial) {
+    RandomLanes r(rng, widest, angular_rate);
+    const std::vector<VehicleModel>& models = r.models;
+    auto& in = r.in;
+    if (hold_attitude) {  // lane 1 without pitch or yaw rate: its stages do not turn at all
+      in[1].x[10] = 0.0;
+      in[1].x[11] = 0.0;
     }
     Vec12 out[kRunLanes];
-    lanes.rk4_step(in, h, out);
+    r.lanes.rk4_step(in, h, out);
     for (int l = 0; l < kRunLanes; ++l) {
-      const Vec12 alone = models[static_cast<size_t>(l)].rk4_step(
-          in[l].attitude, in[l].x, in[l].tau, in[l].delta_start, in[l].delta_mid, in[l].delta_end,
-          h);
+      const Vec12 alone = plant_step_alone(models[static_cast<size_t>(l)], in[l], h);
       ASSERT_TRUE(same_bits(out[l], alone))
           << "trial " << trial << ", lane " << l << "\nlanes: " << out[l].transpose()
           << "\nalone: " << alone.transpose();
@@ -117,30 +129,22 @@ TEST(PlantLanes, LanesStepReferencesWhoseForceVariesBesidePlants) {
   for (const bool widest : {false, true}) {
     std::mt19937_64 rng(widest ? 21 : 22);
     for (int trial = 0; trial < 300; ++trial) {
-      std::vector<VehicleModel> models;
-      PlantLanes lanes;
-      lanes.use_widest(widest);
-      PlantStepInputs in[kRunLanes];
-      for (int l = 0; l < kRunLanes; ++l) {
-        models.emplace_back(varied_paper_vehicle(rng));
-        lanes.set_vehicle(l, models.back());
-        in[l] = random_inputs(rng, models.back().dofs().mask(), 0.5);
-        if (l == 1 || l == 2) {
-          in[l].tau_varies = true;
-          in[l].tau_mid =
-              1.3 * in[l].tau + Vec6::Constant(0.25).cwiseProduct(in[l].tau.cwiseSign());
-          in[l].tau_end = 0.7 * in[l].tau;
-          in[l].delta_start = in[l].delta_mid = in[l].delta_end = Vec6::Zero();
-        }
+      RandomLanes r(rng, widest, 0.5);
+      const std::vector<VehicleModel>& models = r.models;
+      const PlantLanes& lanes = r.lanes;
+      auto& in = r.in;
+      for (int l : {1, 2}) {
+        in[l].tau_varies = true;
+        in[l].tau_mid = 1.3 * in[l].tau + Vec6::Constant(0.25).cwiseProduct(in[l].tau.cwiseSign());
+        in[l].tau_end = 0.7 * in[l].tau;
+        in[l].delta_start = in[l].delta_mid = in[l].delta_end = Vec6::Zero();
       }
       Vec12 out[kRunLanes];
       lanes.rk4_step(in, 1e-3, out);
       for (int l = 0; l < kRunLanes; ++l) {
         const VehicleModel& m = models[static_cast<size_t>(l)];
-        const Vec12 alone = in[l].tau_varies
-                                ? reference_step_alone(m, in[l], 1e-3)
-                                : m.rk4_step(in[l].attitude, in[l].x, in[l].tau, in[l].delta_start,
-                                             in[l].delta_mid, in[l].delta_end, 1e-3);
+        const Vec12 alone = in[l].tau_varies ? reference_step_alone(m, in[l], 1e-3)
+                                             : plant_step_alone(m, in[l], 1e-3);
         ASSERT_TRUE(same_bits(out[l], alone))
             << (widest ? "widest" : "sse2") << ", trial " << trial << ", lane " << l
             << "\nlanes: " << out[l].transpose() << "\nalone: " << alone.transpose();
@@ -159,14 +163,9 @@ TEST(PlantLanes, LanesStepReferencesWhoseForceVariesBesidePlants) {
 TEST(PlantLanes, TheLanesAreIndependent) {
   // Changing one lane's vehicle and state leaves the other lanes' results as they were.
   std::mt19937_64 rng(5);
-  std::vector<VehicleModel> models;
-  PlantLanes lanes;
-  PlantStepInputs in[kRunLanes];
-  for (int l = 0; l < kRunLanes; ++l) {
-    models.emplace_back(varied_paper_vehicle(rng));
-    lanes.set_vehicle(l, models.back());
-    in[l] = random_inputs(rng, models.back().dofs().mask(), 0.5);
-  }
+  RandomLanes r(rng, true, 0.5);
+  PlantLanes& lanes = r.lanes;
+  auto& in = r.in;
   Vec12 before[kRunLanes], after[kRunLanes];
   lanes.rk4_step(in, 1e-3, before);
   const VehicleModel other(varied_paper_vehicle(rng));

@@ -176,6 +176,9 @@ class Simulation {
   /// A run alone (step()) whose Eq. 11 reference steps beside its plant, in two lanes of one
   /// vector (reference_lanes_): the period's control, then both steps at once.
   bool step_beside_reference(ControlPeriod& p);
+  /// end_period's work once the begun plant step reached x_next (reference_stepped: the Eq. 11
+  /// reference has already stepped beside it).
+  bool end_plant_step(const Vec12& x_next, bool reference_stepped);
   /// After plant step n reached x_: delta moves on, the Eq. 11 reference steps (unless it
   /// already has, beside the plant), the state is checked and the errors taken. Returns false
   /// when the run diverged.
