@@ -23,7 +23,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
-# NLopt (Debian libnlopt-cxx-dev): the tuner's optimisers (src/tuner.cpp).
+# NLopt (Debian libnlopt-cxx-dev): the tuner's optimisers (src/study/tuner.cpp).
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 
 set(UUVTRACK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Werror)
@@ -69,8 +69,9 @@ execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOU
                 ERROR_QUIET)
 configure_file(cmake/version.cpp.in ${CMAKE_BINARY_DIR}/generated/version.cpp @ONLY)
 
-# Every src/*.cpp is part of the library: adding a piece is adding its .h/.cpp pair.
-file(GLOB uuvtrack_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+# Every src/<block>/*.cpp is part of the library: adding a piece is adding its .h/.cpp pair
+# (public header in include/uuvtrack/<block>/, private ones beside the sources in src/<block>/).
+file(GLOB_RECURSE uuvtrack_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 add_library(uuvtrack
   ${uuvtrack_sources}
   ${CMAKE_BINARY_DIR}/generated/builtin_files.cpp
@@ -78,39 +79,41 @@ add_library(uuvtrack
 add_library(uuvtrack::uuvtrack ALIAS uuvtrack)
 target_include_directories(uuvtrack PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+# The implementation headers (src/<block>/*.h): the library's own, never installed.
+target_include_directories(uuvtrack PRIVATE ${CMAKE_SOURCE_DIR}/src)
 # yaml-cpp is public: key_path.h and scenario_tree.h take and give YAML trees.
 target_link_libraries(uuvtrack PUBLIC Eigen3::Eigen yaml-cpp
                                PRIVATE fmt::fmt nlohmann_json::nlohmann_json PkgConfig::MUPARSER
                                        PkgConfig::NLOPT)
 target_compile_features(uuvtrack PUBLIC cxx_std_20)  # the headers need C++20: consumers get it too
 # glibc's vector math library (libmvec, part of libc6) for the controllers' fractional powers
-# (src/fractional_powers.cpp), on x86-64; elsewhere they are std::pow. Public: a static
+# (src/core/fractional_powers.cpp), on x86-64; elsewhere they are std::pow. Public: a static
 # library's consumers link it too.
 find_library(UUVTRACK_LIBMVEC mvec)
 if(UUVTRACK_LIBMVEC AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_link_libraries(uuvtrack PUBLIC mvec)
-  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/fractional_powers.cpp PROPERTIES
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/core/fractional_powers.cpp PROPERTIES
                               COMPILE_DEFINITIONS UUVTRACK_HAVE_LIBMVEC=1)
 endif()
 # The observer's update takes square roots lane by lane (double_pair.h): single instructions
 # when sqrt need not set errno (nothing reads errno; the values are the same).
-set_source_files_properties(${CMAKE_SOURCE_DIR}/src/fdo.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/control/laws/fdo.cpp PROPERTIES COMPILE_OPTIONS
                             -fno-math-errno)
 # Four-double vectors (plant_lanes.h): GCC warns that, built without AVX, their calling
 # convention differs from an AVX build's. The file's AVX2 and SSE2 lanes call the same template
 # functions (paper_plant.h), which is safe only because every one of them is always inlined:
 # an out-of-line copy shared by both would read the other's registers (GCC refuses to compile
 # an always-inline function it cannot inline, so the rule holds at compile time).
-set_source_files_properties(${CMAKE_SOURCE_DIR}/src/plant_lanes.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/simulation/plant_lanes.cpp PROPERTIES COMPILE_OPTIONS
                             -Wno-psabi)
 # The same for the laws in lanes (ntsmc_law.h's functions, always inlined), whose square roots
 # need not set errno either (as the observer's, above).
-set_source_files_properties(${CMAKE_SOURCE_DIR}/src/ntsmc_lanes.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/simulation/ntsmc_lanes.cpp PROPERTIES COMPILE_OPTIONS
                             "-Wno-psabi;-fno-math-errno")
-# And for every other file that includes src/lane_moves.h.
-set_source_files_properties(${CMAKE_SOURCE_DIR}/src/tracking_error_lanes.cpp
-                            ${CMAKE_SOURCE_DIR}/src/oscillator_lanes.cpp
-                            ${CMAKE_SOURCE_DIR}/src/simulation_lanes.cpp PROPERTIES
+# And for every other file that includes src/simulation/lane_moves.h.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/simulation/tracking_error_lanes.cpp
+                            ${CMAKE_SOURCE_DIR}/src/simulation/oscillator_lanes.cpp
+                            ${CMAKE_SOURCE_DIR}/src/simulation/simulation_lanes.cpp PROPERTIES
                             COMPILE_OPTIONS -Wno-psabi)
 target_compile_options(uuvtrack PRIVATE ${UUVTRACK_WARNINGS})
 

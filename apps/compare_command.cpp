@@ -3,13 +3,13 @@
 #include <fmt/format.h>
 
 #include "interrupt.h"
-#include "uuvtrack/atomic_file.h"
-#include "uuvtrack/builtin.h"
-#include "uuvtrack/controller_registry.h"
-#include "uuvtrack/input_error.h"
-#include "uuvtrack/output_folder.h"
-#include "uuvtrack/results_writer.h"
-#include "uuvtrack/scenario_loader.h"
+#include "uuvtrack/io/atomic_file.h"
+#include "uuvtrack/paper/builtin.h"
+#include "uuvtrack/control/controller_registry.h"
+#include "uuvtrack/core/input_error.h"
+#include "uuvtrack/io/output_folder.h"
+#include "uuvtrack/io/results_writer.h"
+#include "uuvtrack/io/scenario_loader.h"
 
 namespace uuvtrack::cli {
 

@@ -9,16 +9,16 @@
 #include <nlohmann/json.hpp>
 
 #include "figures.h"
-#include "uuvtrack/output_folder.h"
-#include "uuvtrack/atomic_file.h"
-#include "uuvtrack/builtin.h"
-#include "uuvtrack/input_error.h"
-#include "uuvtrack/key_path.h"
-#include "uuvtrack/results_writer.h"
-#include "uuvtrack/scenario_loader.h"
-#include "uuvtrack/scenario_tree.h"
-#include "uuvtrack/study_file.h"
-#include "uuvtrack/study_runner.h"
+#include "uuvtrack/io/output_folder.h"
+#include "uuvtrack/io/atomic_file.h"
+#include "uuvtrack/paper/builtin.h"
+#include "uuvtrack/core/input_error.h"
+#include "uuvtrack/io/key_path.h"
+#include "uuvtrack/io/results_writer.h"
+#include "uuvtrack/io/scenario_loader.h"
+#include "uuvtrack/io/scenario_tree.h"
+#include "uuvtrack/study/study_file.h"
+#include "uuvtrack/study/study_runner.h"
 
 #ifdef UUVTRACK_MPI
 #include <mpi.h>

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "uuvtrack/scenario.h"
+#include "uuvtrack/simulation/scenario.h"
 
 namespace uuvtrack::cli {
 

@@ -6,11 +6,11 @@
 #include <cstdlib>
 
 #include "interrupt.h"
-#include "uuvtrack/atomic_file.h"
-#include "uuvtrack/input_error.h"
-#include "uuvtrack/output_folder.h"
-#include "uuvtrack/results_writer.h"
-#include "uuvtrack/scenario_loader.h"
+#include "uuvtrack/io/atomic_file.h"
+#include "uuvtrack/core/input_error.h"
+#include "uuvtrack/io/output_folder.h"
+#include "uuvtrack/io/results_writer.h"
+#include "uuvtrack/io/scenario_loader.h"
 
 namespace uuvtrack::cli {
 

@@ -1,5 +1,5 @@
 #pragma once
-/// `uuvtrack tune`: tunes one controller of a scenario (src/tuner.cpp) and writes the best
+/// `uuvtrack tune`: tunes one controller of a scenario (src/study/tuner.cpp) and writes the best
 /// gains (tuned.yaml), the objective's history (history.csv) and a report (report.md).
 
 #include <CLI/CLI.hpp>
@@ -8,8 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "uuvtrack/scenario.h"
-#include "uuvtrack/tuner.h"
+#include "uuvtrack/simulation/scenario.h"
+#include "uuvtrack/study/tuner.h"
 
 namespace uuvtrack::cli {
 

@@ -2,6 +2,8 @@ find_package(benchmark REQUIRED)
 
 add_executable(uuvtrack_bench uuvtrack_bench.cpp)
 target_link_libraries(uuvtrack_bench PRIVATE uuvtrack::uuvtrack benchmark::benchmark)
+# The benchmarks time implementation pieces too (src/<block>/*.h: powers, lanes).
+target_include_directories(uuvtrack_bench PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(uuvtrack_bench PRIVATE ${UUVTRACK_WARNINGS})
 
 # Trajectory::at(t) of each geometric reference (docs/references.md).

@@ -5,11 +5,11 @@
 
 #include <benchmark/benchmark.h>
 
-#include "uuvtrack/ocean_current.h"
-#include "uuvtrack/plant_loader.h"
-#include "uuvtrack/sensors.h"
-#include "uuvtrack/thrust_allocation.h"
-#include "uuvtrack/thruster_dynamics.h"
+#include "uuvtrack/environment/ocean_current.h"
+#include "uuvtrack/io/plant_loader.h"
+#include "uuvtrack/sensing/sensors.h"
+#include "uuvtrack/actuation/thrust_allocation.h"
+#include "uuvtrack/actuation/thruster_dynamics.h"
 
 namespace {
 

@@ -8,10 +8,10 @@
 #include <cmath>
 #include <memory>
 
-#include "uuvtrack/helix_trajectory.h"
-#include "uuvtrack/lemniscate_trajectory.h"
-#include "uuvtrack/pose_csv.h"
-#include "uuvtrack/waypoint_trajectory.h"
+#include "uuvtrack/reference/helix_trajectory.h"
+#include "uuvtrack/reference/lemniscate_trajectory.h"
+#include "uuvtrack/io/pose_csv.h"
+#include "uuvtrack/reference/waypoint_trajectory.h"
 
 namespace {
 

@@ -12,14 +12,14 @@
 #include <memory>
 #include <vector>
 
-#include "uuvtrack/builtin.h"
-#include "uuvtrack/disturbance_oscillators.h"
-#include "uuvtrack/fractional_powers.h"
-#include "uuvtrack/plant_lanes.h"
-#include "uuvtrack/scenario_loader.h"
-#include "uuvtrack/shared_inputs.h"
-#include "uuvtrack/simulation.h"
-#include "uuvtrack/simulation_lanes.h"
+#include "uuvtrack/paper/builtin.h"
+#include "uuvtrack/simulation/disturbance_oscillators.h"
+#include "core/fractional_powers.h"
+#include "uuvtrack/simulation/plant_lanes.h"
+#include "uuvtrack/io/scenario_loader.h"
+#include "uuvtrack/simulation/shared_inputs.h"
+#include "uuvtrack/simulation/simulation.h"
+#include "simulation/simulation_lanes.h"
 
 namespace {
 

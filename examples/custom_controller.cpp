@@ -13,19 +13,19 @@
 //
 // To make it built in instead: put the class and its ControllerType function in
 // include/uuvtrack/<name>.h + src/<name>.cpp and add one line to the list in
-// src/controller_registry.cpp. Nothing else changes: the loader, metrics.json, `tune` and
+// src/control/controller_registry.cpp. Nothing else changes: the loader, metrics.json, `tune` and
 // `compare` read its gains from the registry.
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
-#include "uuvtrack/builtin.h"
-#include "uuvtrack/controller_registry.h"
-#include "uuvtrack/results_writer.h"
-#include "uuvtrack/scenario_loader.h"
-#include "uuvtrack/simulation.h"
-#include "uuvtrack/tuner.h"
+#include "uuvtrack/paper/builtin.h"
+#include "uuvtrack/control/controller_registry.h"
+#include "uuvtrack/io/results_writer.h"
+#include "uuvtrack/io/scenario_loader.h"
+#include "uuvtrack/simulation/simulation.h"
+#include "uuvtrack/study/tuner.h"
 
 namespace {
 

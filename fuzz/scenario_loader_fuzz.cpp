@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <string>
 
-#include "uuvtrack/builtin.h"
-#include "uuvtrack/input_error.h"
-#include "uuvtrack/scenario_loader.h"
+#include "uuvtrack/paper/builtin.h"
+#include "uuvtrack/core/input_error.h"
+#include "uuvtrack/io/scenario_loader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

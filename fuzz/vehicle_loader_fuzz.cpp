@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <string>
 
-#include "uuvtrack/input_error.h"
-#include "uuvtrack/scenario_loader.h"
-#include "uuvtrack/vehicle_model.h"
+#include "uuvtrack/core/input_error.h"
+#include "uuvtrack/io/scenario_loader.h"
+#include "uuvtrack/model/vehicle_model.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -1,9 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per test file; every *_test.cpp here is a GoogleTest under ctest.
-function(uuvtrack_test name)
-  add_executable(${name} ${name}.cpp ${ARGN})
+# One executable per test file; every <block>/*_test.cpp here is a GoogleTest under ctest
+# (cli/ holds the command line's).
+function(uuvtrack_test name source)
+  add_executable(${name} ${source})
+  # Tests may reach the implementation headers (src/<block>/) and the shared support (support/).
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE uuvtrack::uuvtrack GTest::gtest GTest::gtest_main fmt::fmt)
   target_compile_options(${name} PRIVATE ${UUVTRACK_WARNINGS})
   target_compile_definitions(${name} PRIVATE
@@ -12,14 +15,14 @@ function(uuvtrack_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source IN LISTS test_sources)
   get_filename_component(name ${source} NAME_WE)
   # The sanitizers replace operator new themselves: the counting allocator cannot run there.
   if(UUVTRACK_SANITIZE AND (name STREQUAL "allocation_test" OR name STREQUAL "plant_no_heap_test"))
     continue()
   endif()
-  uuvtrack_test(${name})
+  uuvtrack_test(${name} ${source})
 endforeach()
 # GCC 12 misreads malloc/free inside a replaced operator new/delete as a mismatch.
 foreach(counting allocation_test plant_no_heap_test)
@@ -39,3 +42,6 @@ if(TARGET install_test)
     UUVTRACK_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
     UUVTRACK_SANITIZED=$<BOOL:${UUVTRACK_SANITIZE}>)
 endif()
+
+# The blocks' include rules (scripts/check-layout; README.md, section Layout).
+add_test(NAME layout_check COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-layout ${CMAKE_SOURCE_DIR})

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <string>
 
-#include "uuvtrack/types.h"
+#include "uuvtrack/core/types.h"
 
 namespace uuvtrack::python {
 

@@ -1,5 +1,5 @@
 // uuvtrack._uuvtrack.gnc: the MSS / PythonVehicleSimulator GNC functions of
-// include/uuvtrack/gnc.h, under the same names and argument orders as PVS's gnc.py, taking
+// include/uuvtrack/model/gnc.h, under the same names and argument orders as PVS's gnc.py, taking
 // anything numpy reads as float64 and returning numpy arrays. Re-exported by
 // python/uuvtrack/gnc.py (`import uuvtrack.gnc`, `from uuvtrack import gnc`).
 
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "arrays.h"
-#include "uuvtrack/gnc.h"
+#include "uuvtrack/model/gnc.h"
 
 namespace uuvtrack::python {
 

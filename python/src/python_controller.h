@@ -9,9 +9,9 @@
 #include <string>
 
 #include "arrays.h"
-#include "uuvtrack/controller.h"
-#include "uuvtrack/tracking_error.h"
-#include "uuvtrack/vehicle_model.h"
+#include "uuvtrack/control/controller.h"
+#include "uuvtrack/control/tracking_error.h"
+#include "uuvtrack/model/vehicle_model.h"
 
 namespace uuvtrack::python {
 

@@ -14,10 +14,10 @@
 #include <thread>
 
 #include "python_controller.h"
-#include "uuvtrack/input_error.h"
-#include "uuvtrack/names.h"
-#include "uuvtrack/study_file.h"
-#include "uuvtrack/study_runner.h"
+#include "uuvtrack/core/input_error.h"
+#include "uuvtrack/core/names.h"
+#include "uuvtrack/study/study_file.h"
+#include "uuvtrack/study/study_runner.h"
 
 namespace py = pybind11;
 using namespace pybind11::literals;

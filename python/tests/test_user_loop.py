@@ -1,12 +1,12 @@
 """A closed loop written in Python from the exposed pieces (vehicle model, controller
 objects, the scenario's signals) reproduces the library's own run.
 
-The loop is src/simulation.cpp's, step for step: at each control instant the controller
+The loop is src/simulation/simulation.cpp's, step for step: at each control instant the controller
 computes tau from the measured state and the reference (and its observer is told what was
 applied), the actuator limit clips it; plant and reference are integrated with RK4 in numpy
 over the control period with tau held, delta(t) and tau_d(t) evaluated at every RK stage;
 the pose error (angles wrapped) is integrated with the trapezoidal rule at every plant step
-(src/metrics.cpp). In the paper's 5 DOF and in 6 DOF (BlueROV2 Heavy), where the controller's
+(src/simulation/metrics.cpp). In the paper's 5 DOF and in 6 DOF (BlueROV2 Heavy), where the controller's
 own model may differ from the plant.
 """
 import numpy as np
@@ -21,7 +21,7 @@ HORIZON = 10.0  # s: long enough for the FDO's transient and the reaching phase
 
 
 def rk4_step(f, t, x, h):
-    """include/uuvtrack/rk4.h, operation for operation."""
+    """include/uuvtrack/core/rk4.h, operation for operation."""
     k1 = f(t, x)
     k2 = f(t + 0.5 * h, x + 0.5 * h * k1)
     k3 = f(t + 0.5 * h, x + 0.5 * h * k2)

@@ -1,5 +1,5 @@
 """Fossen's GNC functions under their MSS / PythonVehicleSimulator (PVS) names and argument
-orders, computed by uuvtrack's C++ library (include/uuvtrack/gnc.h)::
+orders, computed by uuvtrack's C++ library (include/uuvtrack/model/gnc.h)::
 
     from uuvtrack import gnc          # or: import uuvtrack.gnc
     R = gnc.Rzyx(phi, theta, psi)     # (3, 3) numpy array

@@ -1,5 +1,5 @@
 # A project outside uuvtrack's tree that uses an installed uuvtrack, as a user's would; built by
-# tests/install_test.cpp against a temporary install (docs/cmake-package.md).
+# tests/io/install_test.cpp against a temporary install (docs/cmake-package.md).
 cmake_minimum_required(VERSION 3.25)
 project(uuvtrack_install_consumer LANGUAGES CXX)
 

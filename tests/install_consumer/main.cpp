@@ -1,8 +1,8 @@
 // Runs the paper's condition 1 for the first controller it lists, with an installed uuvtrack,
 // and prints that run's IAE (Eq. 38): one line per DOF, then the sum as "IAE <value>".
 // Only the public API (builtin.h, simulation.h).
-#include <uuvtrack/builtin.h>
-#include <uuvtrack/simulation.h>
+#include <uuvtrack/paper/builtin.h>
+#include <uuvtrack/simulation/simulation.h>
 
 #include <cstdio>
 

@@ -1,0 +1,112 @@
+#pragma once
+/// The controller registry: one entry per controller type, with its name, its gain sections
+/// and keys (each gain's rule, default, unit and tuning bounds) and its factory. The scenario
+/// loader, the results writer, the tuner and the bindings learn a controller's gains here, so
+/// that adding a controller is one header/source pair (which defines its ControllerType) and
+/// one line in src/control/controller_registry.cpp (or one register_controller() call at run time).
+
+#include <deque>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "uuvtrack/control/controller.h"
+#include "uuvtrack/core/types.h"
+
+namespace uuvtrack {
+
+/// What values a gain may take.
+enum class GainRule {
+  kPositive,            ///< > 0
+  kNonNegative,         ///< >= 0
+  kOpenUnitInterval,    ///< in (0, 1)
+  kOddPositiveInteger,  ///< 1, 3, 5, ... (fixed when tuning)
+};
+
+/// One gain of a section: one number per DOF.
+struct GainSpec {
+  std::string key;  ///< its key in the section, e.g. "kappa"
+  GainRule rule = GainRule::kPositive;
+  double default_value = 1.0;  ///< on every DOF
+  std::string unit;            ///< e.g. "1/s", "m/s^2 and rad/s^2"
+  double lower = 0.0;          ///< tuning bounds, within the rule
+  double upper = 1.0;
+  std::string expected;     ///< the loader's "expected ..." for a value that breaks the rule;
+                            ///< empty: the rule's own text (rule_text)
+  std::string description;  ///< one line, for docs and reports
+
+  bool allows(double v) const;
+  /// What a value must be, as the loader's messages say it.
+  std::string expected_text() const;
+  bool is_integer() const { return rule == GainRule::kOddPositiveInteger; }
+};
+
+/// A gain section of a controller's body, e.g. `ntsmc: {p, q, k, alpha, kappa}`.
+struct GainSectionSpec {
+  std::string name;
+  std::vector<GainSpec> gains;
+};
+
+/// A controller's gains, each per DOF, by section and key, in the registry's order.
+class GainValues {
+ public:
+  struct Entry {
+    std::string section;
+    std::string key;
+    Vec6 value;
+  };
+
+  /// The value of section.key; throws std::out_of_range when absent.
+  const Vec6& at(std::string_view section, std::string_view key) const;
+  /// Sets (or adds, at the end) section.key.
+  void set(std::string_view section, std::string_view key, const Vec6& value);
+  bool contains(std::string_view section, std::string_view key) const;
+  const std::vector<Entry>& entries() const { return entries_; }
+
+  /// The same entries in the same order with equal values.
+  friend bool operator==(const GainValues& a, const GainValues& b);
+
+ private:
+  std::vector<Entry> entries_;
+};
+
+/// A rule between gains that a section check cannot express (NTSMC's 1 < q/p < 2).
+struct GainIssue {
+  std::string section;  ///< where the loader reports it
+  std::string key;
+  std::string expected;  ///< "q/p in (1, 2) (got ...)"
+};
+
+/// One controller type.
+struct ControllerType {
+  std::string name;     ///< the type's name in scenarios, e.g. "pid"
+  std::string summary;  ///< one line
+  std::vector<GainSectionSpec> sections;
+  /// A controller with these gains (all of the type's keys are present), not yet reset.
+  std::function<std::unique_ptr<Controller>(const GainValues&)> make;
+  /// Optional: a rule between gains, checked on the DOF set after each section is read.
+  std::function<std::optional<GainIssue>(const GainValues&, DofSet)> check;
+
+  /// Every gain at its default.
+  GainValues defaults() const;
+  /// The spec of section.key, or nullptr.
+  const GainSpec* find(std::string_view section, std::string_view key) const;
+};
+
+/// Every controller type, the built-in ones first (fdo-ntsmc, ntsmc, bsmc, pid,
+/// computed-torque, ismc, super-twisting, adrc), then those registered at run time. A deque:
+/// registering keeps the references and pointers already handed out valid.
+const std::deque<ControllerType>& controller_registry();
+
+/// The type of that name, or nullptr.
+const ControllerType* find_controller_type(std::string_view name);
+
+/// Adds a type (e.g. a user's controller, see examples/). Throws std::invalid_argument when
+/// the name is taken or empty, `make` is missing, or a default breaks its rule or bounds.
+/// Register before loading the scenarios that use it; not thread-safe against running code.
+void register_controller(ControllerType type);
+
+}  // namespace uuvtrack

@@ -1,0 +1,51 @@
+#pragma once
+/// Nonsingular terminal sliding mode control (Eqs. 19-23), with or without the FDO.
+///   s = eta_e + k sig^(q/p)(omega_e)                                   (Eq. 19)
+///   tau = -M J^-1 [ p/(q k) sig^(2-q/p)(omega_e) + z1 + Theta_e + kappa sig^alpha(s) ]
+/// FDO-NTSMC takes z1 from the observer; NTSMC (the paper's first baseline) uses z1 = 0.
+
+#include <optional>
+
+#include "uuvtrack/control/controller.h"
+#include "uuvtrack/control/controller_registry.h"
+#include "uuvtrack/control/laws/fdo.h"
+
+namespace uuvtrack {
+
+/// NTSMC gains, per DOF. The paper: q = 7, p = 5, k = 2, alpha = 0.7, kappa = 3.6.
+struct NtsmcGains {
+  Vec6 p = Vec6::Constant(5.0);      ///< odd positive integer
+  Vec6 q = Vec6::Constant(7.0);      ///< odd positive integer, 1 < q/p < 2
+  Vec6 k = Vec6::Constant(2.0);      ///< surface gain, s^(q/p) scale
+  Vec6 alpha = Vec6::Constant(0.7);  ///< reaching-law power, 0 < alpha < 1
+  Vec6 kappa = Vec6::Constant(3.6);  ///< reaching-law gain
+};
+
+class NtsmcController final : public Controller {
+ public:
+  /// With `fdo` set this is FDO-NTSMC; without, plain NTSMC.
+  NtsmcController(const NtsmcGains& gains, const std::optional<FdoGains>& fdo);
+
+  void reset() override;
+  Vec6 compute(const TrackingError& error) override;
+  void applied(const TrackingError& error, const Vec6& tau, double dt) override;
+  const Vec6* disturbance_estimate() const override { return fdo_ ? &fdo_->z1() : nullptr; }
+
+ private:
+  friend class NtsmcLanes;  // the same law for four runs at once (ntsmc_lanes.h)
+  NtsmcGains gains_;
+  Vec6 q_over_p_;
+  std::optional<FiniteTimeDisturbanceObserver> fdo_;
+  bool fdo_started_ = false;
+  DofSet mask_dofs_ = DofSet::all();  ///< the DOF set of the last tracking error
+  Vec6 dof_mask_ = Vec6::Ones();      ///< mask_dofs_.mask(), rebuilt when the set changes
+};
+
+/// The `ntsmc` section's gains from a controller's gain values.
+NtsmcGains ntsmc_gains(const GainValues& g);
+
+/// The registry entries: "fdo-ntsmc" (sections ntsmc, fdo) and "ntsmc" (section ntsmc).
+ControllerType fdo_ntsmc_controller_type();
+ControllerType ntsmc_controller_type();
+
+}  // namespace uuvtrack

@@ -1,0 +1,37 @@
+#pragma once
+/// Turning run results into the output folder of docs/output-format.md.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "uuvtrack/simulation/scenario.h"
+#include "uuvtrack/simulation/simulation.h"
+
+namespace uuvtrack {
+
+/// The CSV time series of one run: '# ' comment lines (provenance, units), a header, rows.
+std::string log_csv(const Scenario& scenario, const RunResult& result);
+
+/// metrics.json: the scenario as run and every metric of every controller.
+std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>& results);
+
+/// metrics.md: the same as Markdown tables.
+std::string metrics_markdown(const Scenario& scenario, const std::vector<RunResult>& results);
+
+/// Checks before anything runs that `dir` may become an output folder (output_folder.h: it is
+/// missing, empty or a uuvtrack output folder) and that a staging folder can be made beside
+/// it; creates its parent folders. Otherwise an InputError "<label> DIR: exists and is not a
+/// directory" (or "... is not a uuvtrack output folder ...") or an OutputError (cannot
+/// create). The CLI passes the label "--out".
+void prepare_output_dir(const std::filesystem::path& dir,
+                        const std::string& label = "output folder");
+
+/// Writes DIR/NAME.csv per result, metrics.json, metrics.md, scenario.yaml and the marker
+/// .uuvtrack-output, each atomically (metrics.json last), into DIR as it is: callers that
+/// replace an output folder write into a StagedFolder's path(). Creates DIR if needed. Throws
+/// OutputError naming the file when one cannot be written.
+void write_run_folder(const std::filesystem::path& dir, const Scenario& scenario,
+                      const std::vector<RunResult>& results);
+
+}  // namespace uuvtrack

@@ -1,0 +1,74 @@
+#pragma once
+/// A scenario: everything one comparison run needs, as plain validated data.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "uuvtrack/control/controller_factory.h"
+#include "uuvtrack/actuation/actuation.h"
+#include "uuvtrack/environment/ocean_current.h"
+#include "uuvtrack/sensing/sensors.h"
+#include "uuvtrack/core/signal.h"
+#include "uuvtrack/reference/trajectory.h"
+#include "uuvtrack/model/vehicle_model.h"
+
+namespace uuvtrack {
+
+/// Time steps and output options.
+struct SimulationOptions {
+  double horizon_s = 60.0;         ///< T, s
+  double plant_step_s = 1e-3;      ///< RK4 step of plant and reference, s
+  double control_period_s = 1e-3;  ///< controller sample time, a whole multiple of the step, s
+  int log_decimation = 10;         ///< log every n-th control instant
+  double settling_time_s = 10.0;   ///< max |error| is taken after this time, s
+
+  /// Plant steps per control period.
+  int substeps() const;
+  /// Number of control periods in the horizon.
+  long control_steps() const;
+};
+
+/// Initial actual and desired states (6-vectors; components outside the DOF set are 0).
+struct InitialState {
+  Vec6 eta = Vec6::Zero();    ///< m, rad
+  Vec6 nu = Vec6::Zero();     ///< m/s, rad/s
+  Vec6 eta_d = Vec6::Zero();  ///< m, rad (Eq. 11 reference only)
+  Vec6 nu_d = Vec6::Zero();   ///< m/s, rad/s (Eq. 11 reference only)
+};
+
+/// The desired trajectory: a geometric one given as a function of time, or the paper's
+/// Eq. 11 (a vehicle model driven by tau_d from initial.eta_d, initial.nu_d).
+struct ReferenceSpec {
+  std::shared_ptr<const Trajectory> trajectory;  ///< set: a geometric reference
+  VectorSignal tau_d;                            ///< Eq. 11 input, N and N m
+  VehicleParameters model;  ///< the model tau_d drives: the scenario's vehicle as written
+  std::string model_file;   ///< where that model came from
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string file;           ///< where it was loaded from ("<string>" for text)
+  std::string vehicle_file;   ///< where the vehicle was loaded from
+  VehicleParameters vehicle;  ///< the plant: the truth the controllers do not see
+  SimulationOptions simulation;
+  InitialState initial;
+  ReferenceSpec reference;
+  Disturbance disturbance;        ///< delta(t) and step windows
+  std::optional<Vec6> tau_max;    ///< actuator limits |tau_i| <= tau_max_i (condition 3)
+  std::uint64_t seed = 0;         ///< seeds every random process (docs/plant.md, random_streams.h)
+  int actuator_delay = 0;         ///< commands applied this many control periods late
+  EnvironmentParams environment;  ///< the ocean current
+  SensorParams sensors;           ///< what the controller measures (default: the truth)
+  std::vector<ControllerConfig> controllers;
+  std::string source_text;  ///< the file's text as loaded (copied into output folders)
+
+  DofSet dofs() const { return vehicle.dofs; }
+
+  /// The controller config of that name, or nullptr.
+  const ControllerConfig* find_controller(const std::string& controller_name) const;
+};
+
+}  // namespace uuvtrack

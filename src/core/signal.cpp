@@ -1,0 +1,201 @@
+#include "uuvtrack/core/signal.h"
+
+#include <fmt/format.h>
+
+#include <muParser.h>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace uuvtrack {
+
+/// muParser compiles the expression to bytecode once; Eval() reuses it. The variable t lives
+/// inside the object, so an Expression must not be evaluated from two threads at once.
+class Expression {
+ public:
+  explicit Expression(const std::string& text, bool allow_t) {
+    try {
+      parser_.DefineConst("pi", std::numbers::pi);
+      parser_.DefineConst("e", std::numbers::e);
+      if (allow_t) parser_.DefineVar("t", &t_);
+      parser_.SetExpr(text);
+      parser_.Eval();  // forces the parse so errors surface at load time
+    } catch (const mu::Parser::exception_type& e) {
+      throw std::invalid_argument(e.GetMsg());
+    }
+  }
+  double operator()(double t) const {
+    t_ = t;
+    return parser_.Eval();
+  }
+
+ private:
+  mutable double t_ = 0;
+  mu::Parser parser_;
+};
+
+double SignalTerm::operator()(double t) const {
+  switch (kind) {
+    case Kind::Constant:
+      return a;
+    case Kind::Cos:
+    case Kind::Cos2: {
+      double sin_wt = 0, cos_wt = 1;
+      ::sincos(w * t, &sin_wt, &cos_wt);
+      const double c = shifted_cos(*this, cos_wt, sin_wt);
+      return kind == Kind::Cos ? a * c : a * c * c;
+    }
+    case Kind::Expression:
+      return (*expression)(t);
+  }
+  return 0.0;
+}
+
+namespace {
+
+/// "a*cos(w*t + phi)" from the user's own text, leaving out a zero phase.
+std::string periodic_text(const std::string& fn, const std::string& a, const std::string& w,
+                          const std::string& phi, double phi_value) {
+  std::string arg = w + "*t";
+  if (phi_value != 0.0) {
+    if (!phi.empty() && phi.front() == '-')
+      arg += " - " + phi.substr(1);
+    else
+      arg += " + " + phi;
+  }
+  return fmt::format("{}*{}({})", a, fn, arg);
+}
+
+}  // namespace
+
+SignalTerm constant_term(double a, const std::string& a_text) {
+  SignalTerm term;
+  term.kind = SignalTerm::Kind::Constant;
+  term.a = a;
+  term.text = a_text;
+  return term;
+}
+
+SignalTerm cos_term(double a, double w, double phi, const std::string& a_text,
+                    const std::string& w_text, const std::string& phi_text) {
+  SignalTerm term{SignalTerm::Kind::Cos, a, w, phi, std::cos(phi), std::sin(phi), nullptr, ""};
+  term.text = periodic_text("cos", a_text, w_text, phi_text, phi);
+  return term;
+}
+
+SignalTerm cos2_term(double a, double w, double phi, const std::string& a_text,
+                     const std::string& w_text, const std::string& phi_text) {
+  SignalTerm term{SignalTerm::Kind::Cos2, a, w, phi, std::cos(phi), std::sin(phi), nullptr, ""};
+  term.text = periodic_text("cos^2", a_text, w_text, phi_text, phi);
+  return term;
+}
+
+SignalTerm expression_term(const std::string& text) {
+  SignalTerm term;
+  term.kind = SignalTerm::Kind::Expression;
+  term.expression = std::make_shared<const Expression>(text, true);
+  term.text = text;
+  return term;
+}
+
+double evaluate_constant(const std::string& text) { return Expression(text, false)(0.0); }
+
+double Signal::operator()(double t) const {
+  double sum = 0.0;
+  for (const SignalTerm& term : terms_) sum += term(t);
+  return sum;
+}
+
+std::string Signal::describe() const {
+  if (terms_.empty()) return "0";
+  std::string out;
+  for (const SignalTerm& term : terms_) {
+    if (!out.empty()) out += " + ";
+    out += term.text;
+  }
+  return out;
+}
+
+bool Signal::uses_expressions() const {
+  for (const SignalTerm& term : terms_)
+    if (term.kind == SignalTerm::Kind::Expression) return true;
+  return false;
+}
+
+VectorSignal::VectorSignal(std::array<Signal, kMaxDofs> components) : c_(std::move(components)) {
+  for (int i = 0; i < kMaxDofs; ++i)
+    for (const SignalTerm& term : c_[static_cast<size_t>(i)].terms()) {
+      std::size_t j = 0;
+      if (term.kind == SignalTerm::Kind::Cos || term.kind == SignalTerm::Kind::Cos2) {
+        j = static_cast<std::size_t>(std::find(w_.begin(), w_.end(), term.w) - w_.begin());
+        if (j == w_.size()) w_.push_back(term.w);
+      }
+      SignalTerm flat = term;
+      flat.text.clear();
+      terms_.push_back({i, j, std::move(flat)});
+    }
+}
+
+Vec6 VectorSignal::operator()(double t) const {
+  // cos(w t) and sin(w t) of each distinct w once; past kHeld frequencies, once per term (the
+  // same bits: sincos is a function).
+  constexpr std::size_t kHeld = 16;
+  double cos_wt[kHeld], sin_wt[kHeld];
+  const std::size_t held = std::min(w_.size(), kHeld);
+  for (std::size_t j = 0; j < held; ++j) ::sincos(w_[j] * t, &sin_wt[j], &cos_wt[j]);
+  const auto phase_shifted = [&](const FlatTerm& k) {
+    if (k.j < held) return shifted_cos(k.term, cos_wt[k.j], sin_wt[k.j]);
+    double s = 0, c = 1;
+    ::sincos(w_[k.j] * t, &s, &c);
+    return shifted_cos(k.term, c, s);
+  };
+  Vec6 out = Vec6::Zero();
+  for (const FlatTerm& k : terms_) {
+    const SignalTerm& term = k.term;
+    switch (term.kind) {
+      case SignalTerm::Kind::Cos:
+        out[k.dof] += term.a * phase_shifted(k);
+        break;
+      case SignalTerm::Kind::Cos2: {
+        const double c = phase_shifted(k);
+        out[k.dof] += term.a * c * c;
+        break;
+      }
+      default:
+        out[k.dof] += term(t);
+    }
+  }
+  return out;
+}
+
+std::array<std::string, kMaxDofs> VectorSignal::describe() const {
+  std::array<std::string, kMaxDofs> out;
+  for (size_t i = 0; i < out.size(); ++i) out[i] = c_[i].describe();
+  return out;
+}
+
+std::optional<NonFiniteSample> first_non_finite(const VectorSignal& s, double t0, double t1) {
+  for (const double t : {t0, 0.5 * (t0 + t1), t1}) {
+    const auto v = s(t);
+    for (int i = 0; i < static_cast<int>(v.size()); ++i)
+      if (!std::isfinite(v[i])) return NonFiniteSample{i, t, v[i]};
+  }
+  return std::nullopt;
+}
+
+std::string non_finite_text(const std::string& what, const VectorSignal& s,
+                            const NonFiniteSample& f, std::string_view dof) {
+  const std::string value = std::isnan(f.value) ? "nan" : fmt::format("{}", f.value);
+  return fmt::format("the {}[{}] = {} is {} at t = {} s", what, dof, s[f.index].describe(), value,
+                     f.t);
+}
+
+Vec6 Disturbance::operator()(double t) const {
+  Vec6 d = delta(t);
+  for (const StepWindow& step : steps)
+    if (t >= step.start_s && t < step.end_s) d += step.value;
+  return d;
+}
+
+}  // namespace uuvtrack

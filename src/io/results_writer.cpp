@@ -1,0 +1,429 @@
+#include "uuvtrack/io/results_writer.h"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <chrono>
+#include <ctime>
+#include <nlohmann/json.hpp>
+#include <string_view>
+
+#include "uuvtrack/io/atomic_file.h"
+#include "uuvtrack/core/input_error.h"
+#include "uuvtrack/core/names.h"
+#include "uuvtrack/io/output_folder.h"
+#include "uuvtrack/core/version.h"
+
+namespace uuvtrack {
+
+namespace {
+
+using nlohmann::ordered_json;
+
+/// The components of v on the DOF set, in order.
+ordered_json to_json(const Vec6& v, DofSet dofs) {
+  ordered_json a = ordered_json::array();
+  for (int i : dofs) a.push_back(v[i]);
+  return a;
+}
+
+ordered_json to_json(const Vec3& v) { return ordered_json{v[0], v[1], v[2]}; }
+
+template <int N>
+ordered_json to_json(const Eigen::Matrix<double, N, N>& m) {
+  ordered_json rows = ordered_json::array();
+  for (int r = 0; r < N; ++r) {
+    ordered_json row = ordered_json::array();
+    for (int c = 0; c < N; ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+ordered_json strings(const std::array<std::string, kMaxDofs>& s, DofSet dofs) {
+  ordered_json a = ordered_json::array();
+  for (int i : dofs) a.push_back(s[static_cast<size_t>(i)]);
+  return a;
+}
+
+ordered_json dof_names_json(DofSet dofs) {
+  ordered_json a = ordered_json::array();
+  for (int i : dofs) a.push_back(std::string(kPoseNames[static_cast<size_t>(i)]));
+  return a;
+}
+
+ordered_json vehicle_json(const VehicleParameters& p) {
+  return ordered_json{{"dofs", dof_names_json(p.dofs)},
+                      {"m", p.m},
+                      {"W", p.W},
+                      {"B", p.B},
+                      {"r_G", to_json(p.r_G)},
+                      {"r_B", to_json(p.r_B)},
+                      {"I_o", to_json<3>(p.I_o)},
+                      {"M_A", to_json<6>(p.M_A)},
+                      {"D_L", to_json<6>(p.D_L)},
+                      {"D_quadratic", to_json(p.D_quadratic, DofSet::all())}};
+}
+
+/// The gains by section and key, in the registry's order.
+ordered_json gains_json(const ControllerConfig& c, DofSet dofs) {
+  ordered_json g;
+  const ControllerType* type = find_controller_type(c.type);
+  if (!type) return g;
+  for (const GainSectionSpec& section : type->sections)
+    for (const GainSpec& spec : section.gains)
+      g[section.name][spec.key] =
+          to_json(c.gains.contains(section.name, spec.key) ? c.gains.at(section.name, spec.key)
+                                                           : Vec6::Constant(spec.default_value),
+                  dofs);
+  return g;
+}
+
+ordered_json reference_json(const Scenario& s) {
+  if (s.reference.trajectory)
+    return ordered_json{{"kind", "trajectory"},
+                        {"description", s.reference.trajectory->describe()}};
+  return ordered_json{{"kind", "tau_d (Eq. 11)"},
+                      {"model", s.reference.model.name},
+                      {"model_file", s.reference.model_file}};
+}
+
+ordered_json channel_json(const MeasurementParams& c, double period_s, DofSet dofs) {
+  if (c.is_identity()) return nullptr;
+  return ordered_json{{"sigma", to_json(c.sigma, dofs)},
+                      {"bias", to_json(c.bias, dofs)},
+                      {"period_s", c.sample_every * period_s},
+                      {"delay_s", c.delay * period_s}};
+}
+
+ordered_json process_json(const GaussMarkovParams& p) {
+  if (!p.varies()) return p.mean;
+  return ordered_json{
+      {"mean", p.mean}, {"sigma", p.sigma}, {"mu", p.mu}, {"min", p.min}, {"max", p.max}};
+}
+
+/// The real plant's effects present in the run (docs/plant.md), null where absent.
+ordered_json plant_json(const Scenario& s) {
+  const DofSet dofs = s.dofs();
+  const double period = s.simulation.control_period_s;
+  ordered_json thrusters = nullptr;
+  if (!s.vehicle.thrusters.empty()) {
+    thrusters = ordered_json::array();
+    for (const Thruster& t : s.vehicle.thrusters)
+      thrusters.push_back(
+          {{"name", t.name},
+           {"r", to_json(t.r)},
+           {"direction", to_json(t.direction)},
+           {"f_min", t.f_min},
+           {"f_max", t.f_max},
+           {"time_constant",
+            t.time_constant ? ordered_json(*t.time_constant) : ordered_json(nullptr)},
+           {"rate_limit", t.rate_limit ? ordered_json(*t.rate_limit) : ordered_json(nullptr)},
+           {"weight", t.weight}});
+  }
+  const OceanCurrentParams& c = s.environment.current;
+  ordered_json current = nullptr;
+  if (!c.is_zero())
+    current = {{"kind", c.is_constant() ? "constant" : "gauss-markov"},
+               {"speed", process_json(c.speed)},
+               {"direction", process_json(c.beta)},
+               {"vertical_angle", process_json(c.alpha)}};
+  return ordered_json{
+      {"effects",
+       {{"thrusters", !s.vehicle.thrusters.empty()},
+        {"tau_max", s.tau_max.has_value()},
+        {"actuator_delay", s.actuator_delay > 0},
+        {"current", !c.is_zero()},
+        {"pose_noise", !s.sensors.pose.sigma.isZero(0.0) || !s.sensors.pose.bias.isZero(0.0)},
+        {"velocity_noise",
+         !s.sensors.velocity.sigma.isZero(0.0) || !s.sensors.velocity.bias.isZero(0.0)},
+        {"sample_and_hold", s.sensors.pose.sample_every > 1 || s.sensors.velocity.sample_every > 1},
+        {"measurement_delay", s.sensors.pose.delay > 0 || s.sensors.velocity.delay > 0}}},
+      {"seed", s.seed},
+      {"thrusters", thrusters},
+      {"actuator_delay_s", s.actuator_delay * period},
+      {"current", current},
+      {"sensors",
+       {{"pose", channel_json(s.sensors.pose, period, dofs)},
+        {"velocity", channel_json(s.sensors.velocity, period, dofs)}}}};
+}
+
+ordered_json scenario_json(const Scenario& s) {
+  const DofSet dofs = s.dofs();
+  ordered_json steps = ordered_json::array();
+  for (const StepWindow& w : s.disturbance.steps)
+    steps.push_back(
+        {{"start_s", w.start_s}, {"end_s", w.end_s}, {"value", to_json(w.value, dofs)}});
+  ordered_json controllers;
+  for (const ControllerConfig& c : s.controllers)
+    controllers[c.name] = {{"type", c.type},
+                           {"model", c.model_description},
+                           {"model_parameters", vehicle_json(c.model)},
+                           {"gains", gains_json(c, dofs)}};
+  const SimulationOptions& o = s.simulation;
+  return ordered_json{{"name", s.name},
+                      {"description", s.description},
+                      {"file", s.file},
+                      {"vehicle",
+                       {{"name", s.vehicle.name},
+                        {"file", s.vehicle_file},
+                        {"source", s.vehicle.source},
+                        {"parameters", vehicle_json(s.vehicle)}}},
+                      {"horizon_s", o.horizon_s},
+                      {"plant_step_s", o.plant_step_s},
+                      {"control_period_s", o.control_period_s},
+                      {"log_decimation", o.log_decimation},
+                      {"settling_time_s", o.settling_time_s},
+                      {"dofs", dof_names_json(dofs)},
+                      {"eta0", to_json(s.initial.eta, dofs)},
+                      {"nu0", to_json(s.initial.nu, dofs)},
+                      {"reference", reference_json(s)},
+                      {"eta_d0", to_json(s.initial.eta_d, dofs)},
+                      {"nu_d0", to_json(s.initial.nu_d, dofs)},
+                      {"tau_d", strings(s.reference.tau_d.describe(), dofs)},
+                      {"delta", strings(s.disturbance.delta.describe(), dofs)},
+                      {"step_disturbances", steps},
+                      {"tau_limits", s.tau_max ? to_json(*s.tau_max, dofs) : ordered_json(nullptr)},
+                      {"plant", plant_json(s)},
+                      {"controllers", controllers}};
+}
+
+/// `text` for one comment line: control characters (a newline in a file name) become '?'.
+std::string one_line(std::string text) {
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return text;
+}
+
+const char* status_name(RunStatus s) { return s == RunStatus::Ok ? "ok" : "diverged"; }
+
+std::string utc_now() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+/// The metrics of a result, by their JSON names, in the documented order.
+std::vector<std::pair<std::string, const Vec6*>> metric_fields(const Metrics& m) {
+  return {{"IAE", &m.IAE},
+          {"ITAE", &m.ITAE},
+          {"ISE", &m.ISE},
+          {"RMS_error", &m.RMS_error},
+          {"max_abs_error_after_settling",
+           m.reached_settling_time ? &m.max_abs_error_after_settling : nullptr},
+          {"control_effort", &m.control_effort},
+          {"tau_total_variation", &m.tau_total_variation},
+          {"max_abs_tau", &m.max_abs_tau},
+          {"fraction_at_limit", &m.fraction_at_limit},
+          {"fdo_rms_error", m.fdo_rms_error ? &*m.fdo_rms_error : nullptr}};
+}
+
+/// Appends x in its shortest round-trip form ("nan" for NaN).
+void append_number(std::string& out, double x) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, ec == std::errc() ? end : buf);
+}
+
+/// Which of the real plant's optional column groups a scenario's CSVs have.
+struct PlantColumns {
+  bool thrusters, current, pose_measured, velocity_measured;
+  explicit PlantColumns(const Scenario& s)
+      : thrusters(!s.vehicle.thrusters.empty()),
+        current(!s.environment.current.is_zero()),
+        pose_measured(!s.sensors.pose.is_identity()),
+        velocity_measured(!s.sensors.velocity.is_identity()) {}
+};
+
+void append_row(std::string& out, const LogRow& r, DofSet dofs, const PlantColumns& plant) {
+  append_number(out, r.t);
+  for (const Vec6* v : {&r.eta, &r.eta_d, &r.nu, &r.nu_d, &r.eta_e, &r.omega_e, &r.tau, &r.tau_cmd,
+                        &r.delta, &r.z1, &r.s})
+    for (int i : dofs) {
+      out += ',';
+      append_number(out, (*v)[i]);
+    }
+  const auto add = [&](const Vec6& v) {
+    for (int i : dofs) {
+      out += ',';
+      append_number(out, v[i]);
+    }
+  };
+  if (plant.thrusters) {
+    for (Eigen::Index i = 0; i < r.f.size(); ++i) {
+      out += ',';
+      append_number(out, r.f[i]);
+    }
+    add(r.residual);
+  }
+  if (plant.current)
+    for (int i = 0; i < 3; ++i) {
+      out += ',';
+      append_number(out, r.v_c[i]);
+    }
+  if (plant.pose_measured) add(r.eta_m);
+  if (plant.velocity_measured) add(r.nu_m);
+  out += '\n';
+}
+
+}  // namespace
+
+std::string log_csv(const Scenario& scenario, const RunResult& result) {
+  std::string out;
+  out += fmt::format(
+      "# uuvtrack {} (git {}) time series; scenario '{}' ({}), controller '{}', status {}\n",
+      version(), git_commit().empty() ? "unknown" : git_commit(), one_line(scenario.name),
+      one_line(scenario.file), one_line(result.controller), status_name(result.status));
+  if (result.status == RunStatus::Diverged)
+    out +=
+        fmt::format("# diverged at t = {} s: {}\n", result.diverged_at_s, result.divergence_cause);
+  out +=
+      "# units: t s; x y z m; phi theta psi rad; u v w m/s; p q r rad/s; e_* as the pose; we_* "
+      "as the velocity (inertial frame); tau_* and tau_cmd_* N (x y z), N m (phi theta psi); "
+      "delta_* and z1_* m/s^2, rad/s^2; s_* m, rad (NTSMC) or m/s, rad/s (BSMC). See "
+      "docs/output-format.md\n";
+  const PlantColumns plant(scenario);
+  if (plant.thrusters || plant.current || plant.pose_measured || plant.velocity_measured)
+    out +=
+        "# real plant: e_* and we_* are the true state's errors; f_* thruster forces N; res_* "
+        "the allocation's residual tau_req - B f_cmd, N (x y z), N m (phi theta psi); vc_n vc_e "
+        "vc_d the current's NED velocity m/s; *_m what the controller measured (pose, velocity)\n";
+  std::string header = "t";
+  const std::array<std::string, 11> groups{"",     "_d",       "",       "_d",  "e_", "we_",
+                                           "tau_", "tau_cmd_", "delta_", "z1_", "s_"};
+  for (size_t g = 0; g < groups.size(); ++g)
+    for (int i : result.dofs) {
+      const std::string pose(kPoseNames[static_cast<size_t>(i)]);
+      const std::string vel(kVelocityNames[static_cast<size_t>(i)]);
+      if (g == 0 || g == 1)
+        header += "," + pose + groups[g];
+      else if (g == 2 || g == 3)
+        header += "," + vel + groups[g];
+      else
+        header += "," + groups[g] + pose;
+    }
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on chained string sums here.
+  const auto column = [&header](std::string_view prefix, std::string_view name,
+                                std::string_view suffix) {
+    header += ',';
+    header += prefix;
+    header += name;
+    header += suffix;
+  };
+  if (plant.thrusters) {
+    for (size_t i = 0; i < scenario.vehicle.thrusters.size(); ++i) {
+      const std::string& name = scenario.vehicle.thrusters[i].name;
+      column("f_", name.empty() ? std::to_string(i + 1) : name, "");
+    }
+    for (int i : result.dofs) column("res_", kPoseNames[static_cast<size_t>(i)], "");
+  }
+  if (plant.current) header += ",vc_n,vc_e,vc_d";
+  if (plant.pose_measured)
+    for (int i : result.dofs) column("", kPoseNames[static_cast<size_t>(i)], "_m");
+  if (plant.velocity_measured)
+    for (int i : result.dofs) column("", kVelocityNames[static_cast<size_t>(i)], "_m");
+  out += header + '\n';
+  out.reserve(out.size() + result.log.size() * 56 * 12);
+  for (const LogRow& r : result.log) append_row(out, r, result.dofs, plant);
+  return out;
+}
+
+std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>& results) {
+  ordered_json root;
+  root["uuvtrack_version"] = std::string(version());
+  root["git_commit"] =
+      git_commit().empty() ? ordered_json(nullptr) : ordered_json(std::string(git_commit()));
+  root["created_utc"] = utc_now();
+  root["scenario"] = scenario_json(scenario);
+  root["dofs"] = dof_names_json(scenario.dofs());
+  ordered_json controllers = ordered_json::object();
+  for (const RunResult& r : results) {
+    ordered_json c;
+    c["status"] = status_name(r.status);
+    c["diverged_at_s"] =
+        r.status == RunStatus::Diverged ? ordered_json(r.diverged_at_s) : ordered_json(nullptr);
+    c["divergence_cause"] =
+        r.status == RunStatus::Diverged ? ordered_json(r.divergence_cause) : ordered_json(nullptr);
+    c["csv"] = r.controller + ".csv";
+    c["metrics_duration_s"] = r.metrics.duration_s;
+    for (const auto& [name, v] : metric_fields(r.metrics))
+      c[name] = v ? to_json(*v, r.dofs) : ordered_json(nullptr);
+    if (!scenario.vehicle.thrusters.empty()) {
+      const ThrusterMetrics& t = r.thruster_metrics;
+      ordered_json max_force = ordered_json::array();
+      for (Eigen::Index i = 0; i < t.max_abs_force.size(); ++i)
+        max_force.push_back(t.max_abs_force[i]);
+      c["thrusters"] = {{"thrust_effort", t.thrust_effort},
+                        {"max_abs_force", max_force},
+                        {"fraction_saturated", t.fraction_saturated},
+                        {"fraction_infeasible", t.fraction_infeasible},
+                        {"max_residual_norm", t.max_residual_norm}};
+    }
+    c["run_index"] = r.run_index;
+    c["wall_time_s"] = r.wall_time_s;
+    controllers[r.controller] = c;
+  }
+  root["controllers"] = controllers;
+  // replace: a path given on the command line need not be UTF-8; the JSON must still be written.
+  return root.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
+}
+
+std::string metrics_markdown(const Scenario& scenario, const std::vector<RunResult>& results) {
+  std::string out = fmt::format(
+      "# Metrics: {}\n\n{}\n\nScenario `{}`, vehicle `{}`, T = {} s, "
+      "plant step {} s, control period {} s.\n\n",
+      scenario.name, scenario.description, scenario.file, scenario.vehicle.name,
+      scenario.simulation.horizon_s, scenario.simulation.plant_step_s,
+      scenario.simulation.control_period_s);
+  for (const RunResult& r : results) {
+    out += fmt::format("- `{}`: {}", r.controller, status_name(r.status));
+    if (r.status == RunStatus::Diverged)
+      out += fmt::format(" at t = {:.3f} s ({}); metrics cover 0-{:.3f} s", r.diverged_at_s,
+                         r.divergence_cause, r.metrics.duration_s);
+    out += "\n";
+  }
+  if (results.empty()) return out;
+  // metric_fields lists the same metrics in the same order for every result.
+  const DofSet dofs = scenario.dofs();
+  std::vector<std::vector<std::pair<std::string, const Vec6*>>> fields;
+  for (const RunResult& r : results) fields.push_back(metric_fields(r.metrics));
+  std::string head = "| controller |", rule = "|---|";
+  for (int i : dofs) {
+    head += fmt::format(" {} |", kPoseNames[static_cast<size_t>(i)]);
+    rule += "---|";
+  }
+  for (size_t m = 0; m < fields.front().size(); ++m) {
+    out += fmt::format("\n## {}\n\n{}\n{}\n", fields.front()[m].first, head, rule);
+    for (size_t i = 0; i < results.size(); ++i) {
+      const Vec6* v = fields[i][m].second;
+      out += "| " + results[i].controller + " |";
+      for (int d : dofs) out += v ? fmt::format(" {:.4f} |", (*v)[d]) : std::string(" - |");
+      out += "\n";
+    }
+  }
+  return out;
+}
+
+void prepare_output_dir(const std::filesystem::path& dir, const std::string& label) {
+  // Checks the folder may be replaced, creates its parents and a staging folder beside it
+  // (proving the place writable), then removes that again.
+  const StagedFolder probe(dir, label);
+}
+
+void write_run_folder(const std::filesystem::path& dir, const Scenario& scenario,
+                      const std::vector<RunResult>& results) {
+  // The loader accepts only identifiers; this keeps every file inside `dir` whatever the caller.
+  for (const RunResult& r : results) require_identifier(r.controller, "controller name");
+  std::filesystem::create_directories(dir);
+  write_file_atomic(dir / kOutputMarker, "A uuvtrack run folder (docs/output-format.md).\n");
+  for (const RunResult& r : results)
+    write_file_atomic(dir / (r.controller + ".csv"), log_csv(scenario, r));
+  write_file_atomic(dir / "scenario.yaml", scenario.source_text);
+  write_file_atomic(dir / "metrics.md", metrics_markdown(scenario, results));
+  write_file_atomic(dir / "metrics.json", metrics_json(scenario, results));
+}
+
+}  // namespace uuvtrack

@@ -1,0 +1,235 @@
+#include "io/vehicle_loader.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <filesystem>
+#include <limits>
+#include <map>
+
+#include "io/plant_yaml.h"
+#include "uuvtrack/core/input_error.h"
+
+namespace uuvtrack {
+
+using namespace yaml_reading;
+
+namespace {
+
+// Per DOF (Fossen's order): the added-mass, linear and quadratic damping derivatives, and the
+// moment of inertia of the rotational DOFs.
+const std::array<const char*, kMaxDofs> kAddedMass{"X_udot", "Y_vdot", "Z_wdot",
+                                                   "K_pdot", "M_qdot", "N_rdot"};
+const std::array<const char*, kMaxDofs> kLinearDamping{"X_u", "Y_v", "Z_w", "K_p", "M_q", "N_r"};
+const std::array<const char*, kMaxDofs> kQuadraticDamping{"X_uu", "Y_vv", "Z_ww",
+                                                          "K_pp", "M_qq", "N_rr"};
+const std::array<const char*, 3> kInertia{"I_x", "I_y", "I_z"};
+
+const std::string kSee = "(see README, Vehicle files)";
+
+/// A square matrix of n x n numbers, row by row.
+template <int N>
+Eigen::Matrix<double, N, N> matrix(const Where& w, const YAML::Node& node,
+                                   const std::string& unit) {
+  const std::string expected =
+      fmt::format("a {0}x{0} matrix: a list of {0} rows of {0} numbers ({1})", N, unit);
+  if (!node.IsSequence() || node.size() != N) fail(w, node, expected);
+  Eigen::Matrix<double, N, N> m;
+  for (size_t r = 0; r < N; ++r) {
+    if (!node[r].IsSequence() || node[r].size() != N) fail(w.index(r), node[r], expected);
+    for (size_t c = 0; c < N; ++c)
+      m(static_cast<int>(r), static_cast<int>(c)) = number(w.index(r).index(c), node[r][c]);
+  }
+  return m;
+}
+
+Vec3 vec3(const Where& w, const YAML::Node& node) {
+  if (!node.IsSequence() || node.size() != 3) fail(w, node, "a list of 3 numbers [x, y, z] in m");
+  Vec3 v;
+  for (size_t i = 0; i < 3; ++i) v[static_cast<int>(i)] = number(w.index(i), node[i]);
+  return v;
+}
+
+DofSet dof_set(const Where& w, const YAML::Node& node) {
+  const std::string expected =
+      "a list of DOF names: [x, y, z, phi, theta, psi], [x, y, z, theta, psi], [x, y, z, psi] "
+      "or [x, y, psi]";
+  if (!node.IsSequence()) fail(w, node, expected);
+  unsigned bits = 0;
+  for (size_t k = 0; k < node.size(); ++k) {
+    const std::string name = node[k].IsScalar() ? node[k].Scalar() : "";
+    int dof = -1;
+    for (int i = 0; i < kMaxDofs; ++i)
+      if (kPoseNames[static_cast<size_t>(i)] == name) dof = i;
+    if (dof < 0 || (bits >> dof) != 0) fail(w, node, expected + ", in order");
+    bits |= 1u << dof;
+  }
+  const DofSet dofs = DofSet::from_bits(bits);
+  if (!is_supported_dof_set(dofs)) fail(w, node, expected);
+  return dofs;
+}
+
+bool mentions_roll(const YAML::Node& root) {
+  for (const char* k : {"I_x", "K_pdot", "K_p", "K_pp", "inertia", "M_A", "D_L"})
+    if (root[k]) return true;
+  return false;
+}
+
+/// The smallest eigenvalue of the symmetric part of m restricted to the DOF set.
+double smallest_eigenvalue(const Mat6& m, DofSet dofs) {
+  Eigen::MatrixXd r(dofs.size(), dofs.size());
+  for (int a = 0; a < dofs.size(); ++a)
+    for (int b = 0; b < dofs.size(); ++b)
+      r(a, b) = 0.5 * (m(dofs[a], dofs[b]) + m(dofs[b], dofs[a]));
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(r, Eigen::EigenvaluesOnly)
+      .eigenvalues()
+      .minCoeff();
+}
+
+}  // namespace
+
+std::string dof_list(DofSet dofs, bool velocity) {
+  std::string out;
+  for (int i : dofs)
+    out += (out.empty() ? "" : ", ") + std::string(velocity ? kVelocityNames[static_cast<size_t>(i)]
+                                                            : kPoseNames[static_cast<size_t>(i)]);
+  return out;
+}
+
+Vec6 dof_vector(const Where& w, const YAML::Node& node, DofSet dofs, const Check& ok,
+                const std::string& expected, bool velocity) {
+  if (!node.IsSequence() || static_cast<int>(node.size()) != dofs.size())
+    fail(w, node,
+         fmt::format("a list of {} {} ({})", dofs.size(), expected, dof_list(dofs, velocity)));
+  Vec6 v = Vec6::Zero();
+  for (int k = 0; k < dofs.size(); ++k)
+    v[dofs[k]] =
+        checked_number(w.index(static_cast<size_t>(k)), node[static_cast<size_t>(k)], ok, expected);
+  return v;
+}
+
+VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& origin) {
+  const Where w{origin, ""};
+  std::vector<std::string> allowed{"name", "source", "dofs", "m",       "W",        "B",
+                                   "r_G",  "r_B",    "z_B",  "inertia", "I_xy",     "I_xz",
+                                   "I_yz", "M_A",    "D_L",  "tau_max", "thrusters"};
+  for (const auto* list : {&kAddedMass, &kLinearDamping, &kQuadraticDamping})
+    allowed.insert(allowed.end(), list->begin(), list->end());
+  allowed.insert(allowed.end(), kInertia.begin(), kInertia.end());
+  check_keys(w, root, allowed);
+
+  VehicleParameters p;
+  p.name = root["name"] ? text_value(w.child("name"), root["name"])
+                        : std::filesystem::path(origin).stem().string();
+  p.source = root["source"] ? text_value(w.child("source"), root["source"]) : "";
+  p.dofs = root["dofs"] ? dof_set(w.child("dofs"), root["dofs"])
+                        : (mentions_roll(root) ? DofSet::all() : DofSet::paper());
+  const DofSet dofs = p.dofs;
+  const std::string for_dofs = fmt::format("for the DOF set [{}]", dof_list(dofs));
+
+  const auto required = [&](const std::string& k, const Check& ok, const std::string& expected) {
+    if (!root[k]) fail_missing(w, root, k, expected + " " + kSee);
+    return checked_number(w.child(k), root[k], ok, expected);
+  };
+  const auto optional = [&](const std::string& k, const Check& ok, const std::string& expected) {
+    return root[k] ? checked_number(w.child(k), root[k], ok, expected) : 0.0;
+  };
+  p.m = required("m", kPositive, "a positive mass in kg");
+  p.W = required("W", kNonNegative, "a weight >= 0 in N");
+  p.B = required("B", kNonNegative, "a buoyancy >= 0 in N");
+  if (root["r_G"]) p.r_G = vec3(w.child("r_G"), root["r_G"]);
+  if (root["r_B"] && root["z_B"])
+    fail(w.child("z_B"), root["z_B"], "either r_B [x, y, z] or z_B (the older form), not both");
+  if (root["r_B"]) p.r_B = vec3(w.child("r_B"), root["r_B"]);
+  if (root["z_B"]) p.r_B = Vec3(0, 0, number(w.child("z_B"), root["z_B"]));
+
+  // Inertia about the origin: a matrix, or the moments (and optional products) of inertia.
+  if (root["inertia"]) {
+    for (const char* k : {"I_x", "I_y", "I_z", "I_xy", "I_xz", "I_yz"})
+      if (root[k])
+        fail(w.child(k), root[k], "either the inertia matrix or I_x, I_y, I_z, not both");
+    p.I_o = matrix<3>(w.child("inertia"), root["inertia"], "kg m^2, about the body origin");
+  } else {
+    for (int i = 0; i < 3; ++i) {
+      const std::string k = kInertia[static_cast<size_t>(i)];
+      p.I_o(i, i) =
+          dofs.contains(kPhi + i)
+              ? required(k, kPositive, "a positive moment of inertia in kg m^2 " + for_dofs)
+              : optional(k, kPositive, "a positive moment of inertia in kg m^2");
+    }
+    // Fossen's I_o = [I_x -I_xy -I_xz; -I_xy I_y -I_yz; -I_xz -I_yz I_z]
+    const double ixy = optional("I_xy", kAny, "a number"), ixz = optional("I_xz", kAny, "a number"),
+                 iyz = optional("I_yz", kAny, "a number");
+    p.I_o(0, 1) = p.I_o(1, 0) = -ixy;
+    p.I_o(0, 2) = p.I_o(2, 0) = -ixz;
+    p.I_o(1, 2) = p.I_o(2, 1) = -iyz;
+  }
+
+  // Added mass and linear damping: a full matrix, or the diagonal derivatives.
+  const Check non_positive = [](double v) { return v <= 0; };
+  const std::string derivative = "a damping derivative <= 0 (Fossen's sign convention)";
+  const auto diagonal_or_matrix =
+      [&](const char* matrix_key, const std::array<const char*, kMaxDofs>& keys, const Check& ok,
+          const std::string& expected, const std::string& unit) {
+        Mat6 out = Mat6::Zero();
+        if (root[matrix_key]) {
+          for (const char* k : keys)
+            if (root[k])
+              fail(w.child(k), root[k],
+                   fmt::format("either the matrix {} or the derivatives {}, ..., not both",
+                               matrix_key, keys[0]));
+          out = matrix<6>(w.child(matrix_key), root[matrix_key], unit);
+          if (!out.isApprox(out.transpose(), 1e-9) && std::string(matrix_key) == "M_A")
+            fail(w.child(matrix_key), root[matrix_key], "a symmetric matrix");
+          return out;
+        }
+        for (int i = 0; i < kMaxDofs; ++i) {
+          const std::string k = keys[static_cast<size_t>(i)];
+          out(i, i) = -(dofs.contains(i) ? required(k, ok, expected + " " + for_dofs)
+                                         : optional(k, ok, expected));
+        }
+        return out;
+      };
+  p.M_A = diagonal_or_matrix("M_A", kAddedMass, kAny, "an added-mass derivative (usually <= 0)",
+                             "Fossen's M_A: kg, kg m, kg m^2");
+  p.D_L = diagonal_or_matrix("D_L", kLinearDamping, non_positive, derivative,
+                             "Fossen's D: N s/m, N s, N m s/rad");
+  for (int i = 0; i < kMaxDofs; ++i) {
+    const std::string k = kQuadraticDamping[static_cast<size_t>(i)];
+    p.D_quadratic[i] = -(dofs.contains(i) ? required(k, non_positive, derivative + " " + for_dofs)
+                                          : optional(k, non_positive, derivative));
+  }
+
+  if (root["tau_max"]) {
+    Vec6 limits = dof_vector(w.child("tau_max"), root["tau_max"], dofs, kPositive,
+                             "positive limits (N, N m)");
+    for (int i = 0; i < kMaxDofs; ++i)
+      if (!dofs.contains(i)) limits[i] = std::numeric_limits<double>::infinity();
+    p.tau_max = limits;
+  }
+  p.thrusters = plant_yaml::thrusters(w.child("thrusters"), root["thrusters"]);
+
+  // M must be symmetric positive definite and the damping dissipative, on the DOF set.
+  const VehicleModel model(p);
+  const Mat6 M_full = model.M_RB() + p.M_A;
+  if (const double low = smallest_eigenvalue(M_full, dofs); low <= 0) {
+    std::string key = root["M_A"] ? "M_A" : "m";
+    for (int i : dofs)
+      if (M_full(i, i) <= 0 && !root["M_A"]) key = kAddedMass[static_cast<size_t>(i)];
+    fail(w.child(key), root[key],
+         fmt::format("parameters that keep M = M_RB + M_A positive definite {} (its smallest "
+                     "eigenvalue is {:.6g})",
+                     for_dofs, low));
+  }
+  if (const double low = smallest_eigenvalue(p.D_L, dofs); low < -1e-12 * (1 + p.D_L.norm())) {
+    const std::string key = root["D_L"] ? "D_L" : "X_u";
+    fail(w.child(key), root[key],
+         fmt::format("a dissipative linear damping (D_L + D_L^T positive semi-definite {}; its "
+                     "smallest eigenvalue is {:.6g})",
+                     for_dofs, low));
+  }
+  return p;
+}
+
+}  // namespace uuvtrack

@@ -1,0 +1,114 @@
+#include "io/yaml_reading.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "uuvtrack/core/input_error.h"
+#include "uuvtrack/core/signal.h"
+
+namespace uuvtrack::yaml_reading {
+
+Where Where::child(const std::string& name) const {
+  return {file, key.empty() ? name : key + "." + name, lines};
+}
+
+Where Where::index(size_t i) const { return {file, fmt::format("{}[{}]", key, i), lines}; }
+
+std::string location(const Where& w, const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  if (w.lines && mark.line >= 0) return fmt::format("{}:{}", w.file, mark.line + 1);
+  return w.file;
+}
+
+/// The node's value as the user wrote it, shortened.
+std::string shown(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "(nothing)";
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  std::string text = YAML::Dump(node);
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  if (text.size() > 60) text = text.substr(0, 57) + "...";
+  return node.IsSequence() ? "a list " + text : "a map " + text;
+}
+
+[[noreturn]] void fail(const Where& w, const YAML::Node& node, const std::string& expected) {
+  throw InputError(fmt::format("{}: key '{}': value {}: expected {}", location(w, node), w.key,
+                               shown(node), expected));
+}
+
+[[noreturn]] void fail_missing(const Where& parent, const YAML::Node& parent_node,
+                               const std::string& name, const std::string& expected) {
+  const Where w = parent.child(name);
+  throw InputError(fmt::format("{}: key '{}' is missing: expected {}",
+                               location(parent, parent_node), w.key, expected));
+}
+
+void require_map(const Where& w, const YAML::Node& node) {
+  if (!node.IsMap()) fail(w, node, "a map of keys");
+}
+
+/// A map key, which must be a plain name (not a list or a map).
+std::string key_name(const Where& w, const YAML::Node& key) {
+  if (!key.IsScalar())
+    throw InputError(fmt::format("{}: under '{}': key {}: expected a plain name", location(w, key),
+                                 w.key.empty() ? "(top level)" : w.key, shown(key)));
+  return key.Scalar();
+}
+
+/// A text value (a scalar; numbers are taken as written).
+std::string text_value(const Where& w, const YAML::Node& node) {
+  if (!node.IsScalar()) fail(w, node, "a text");
+  return node.Scalar();
+}
+
+/// Rejects keys outside `allowed` (typos must not be silently ignored).
+void check_keys(const Where& w, const YAML::Node& node, const std::vector<std::string>& allowed) {
+  require_map(w, node);
+  for (const auto& item : node) {
+    const std::string key = item.first.IsScalar() ? item.first.Scalar() : shown(item.first);
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string list;
+      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw InputError(fmt::format("{}: unknown key '{}': expected one of: {}",
+                                   location(w, item.first), w.child(key).key, list));
+    }
+  }
+}
+
+/// A finite number, written as a number or a constant expression such as "0.2*pi".
+double number(const Where& w, const YAML::Node& node) {
+  if (!node.IsScalar()) fail(w, node, "a number");
+  const std::string& written = node.Scalar();
+  double value = 0;
+  try {
+    value = node.as<double>();
+  } catch (const YAML::Exception&) {
+    // A literal beyond the double range (1e999) is a number, just not a finite one.
+    char* end = nullptr;
+    const double literal = std::strtod(written.c_str(), &end);
+    if (end != written.c_str() && *end == '\0' && !std::isfinite(literal))
+      fail(w, node, "a finite number");
+    try {
+      value = evaluate_constant(written);
+    } catch (const std::invalid_argument&) {
+      fail(w, node, "a number (or a constant expression such as 0.2*pi)");
+    }
+  }
+  if (!std::isfinite(value)) fail(w, node, "a finite number");
+  return value;
+}
+
+const Check kAny = [](double) { return true; };
+const Check kPositive = [](double v) { return v > 0; };
+const Check kNonNegative = [](double v) { return v >= 0; };
+
+double checked_number(const Where& w, const YAML::Node& node, const Check& ok,
+                      const std::string& expected) {
+  const double v = number(w, node);
+  if (!ok(v)) fail(w, node, expected);
+  return v;
+}
+
+}  // namespace uuvtrack::yaml_reading

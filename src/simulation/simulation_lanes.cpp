@@ -1,0 +1,132 @@
+#include "simulation/simulation_lanes.h"
+
+#include <map>
+
+#include "simulation/lane_moves.h"
+#include "simulation/ntsmc_lanes.h"
+#include "simulation/oscillator_lanes.h"
+#include "uuvtrack/simulation/plant_lanes.h"
+#include "simulation/tracking_error_lanes.h"
+#include "model/vehicle_rhs.h"
+#include "simulation/loop_times.h"
+
+namespace uuvtrack {
+
+namespace {
+
+/// Steps a group of at most kRunLanes runs of one plant step h until all have ended.
+void run_group(const std::vector<Simulation*>& group, double h) {
+  PlantLanes lanes;
+  bool active[kRunLanes] = {};
+  const int n = static_cast<int>(group.size());
+  std::vector<Controller*> controllers;
+  bool same_period = true;
+  for (int l = 0; l < kRunLanes; ++l) {
+    Simulation* s = group[static_cast<size_t>(l < n ? l : 0)];
+    lanes.set_vehicle(l, s->plant());  // a spare lane computes a copy of lane 0
+    active[l] = l < n && !s->finished();
+    if (l < n) controllers.push_back(&s->controller());
+    same_period = same_period && s->control_period_s() == group[0]->control_period_s();
+  }
+  // The tracking errors in lanes when the controllers' models are all of the paper's kind.
+  std::vector<const VehicleModel*> models;
+  for (int l = 0; l < n; ++l) models.push_back(&group[static_cast<size_t>(l)]->nominal());
+  const bool errors_in_lanes = TrackingErrorLanes::can_share(models);
+  TrackingErrorLanes errors;
+  if (errors_in_lanes)
+    for (int l = 0; l < kRunLanes; ++l)
+      errors.set_model(l, *models[static_cast<size_t>(l < n ? l : 0)]);
+  // The controllers' laws in lanes too when they are all NTSMC's of one kind.
+  const bool law_in_lanes = same_period && errors_in_lanes && NtsmcLanes::can_share(controllers);
+  NtsmcLanes law;
+  if (law_in_lanes)
+    for (int l = 0; l < kRunLanes; ++l) {
+      const size_t i = static_cast<size_t>(l < n ? l : 0);
+      law.set_controller(l, static_cast<NtsmcController*>(controllers[i]), *models[i]);
+    }
+  const double period_s = group[0]->control_period_s();
+  // The disturbances in lanes when they come from the same oscillators with the same terms.
+  std::vector<const OscillatorDisturbance*> disturbances;
+  for (int l = 0; l < n; ++l)
+    if (const OscillatorDisturbance* d = group[static_cast<size_t>(l)]->disturbance_oscillators())
+      disturbances.push_back(d);
+  const bool disturbance_in_lanes = same_period && disturbances.size() == static_cast<size_t>(n) &&
+                                    OscillatorLanes::can_share(disturbances);
+  OscillatorLanes oscillators;
+  if (disturbance_in_lanes)
+    for (int l = 0; l < kRunLanes; ++l)
+      oscillators.set_disturbance(l, *disturbances[l < n ? l : 0]);
+  Vec6 delta_mid[kRunLanes], delta_end[kRunLanes];
+  ControlPeriod period[kRunLanes];
+  PlantStepInputs in[kRunLanes];
+  Vec12 x_next[kRunLanes];
+  const auto each_active = [&](auto&& f) {
+    for (int l = 0; l < kRunLanes; ++l)
+      if (active[l]) f(*group[static_cast<size_t>(l)], period[l]);
+  };
+  for (;;) {
+    const int first = lane_moves::first_active(active);
+    if (first < 0) return;
+    each_active([&](Simulation& s, ControlPeriod& p) { s.begin_control(p, errors_in_lanes); });
+    if (errors_in_lanes) errors.compute(period, active);
+    if (law_in_lanes)
+      law.compute(period, active);
+    else
+      each_active([](Simulation& s, ControlPeriod& p) { p.tau_cmd = s.controller().compute(p.e); });
+    each_active([](Simulation& s, ControlPeriod& p) { s.actuate(p); });
+    if (law_in_lanes)
+      law.applied(period, active, period_s);
+    else
+      each_active([](Simulation& s, ControlPeriod& p) {
+        s.controller().applied(p.e, p.tau, s.control_period_s());
+      });
+    // The plant step's delta at its middle and end: in lanes when every active run is at the
+    // same instant (runs in lanes step together from their start), else by each run.
+    bool deltas_given = disturbance_in_lanes;
+    const long k = group[static_cast<size_t>(first)]->control_step();
+    for (int l = 0; l < kRunLanes; ++l)
+      deltas_given =
+          deltas_given && (!active[l] || group[static_cast<size_t>(l)]->control_step() == k);
+    if (deltas_given) {
+      const detail::PlantStepTimes times = detail::plant_step_times(k, 0, 1, period_s, h);
+      oscillators.at(static_cast<size_t>(2 * k + 1), times.mid, active, delta_mid);
+      oscillators.at(static_cast<size_t>(2 * k + 2), times.end, active, delta_end);
+      for (int l = 0; l < kRunLanes; ++l)
+        in[l].delta_mid = delta_mid[l], in[l].delta_end = delta_end[l];
+    }
+    for (int l = 0; l < kRunLanes; ++l)
+      if (active[l])
+        group[static_cast<size_t>(l)]->begin_plant_step(period[l], in[l], deltas_given);
+    // An ended run's lane computes a copy of the first active one's: its own inputs may not
+    // be finite.
+    const PlantStepInputs* lane_inputs[kRunLanes];
+    for (int l = 0; l < kRunLanes; ++l) lane_inputs[l] = &in[active[l] ? l : first];
+    lanes.rk4_step(lane_inputs, h, x_next);
+    for (int l = 0; l < kRunLanes; ++l)
+      if (active[l]) active[l] = group[static_cast<size_t>(l)]->end_period(x_next[l]);
+  }
+}
+
+}  // namespace
+
+void run_in_lanes(const std::vector<Simulation*>& runs) {
+  std::map<double, std::vector<Simulation*>> by_step;  // runs in lanes, by plant step
+  for (Simulation* s : runs) {
+    if (s->finished()) continue;
+    if (!s->plant_steps_in_lanes()) {
+      while (s->step()) {
+      }
+      continue;
+    }
+    std::vector<Simulation*>& waiting = by_step[s->plant_step_s()];
+    waiting.push_back(s);
+    if (waiting.size() == static_cast<size_t>(kRunLanes)) {
+      run_group(waiting, s->plant_step_s());
+      waiting.clear();
+    }
+  }
+  for (const auto& [h, waiting] : by_step)
+    if (!waiting.empty()) run_group(waiting, h);
+}
+
+}  // namespace uuvtrack

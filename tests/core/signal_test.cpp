@@ -1,0 +1,102 @@
+// Signals: the term vocabulary, expressions, step windows and their descriptions.
+
+#include "uuvtrack/core/signal.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstring>
+#include <numbers>
+#include <vector>
+
+#include "uuvtrack/paper/builtin.h"
+
+namespace uuvtrack {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+TEST(Signal, VocabularyTermsEvaluateAsWritten) {
+  const SignalTerm c = cos_term(0.3, 0.2 * pi, -pi / 3, "0.3", "0.2*pi", "-pi/3");
+  const SignalTerm c2 = cos2_term(30, 0.1 * pi, 0, "30", "0.1*pi", "0");
+  for (double t : {0.0, 1.7, 12.25, 59.9}) {
+    // to rounding: a periodic term is cos(w t) cos(phi) - sin(w t) sin(phi) (shifted_cos),
+    // which does not round w t + phi; at phi = 0 exactly cos(w t)
+    EXPECT_NEAR(c(t), 0.3 * std::cos(0.2 * pi * t - pi / 3), 1e-15);
+    EXPECT_DOUBLE_EQ(c2(t), 30 * std::pow(std::cos(0.1 * pi * t), 2));
+  }
+  EXPECT_EQ(c.text, "0.3*cos(0.2*pi*t - pi/3)");
+  EXPECT_EQ(c2.text, "30*cos^2(0.1*pi*t)");
+}
+
+TEST(Signal, ExpressionsAgreeWithTheVocabulary) {
+  const SignalTerm e = expression_term("0.3*cos(0.2*pi*t - pi/3)");
+  const SignalTerm c = cos_term(0.3, 0.2 * pi, -pi / 3, "0.3", "0.2*pi", "-pi/3");
+  for (double t = 0; t < 10; t += 0.77) EXPECT_NEAR(e(t), c(t), 1e-15);
+  EXPECT_THROW(expression_term("0.3*cos(0.2*pi*t"), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(evaluate_constant("-pi/3"), -pi / 3);
+  EXPECT_THROW(evaluate_constant("2*t"), std::invalid_argument);  // no t in a constant
+}
+
+TEST(Signal, VectorSignalSumsTermsPerDof) {
+  const Signal s({constant_term(50, "50"), cos_term(1, 2, 0, "1", "2", "0")});
+  const VectorSignal v(
+      {s, Signal{}, Signal{}, Signal{}, Signal({cos2_term(2, 2, 0, "2", "2", "0")}), Signal{}});
+  const Vec6 at = v(0.4);
+  EXPECT_DOUBLE_EQ(at[0], 50 + std::cos(0.8));
+  EXPECT_DOUBLE_EQ(at[1], 0.0);
+  EXPECT_DOUBLE_EQ(at[4], 2 * std::cos(0.8) * std::cos(0.8));
+  EXPECT_EQ(v.describe()[0], "50 + 1*cos(2*t)");
+  EXPECT_EQ(v.describe()[1], "0");
+}
+
+TEST(Signal, VectorSignalGivesEachComponentsOwnSumBitForBit) {
+  // Frequencies shared within and across DOF, more distinct ones (20) than the evaluation holds
+  // at once (16), constants and an expression between them: each component must be exactly
+  // what its Signal sums term by term, in a copy of the vector signal too.
+  std::array<Signal, kMaxDofs> c;
+  for (int i = 0; i < kMaxDofs; ++i) {
+    std::vector<SignalTerm> terms;
+    terms.push_back(constant_term(0.5 * i, "c"));
+    for (int k = 0; k < 5; ++k) {
+      const double w = 0.1 * pi * (1 + (3 * i + k) % 20);  // 20 distinct, shared across DOF
+      const double phi = -0.3 * k + 0.1 * i;
+      terms.push_back(k % 2 ? cos2_term(1.5 + k, w, phi, "a", "w", "phi")
+                            : cos_term(0.7 - k, w, phi, "a", "w", "phi"));
+    }
+    if (i == 2) terms.push_back(expression_term("sqrt(t + 1)"));
+    c[static_cast<size_t>(i)] = Signal(terms);
+  }
+  const VectorSignal v(c);
+  const VectorSignal copy = v;
+  for (double t : {0.0, 0.37, 12.5, 59.999}) {
+    const Vec6 at = v(t), again = copy(t);
+    for (int i = 0; i < kMaxDofs; ++i) {
+      const double own = c[static_cast<size_t>(i)](t);
+      EXPECT_EQ(std::memcmp(&at[i], &own, sizeof own), 0) << "DOF " << i << ", t = " << t;
+      EXPECT_EQ(std::memcmp(&again[i], &own, sizeof own), 0) << "DOF " << i << ", t = " << t;
+    }
+  }
+  EXPECT_EQ(v.describe(), copy.describe());
+}
+
+TEST(Signal, StepWindowsAreHalfOpen) {
+  Disturbance d;
+  d.steps.push_back({30.0, 40.0, Vec6::Constant(5.0)});
+  EXPECT_DOUBLE_EQ(d(29.999)[0], 0.0);
+  EXPECT_DOUBLE_EQ(d(30.0)[0], 5.0);
+  EXPECT_DOUBLE_EQ(d(39.999)[4], 5.0);
+  EXPECT_DOUBLE_EQ(d(40.0)[4], 0.0);
+}
+
+TEST(Signal, ThePapersScenarioReadsAsThePaperWritesIt) {
+  const Scenario s = builtin_paper_scenario(2);
+  EXPECT_EQ(s.reference.tau_d.describe()[0], "50");
+  EXPECT_EQ(s.reference.tau_d.describe()[kTheta], "-12*cos^2(0.1*pi*t)");
+  EXPECT_EQ(s.disturbance.delta.describe()[2], "0.6*cos(0.6*pi*t - pi/6)");
+  ASSERT_EQ(s.disturbance.steps.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.disturbance(35.0)[kTheta], 5.0 + 0.2 * std::cos(0.2 * pi * 35.0 - pi / 2));
+}
+
+}  // namespace
+}  // namespace uuvtrack

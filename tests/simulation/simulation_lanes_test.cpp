@@ -1,0 +1,331 @@
+// Runs stepped together with their plants in vector lanes (simulation_lanes.h) must give, run
+// by run, exactly what each gives alone: every metric, the status, the divergence and every
+// logged row, bit for bit.
+
+#include "simulation/simulation_lanes.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "support/test_support.h"
+#include "uuvtrack/paper/builtin.h"
+#include "simulation/ntsmc_lanes.h"
+#include "uuvtrack/simulation/shared_inputs.h"
+
+namespace uuvtrack {
+namespace {
+
+template <typename T>
+bool same_bits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+bool same_vector(const Vec6& a, const Vec6& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * 6) == 0;
+}
+
+/// What differs between two results of one run, or "".
+std::string difference(const RunResult& a, const RunResult& b) {
+  if (a.status != b.status) return "status";
+  if (!same_bits(a.diverged_at_s, b.diverged_at_s)) return "diverged_at_s";
+  if (a.divergence_cause != b.divergence_cause) return "divergence_cause";
+  const Metrics &m = a.metrics, &n = b.metrics;
+  const std::pair<const char*, std::pair<const Vec6*, const Vec6*>> vectors[] = {
+      {"IAE", {&m.IAE, &n.IAE}},
+      {"ITAE", {&m.ITAE, &n.ITAE}},
+      {"ISE", {&m.ISE, &n.ISE}},
+      {"RMS_error", {&m.RMS_error, &n.RMS_error}},
+      {"max_abs_error_after_settling",
+       {&m.max_abs_error_after_settling, &n.max_abs_error_after_settling}},
+      {"control_effort", {&m.control_effort, &n.control_effort}},
+      {"tau_total_variation", {&m.tau_total_variation, &n.tau_total_variation}},
+      {"max_abs_tau", {&m.max_abs_tau, &n.max_abs_tau}},
+      {"fraction_at_limit", {&m.fraction_at_limit, &n.fraction_at_limit}}};
+  for (const auto& [name, v] : vectors)
+    if (!same_vector(*v.first, *v.second)) return name;
+  if (m.fdo_rms_error.has_value() != n.fdo_rms_error.has_value() ||
+      (m.fdo_rms_error && !same_vector(*m.fdo_rms_error, *n.fdo_rms_error)))
+    return "fdo_rms_error";
+  if (!same_bits(m.duration_s, n.duration_s)) return "duration_s";
+  if (a.log.size() != b.log.size()) return "log size";
+  for (size_t i = 0; i < a.log.size(); ++i) {
+    const LogRow &r = a.log[i], &s = b.log[i];
+    if (!same_bits(r.t, s.t) || !same_vector(r.eta, s.eta) || !same_vector(r.nu, s.nu) ||
+        !same_vector(r.eta_d, s.eta_d) || !same_vector(r.tau, s.tau) ||
+        !same_vector(r.delta, s.delta) || !same_vector(r.s, s.s) ||
+        (!std::isnan(r.z1[0]) && !same_vector(r.z1, s.z1)))
+      return "log row " + std::to_string(i);
+  }
+  return "";
+}
+
+/// Condition `c`'s scenario over `horizon` seconds, its plant's constants scaled by factors
+/// in [0.8, 1.2] (the controllers keep the paper's model: mismatch).
+Scenario varied_scenario(int c, double horizon, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> f(0.8, 1.2);
+  Scenario s = builtin_paper_scenario(c);
+  s.simulation.horizon_s = horizon;
+  s.vehicle.m *= f(rng);
+  s.vehicle.I_o *= f(rng);
+  for (int i = 0; i < 6; ++i) {
+    s.vehicle.M_A(i, i) *= f(rng);
+    s.vehicle.D_L(i, i) *= f(rng);
+  }
+  return s;
+}
+
+struct Case {
+  Scenario scenario;
+  std::string controller;
+  SharedInputs shared;
+};
+
+RunResult alone(const Case& c) {
+  Simulation sim(c.scenario, *c.scenario.find_controller(c.controller), 3, c.shared);
+  while (sim.step()) {
+  }
+  return sim.take_result();
+}
+
+void expect_lanes_give_alone_bits(const std::vector<Case>& cases, int expected_in_lanes) {
+  std::vector<std::unique_ptr<Simulation>> sims;
+  std::vector<Simulation*> runs;
+  int in_lanes = 0;
+  for (const Case& c : cases) {
+    sims.push_back(std::make_unique<Simulation>(
+        c.scenario, *c.scenario.find_controller(c.controller), 3, c.shared));
+    runs.push_back(sims.back().get());
+    in_lanes += sims.back()->plant_steps_in_lanes();
+  }
+  EXPECT_EQ(in_lanes, expected_in_lanes);
+  run_in_lanes(runs);
+  for (size_t i = 0; i < cases.size(); ++i) {
+    ASSERT_TRUE(sims[i]->finished()) << "run " << i;
+    const RunResult together = sims[i]->take_result();
+    const RunResult own = alone(cases[i]);
+    EXPECT_EQ(difference(together, own), "") << "run " << i << " (" << cases[i].controller << ")";
+    EXPECT_GT(own.metrics.IAE[0], 0.0);
+  }
+}
+
+TEST(SimulationLanes, RunsInLanesGiveTheBitsTheyGiveAlone) {
+  // Six runs of varied plants and the three controllers: a group of four and one of two, the
+  // reference integrated by each run or shared, the disturbance computed or from oscillators.
+  std::mt19937_64 rng(7);
+  std::vector<Case> cases;
+  const char* controllers[] = {"fdo-ntsmc", "ntsmc", "bsmc"};
+  for (int i = 0; i < 6; ++i) {
+    Scenario s = varied_scenario(1, 4.0, rng);
+    SharedInputs shared;
+    if (i % 2 == 1) {
+      shared = make_shared_inputs(s);
+      shared.disturbance = nullptr;
+      shared.oscillators = make_shared_oscillators(s);
+    }
+    cases.push_back({s, controllers[i % 3], shared});
+  }
+  expect_lanes_give_alone_bits(cases, 6);
+}
+
+/// The scenario with `controller`'s NTSMC (and FDO) gains scaled by factors in [0.8, 1.2].
+Scenario with_varied_gains(Scenario s, const std::string& controller, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> f(0.8, 1.2);
+  for (ControllerConfig& c : s.controllers) {
+    if (c.name != controller) continue;
+    for (const char* key : {"k", "alpha", "kappa"})
+      c.gains.set("ntsmc", key, c.gains.at("ntsmc", key) * f(rng));
+    if (c.type == "fdo-ntsmc")
+      for (const char* key : {"beta1", "L"}) c.gains.set("fdo", key, c.gains.at("fdo", key) * f(rng));
+  }
+  return s;
+}
+
+TEST(SimulationLanes, NtsmcLawsInLanesGiveTheBitsTheyGiveAlone) {
+  // Four FDO-NTSMC runs of varied plants and gains share the law's lanes (and the observer's),
+  // two of them ending early; then four NTSMC runs of condition 2, one of which diverges.
+  std::mt19937_64 rng(11);
+  std::vector<Case> with_fdo;
+  for (int i = 0; i < 4; ++i) {
+    Scenario s = with_varied_gains(varied_scenario(1 + i % 2, i < 2 ? 1.5 : 3.0, rng),
+                                   "fdo-ntsmc", rng);
+    with_fdo.push_back({s, "fdo-ntsmc", i == 3 ? make_shared_inputs(s) : SharedInputs{}});
+  }
+  expect_lanes_give_alone_bits(with_fdo, 4);
+  std::vector<Case> without;
+  for (int i = 0; i < 4; ++i) {
+    Scenario s = i == 0 ? builtin_paper_scenario(2) : varied_scenario(2, 36.0, rng);
+    s.simulation.horizon_s = 36.0;
+    without.push_back({with_varied_gains(s, "ntsmc", rng), "ntsmc", {}});
+  }
+  expect_lanes_give_alone_bits(without, 4);
+  EXPECT_EQ(alone(without[0]).status, RunStatus::Diverged);  // the case tests what it says
+}
+
+/// The disturbance with each periodic term's amplitude scaled by a factor in [0.8, 1.2] and
+/// its phase drawn in [-pi, pi] rad (the frequencies kept, as a study varies them).
+void vary_disturbance(Scenario& s, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> f(0.8, 1.2), phase(-M_PI, M_PI);
+  std::array<Signal, kMaxDofs> components;
+  for (int i = 0; i < kMaxDofs; ++i) {
+    std::vector<SignalTerm> terms = s.disturbance.delta[i].terms();
+    for (SignalTerm& t : terms) {
+      if (t.kind == SignalTerm::Kind::Cos) t = cos_term(t.a * f(rng), t.w, phase(rng), "", "", "");
+      if (t.kind == SignalTerm::Kind::Cos2) t = cos2_term(t.a * f(rng), t.w, phase(rng), "", "", "");
+    }
+    components[static_cast<size_t>(i)] = Signal(terms);
+  }
+  s.disturbance.delta = VectorSignal(components);
+}
+
+TEST(SimulationLanes, OscillatorDisturbancesInLanesGiveTheBitsTheyGiveAlone) {
+  // Four FDO-NTSMC runs of condition 1 whose disturbances differ in amplitudes and phases and
+  // share the oscillators (so one horizon), one of them with a step window added.
+  std::mt19937_64 rng(13);
+  Scenario base = builtin_paper_scenario(1);
+  base.simulation.horizon_s = 2.5;
+  const auto oscillators = make_shared_oscillators(base);
+  ASSERT_NE(oscillators, nullptr);
+  std::vector<Case> cases;
+  for (int i = 0; i < 4; ++i) {
+    Scenario s = base;
+    vary_disturbance(s, rng);
+    if (i == 2) s.disturbance.steps.push_back({0.5, 1.5, Vec6(0.3, -0.2, 0.1, 0, 0.05, -0.04)});
+    SharedInputs shared;
+    shared.oscillators = oscillators;
+    cases.push_back({s, "fdo-ntsmc", shared});
+  }
+  expect_lanes_give_alone_bits(cases, 4);
+}
+
+TEST(SimulationLanes, OnlyNtsmcLawsOfOneKindShareLanes) {
+  const Scenario s = builtin_paper_scenario(1);
+  const auto make = [&](const char* name) { return make_controller(*s.find_controller(name)); };
+  const std::unique_ptr<Controller> a = make("fdo-ntsmc"), b = make("fdo-ntsmc"), c = make("ntsmc"),
+                                    d = make("ntsmc"), e = make("bsmc");
+  EXPECT_TRUE(NtsmcLanes::can_share({a.get(), b.get()}));
+  EXPECT_TRUE(NtsmcLanes::can_share({c.get(), d.get()}));
+  EXPECT_FALSE(NtsmcLanes::can_share({a.get(), c.get()}));  // with and without an observer
+  EXPECT_FALSE(NtsmcLanes::can_share({c.get(), e.get()}));
+  EXPECT_FALSE(NtsmcLanes::can_share({}));
+  EXPECT_FALSE(NtsmcLanes::can_share({a.get(), b.get(), a.get(), b.get(), a.get()}));  // > 4
+}
+
+TEST(SimulationLanes, ARunThatDivergesOrEndsEarlyLeavesTheOthersUntouched) {
+  // Condition 2's NTSMC diverges at about 34 s; beside it, runs of 2 s and of 36 s.
+  std::mt19937_64 rng(8);
+  Scenario diverging = builtin_paper_scenario(2);
+  diverging.simulation.horizon_s = 36.0;
+  std::vector<Case> cases = {{varied_scenario(1, 2.0, rng), "fdo-ntsmc", {}},
+                             {diverging, "ntsmc", {}},
+                             {varied_scenario(2, 36.0, rng), "fdo-ntsmc", {}},
+                             {varied_scenario(1, 2.0, rng), "bsmc", {}}};
+  expect_lanes_give_alone_bits(cases, 4);
+  Simulation check(diverging, *diverging.find_controller("ntsmc"));
+  while (check.step()) {
+  }
+  EXPECT_EQ(check.result().status, RunStatus::Diverged);  // the case tests what it says
+}
+
+TEST(SimulationLanes, RunsThatCannotGoInLanesRunAloneAmongThem) {
+  std::mt19937_64 rng(9);
+  Scenario off_centre = varied_scenario(1, 2.0, rng);
+  off_centre.vehicle.r_G = Vec3(0.0, 0.0, 0.02);  // M_RB not diagonal: not the paper's kind
+  Scenario substeps = varied_scenario(1, 2.0, rng);
+  substeps.simulation.control_period_s = 0.002;  // two plant steps per control period
+  std::vector<Case> cases = {{varied_scenario(1, 2.0, rng), "fdo-ntsmc", {}},
+                             {off_centre, "fdo-ntsmc", {}},
+                             {substeps, "ntsmc", {}},
+                             {varied_scenario(1, 2.0, rng), "bsmc", {}}};
+  expect_lanes_give_alone_bits(cases, 2);
+  Simulation alone_only(substeps, *substeps.find_controller("ntsmc"));
+  ControlPeriod p;
+  EXPECT_THROW(alone_only.begin_control(p), std::logic_error);
+  Simulation lanes_run(cases[0].scenario, *cases[0].scenario.find_controller("fdo-ntsmc"));
+  PlantStepInputs in;
+  EXPECT_THROW(lanes_run.end_period(in.x), std::logic_error);  // no plant step begun
+  lanes_run.begin_control(p);
+  p.tau_cmd = lanes_run.controller().compute(p.e);
+  lanes_run.actuate(p);
+  lanes_run.begin_plant_step(p, in);
+  EXPECT_TRUE(lanes_run.end_period(in.x));
+  EXPECT_THROW(lanes_run.end_period(in.x), std::logic_error);  // that plant step has ended
+}
+
+}  // namespace
+}  // namespace uuvtrack
+
+namespace uuvtrack {
+namespace {
+
+TEST(NtsmcLanes, BothBuildsGiveEachControllerItsOwnBits) {
+  // Four runs stepped alone by their own controllers; beside each, a twin controller computed
+  // in lanes on the same tracking errors, in the SSE2 build and in the widest: the forces, the
+  // surfaces and the observer's estimates must be the same bits at every step.
+  for (bool widest : {false, true}) {
+    std::mt19937_64 rng(widest ? 21 : 22);
+    std::vector<Scenario> scenarios;
+    for (int l = 0; l < kRunLanes; ++l)
+      scenarios.push_back(
+          with_varied_gains(varied_scenario(1 + l % 2, 1.0, rng), "fdo-ntsmc", rng));
+    std::vector<std::unique_ptr<Simulation>> sims;
+    std::vector<std::unique_ptr<Controller>> twins;
+    NtsmcLanes lanes;
+    lanes.use_widest(widest);
+    for (int l = 0; l < kRunLanes; ++l) {
+      const ControllerConfig& config = *scenarios[l].find_controller("fdo-ntsmc");
+      sims.push_back(std::make_unique<Simulation>(scenarios[l], config));
+      twins.push_back(make_controller(config));
+      lanes.set_controller(l, static_cast<NtsmcController*>(twins.back().get()),
+                           sims.back()->nominal());
+    }
+    const bool active[kRunLanes] = {true, true, false, true};  // a lane left out is untouched
+    const auto plant_step = [](Simulation& s, const ControlPeriod& p) {
+      PlantStepInputs in;
+      s.begin_plant_step(p, in);
+      s.end_period(s.plant().rk4_step(in.attitude, in.x, in.tau, in.delta_start, in.delta_mid,
+                                      in.delta_end, s.plant_step_s()));
+    };
+    for (int step = 0; step < 300; ++step) {
+      ControlPeriod p[kRunLanes], mine[kRunLanes];
+      for (int l = 0; l < kRunLanes; ++l) {
+        sims[l]->begin_control(p[l]);
+        mine[l] = p[l];
+      }
+      lanes.compute(mine, active);
+      for (int l = 0; l < kRunLanes; ++l) {
+        Simulation& s = *sims[l];
+        p[l].tau_cmd = s.controller().compute(p[l].e);
+        if (active[l]) {
+          ASSERT_TRUE(same_vector(mine[l].tau_cmd, p[l].tau_cmd))
+              << "step " << step << " lane " << l;
+          ASSERT_TRUE(same_vector(twins[l]->s(), s.controller().s())) << "step " << step;
+        }
+        s.actuate(p[l]);
+        s.controller().applied(p[l].e, p[l].tau, s.control_period_s());
+        mine[l].tau = p[l].tau;
+      }
+      lanes.applied(mine, active, sims[0]->control_period_s());
+      for (int l = 0; l < kRunLanes; ++l) {
+        if (active[l]) {
+          ASSERT_TRUE(same_vector(*twins[l]->disturbance_estimate(),
+                                  *sims[l]->controller().disturbance_estimate()))
+              << "step " << step << " lane " << l;
+        }
+        plant_step(*sims[l], p[l]);
+      }
+      EXPECT_TRUE(same_vector(twins[2]->s(), Vec6::Zero()));  // the lane left out never moved
+    }
+    EXPECT_GT(sims[0]->controller().disturbance_estimate()->norm(), 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace uuvtrack
