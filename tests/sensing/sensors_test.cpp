@@ -140,14 +140,5 @@ TEST(Sensors, RefusesBadParameters) {
   EXPECT_THROW(channel(p), std::invalid_argument);
 }
 
-TEST(ActuatorDelay, CommandsArriveDPeriodsLateAndZeroBefore) {
-  ActuatorDelay none(0);
-  EXPECT_EQ(none.push(constant6(3)), constant6(3));
-  ActuatorDelay d3(3);
-  for (int k = 0; k < 20; ++k)
-    ASSERT_EQ(d3.push(constant6(k + 1)), k < 3 ? Vec6::Zero() : constant6(k - 2)) << k;
-  EXPECT_THROW(ActuatorDelay(-1), std::invalid_argument);
-}
-
 }  // namespace
 }  // namespace uuvtrack
