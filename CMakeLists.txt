@@ -117,20 +117,28 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/src/simulation/tracking_error_la
                             COMPILE_OPTIONS -Wno-psabi)
 target_compile_options(uuvtrack PRIVATE ${UUVTRACK_WARNINGS})
 
-add_executable(uuvtrack_cli apps/uuvtrack.cpp apps/progress.cpp apps/figures.cpp
-                            apps/study_command.cpp apps/interrupt.cpp apps/tune_command.cpp
-                            apps/compare_command.cpp)
+set(uuvtrack_cli_sources apps/uuvtrack.cpp apps/progress.cpp apps/figures.cpp
+                         apps/study_command.cpp apps/interrupt.cpp apps/tune_command.cpp
+                         apps/compare_command.cpp)
+add_executable(uuvtrack_cli ${uuvtrack_cli_sources})
 set_target_properties(uuvtrack_cli PROPERTIES OUTPUT_NAME uuvtrack)
 target_link_libraries(uuvtrack_cli PRIVATE uuvtrack fmt::fmt CLI11::CLI11)
 target_compile_options(uuvtrack_cli PRIVATE ${UUVTRACK_WARNINGS})
 target_compile_definitions(uuvtrack_cli PRIVATE
   UUVTRACK_PYTHON_DIR="${CMAKE_SOURCE_DIR}/python")
-# `mpirun -n P uuvtrack study ...` deals a study's run indices across the ranks (docs/studies.md).
-option(UUVTRACK_MPI "Build the CLI with MPI (Debian: libopenmpi-dev openmpi-bin)" OFF)
+# `mpirun -n P uuvtrack-mpi study ...` deals a study's run indices across the ranks
+# (docs/studies.md): the same program built with MPI, beside uuvtrack, on the same library (so
+# that turning it on builds seven more units, not the library again).
+option(UUVTRACK_MPI "Also build uuvtrack-mpi, the program with MPI (Debian: libopenmpi-dev openmpi-bin)"
+       OFF)
 if(UUVTRACK_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
-  target_link_libraries(uuvtrack_cli PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(uuvtrack_cli PRIVATE UUVTRACK_MPI=1)
+  add_executable(uuvtrack_mpi ${uuvtrack_cli_sources})
+  set_target_properties(uuvtrack_mpi PROPERTIES OUTPUT_NAME uuvtrack-mpi)
+  target_link_libraries(uuvtrack_mpi PRIVATE uuvtrack fmt::fmt CLI11::CLI11 MPI::MPI_CXX)
+  target_compile_options(uuvtrack_mpi PRIVATE ${UUVTRACK_WARNINGS})
+  target_compile_definitions(uuvtrack_mpi PRIVATE
+    UUVTRACK_PYTHON_DIR="${CMAKE_SOURCE_DIR}/python" UUVTRACK_MPI=1)
 endif()
 
 # Installing (docs/cmake-package.md): `cmake --install build --prefix P` puts the headers, the
@@ -147,6 +155,9 @@ install(TARGETS uuvtrack EXPORT uuvtrackTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT library
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT library)
 install(TARGETS uuvtrack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)
+if(UUVTRACK_MPI)
+  install(TARGETS uuvtrack_mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)
+endif()
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT library)
 install(EXPORT uuvtrackTargets NAMESPACE uuvtrack:: DESTINATION ${UUVTRACK_INSTALL_CMAKEDIR}
         COMPONENT library)

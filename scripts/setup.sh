@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # Installs what uuvtrack needs (Debian packages only) and builds it in build/. Idempotent:
 # packages already present are not reinstalled, and the build is incremental.
-# Usage: scripts/setup.sh [--with-browser]   (--with-browser adds chromium for the report test)
+# Usage: scripts/setup.sh [--with-browser] [TARGET ...]
+#   --with-browser  adds chromium for the report test
+#   TARGET ...      builds only these CMake targets (e.g. uuvtrack_cli: the program alone, as
+#                   scripts/uuvtrack does); none: everything (library, program, tests,
+#                   benchmarks, examples, Python extension)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
@@ -11,7 +15,10 @@ packages=(build-essential cmake pkg-config git
           libgtest-dev libgmock-dev libbenchmark-dev
           pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest
           libopenmpi-dev openmpi-bin)  # MPI only for the optional -DUUVTRACK_MPI=ON (scripts/test-mpi)
-if [[ "${1:-}" == "--with-browser" ]]; then packages+=(chromium); fi
+targets=()
+for arg in "$@"; do
+  if [[ "$arg" == "--with-browser" ]]; then packages+=(chromium); else targets+=(--target "$arg"); fi
+done
 
 missing=()
 for p in "${packages[@]}"; do
@@ -25,4 +32,4 @@ if ((${#missing[@]})); then
 fi
 
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$root/build" -j"$(nproc)" >&2
+cmake --build "$root/build" -j"$(nproc)" "${targets[@]}" >&2

@@ -4,14 +4,11 @@
 
 namespace uuvtrack {
 
-const std::vector<std::string>& controller_types() {
-  // Rebuilt when a type was registered since the last call.
-  static std::vector<std::string> types;
-  const auto& registry = controller_registry();
-  if (types.size() != registry.size()) {
-    types.clear();
-    for (const ControllerType& t : registry) types.push_back(t.name);
-  }
+std::vector<std::string> controller_types() {
+  // Built at each call: a list kept between calls and rebuilt on a registration was written
+  // by whichever thread called first (a loader's error path in a study's workers: a race).
+  std::vector<std::string> types;
+  for (const ControllerType& t : controller_registry()) types.push_back(t.name);
   return types;
 }
 

@@ -8,6 +8,7 @@
 
 #include "uuvtrack/core/input_error.h"
 #include "uuvtrack/io/scenario_loader.h"
+#include "io/vehicle_loader.h"
 #include "io/yaml_reading.h"
 
 namespace uuvtrack {
@@ -92,6 +93,15 @@ bool is_gain_path(const std::vector<KeyStep>& steps, size_t end) {
                      [](const KeyStep& s) { return s.index < 0; });
 }
 
+/// How many numbers a per-DOF gain holds in the scenario tree `root`: one per DOF of its
+/// vehicle (inlined as a map in a self-contained tree, scenario_tree.h); the paper's five for
+/// a tree without one (the built-in vehicle).
+int gain_list_length(const YAML::Node& root) {
+  const YAML::Node vehicle = root.IsMap() ? root["vehicle"] : YAML::Node();
+  if (!vehicle || !vehicle.IsMap()) return DofSet::paper().size();
+  return vehicle_dof_set(vehicle, "the scenario's vehicle").size();
+}
+
 /// Where a path leads: the node found, or where it stops.
 struct Resolved {
   std::vector<YAML::Node> nodes;  // nodes[i] is reached by steps[0, i); nodes[0] is the root
@@ -143,10 +153,12 @@ Resolved resolve(const YAML::Node& root, const std::vector<KeyStep>& steps, cons
     } else {
       const size_t index = static_cast<size_t>(steps[i].index);
       if (cur.IsScalar() && last && is_gain_path(steps, i)) {
-        if (index >= static_cast<size_t>(kGainListLength))
+        const int length = gain_list_length(root);
+        if (index >= static_cast<size_t>(length))
           fail_path(where, path,
-                    fmt::format("index {} is outside the per-DOF gain '{}' (a list of {})", index,
-                                at, kGainListLength));
+                    fmt::format("index {} is outside the per-DOF gain '{}' (a list of {}, one per "
+                                "DOF of the vehicle)",
+                                index, at, length));
         r.scalar_gain = true;
         r.found = true;
         return r;
@@ -242,7 +254,7 @@ void set_key(YAML::Node root, const std::string& path, const YAML::Node& value,
     YAML::Node section = r.nodes[r.nodes.size() - 2];
     const std::string gain = steps[steps.size() - 2].key;
     YAML::Node list(YAML::NodeType::Sequence);
-    for (int k = 0; k < kGainListLength; ++k) list.push_back(YAML::Clone(r.nodes.back()));
+    for (int k = 0; k < gain_list_length(root); ++k) list.push_back(YAML::Clone(r.nodes.back()));
     list.SetStyle(YAML::EmitterStyle::Flow);
     list[static_cast<size_t>(steps.back().index)] = YAML::Clone(value);
     section[gain] = list;

@@ -109,6 +109,12 @@ Vec6 dof_vector(const Where& w, const YAML::Node& node, DofSet dofs, const Check
   return v;
 }
 
+DofSet vehicle_dof_set(const YAML::Node& root, const std::string& origin) {
+  const Where w{origin, ""};
+  return root["dofs"] ? dof_set(w.child("dofs"), root["dofs"])
+                      : (mentions_roll(root) ? DofSet::all() : DofSet::paper());
+}
+
 VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& origin) {
   const Where w{origin, ""};
   std::vector<std::string> allowed{"name", "source", "dofs", "m",       "W",        "B",
@@ -123,8 +129,7 @@ VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& o
   p.name = root["name"] ? text_value(w.child("name"), root["name"])
                         : std::filesystem::path(origin).stem().string();
   p.source = root["source"] ? text_value(w.child("source"), root["source"]) : "";
-  p.dofs = root["dofs"] ? dof_set(w.child("dofs"), root["dofs"])
-                        : (mentions_roll(root) ? DofSet::all() : DofSet::paper());
+  p.dofs = vehicle_dof_set(root, origin);
   const DofSet dofs = p.dofs;
   const std::string for_dofs = fmt::format("for the DOF set [{}]", dof_list(dofs));
 

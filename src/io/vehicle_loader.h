@@ -15,6 +15,9 @@ namespace uuvtrack {
 /// symmetric positive definite and that the damping is dissipative on the DOF set.
 VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& origin);
 
+/// The DOF set of the vehicle described by `root` (a map): its `dofs:` list, else all six when
+/// it mentions roll, else the paper's five. An InputError for a bad `dofs:` list.
+DofSet vehicle_dof_set(const YAML::Node& root, const std::string& origin);
 /// "x, y, z, theta, psi" for messages.
 std::string dof_list(DofSet dofs, bool velocity = false);
 

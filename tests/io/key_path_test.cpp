@@ -82,7 +82,7 @@ TEST(KeyPath, ScalarGainExpandsToAList) {
   set_key(t, "controllers.fdo-ntsmc.fdo.L[1]", YAML::Load("12"), "t");
   const YAML::Node L = t["controllers"]["fdo-ntsmc"]["fdo"]["L"];
   ASSERT_TRUE(L.IsSequence());
-  ASSERT_EQ(L.size(), static_cast<size_t>(kGainListLength));
+  ASSERT_EQ(L.size(), 5u);  // one per DOF of the paper's vehicle
   const Scenario s = scenario_from_tree(t, "edited");
   const ControllerConfig* c = s.find_controller("fdo-ntsmc");
   ASSERT_NE(c, nullptr);
@@ -90,6 +90,24 @@ TEST(KeyPath, ScalarGainExpandsToAList) {
   EXPECT_EQ(c->gains.at("fdo", "L")[1], 12.0);
   EXPECT_EQ(c->gains.at("fdo", "L")[4], 30.0);
   EXPECT_THROW(set_key(t, "controllers.ntsmc.ntsmc.k[9]", YAML::Load("1"), "t"), InputError);
+}
+
+TEST(KeyPath, ScalarGainOfASixDofVehicleExpandsToSix) {
+  // A per-DOF gain of a 6-DOF vehicle has six elements: L[5] (yaw) was refused as outside "a
+  // list of 5" while the list length was the paper's, fixed.
+  YAML::Node t = scenario_tree_file(fs::path(UUVTRACK_SOURCE_DIR) / "scenarios/bluerov2/helix.yaml");
+  set_key(t, "controllers.fdo-ntsmc.fdo.L[5]", YAML::Load("40"), "t");
+  const YAML::Node L = t["controllers"]["fdo-ntsmc"]["fdo"]["L"];
+  ASSERT_TRUE(L.IsSequence());
+  ASSERT_EQ(L.size(), 6u);
+  const Scenario s = scenario_from_tree(t, "edited");
+  const ControllerConfig* c = s.find_controller("fdo-ntsmc");
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->gains.at("fdo", "L")[5], 40.0);
+  EXPECT_EQ(c->gains.at("fdo", "L")[0], 30.0);
+  const std::string message =
+      error_of([&] { set_key(t, "controllers.ntsmc.ntsmc.k[6]", YAML::Load("1"), "t"); });
+  EXPECT_NE(message.find("a list of 6"), std::string::npos) << message;
 }
 
 TEST(KeyPath, CreatesOnlyLeavesTheLoaderAccepts) {

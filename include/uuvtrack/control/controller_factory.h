@@ -28,7 +28,8 @@ struct ControllerConfig {
 };
 
 /// The registered type names, in the registry's order: "fdo-ntsmc", "ntsmc", "bsmc", ...
-const std::vector<std::string>& controller_types();
+/// A new list at each call: safe to call from any thread that may read the registry.
+std::vector<std::string> controller_types();
 bool is_controller_type(const std::string& type);
 
 /// A config of `type` named `type`, with the registry's default gains, computing with the

@@ -11,7 +11,8 @@
 ///   nearest existing prefix and what that prefix holds.
 /// - A per-DOF gain written as one number (`L: 30`) and addressed with an index
 ///   (`controllers.fdo-ntsmc.fdo.L[1]`) reads as that number, and setting it first expands the
-///   number to the list of kGainListLength copies, then sets the element.
+///   number to a list of one copy per DOF of the scenario's vehicle (its DOF set: the paper's
+///   five, all six, ...), then sets the element.
 /// - Values of `--set` are YAML: `--set initial.eta=[1,2,3,0,0]` sets a list.
 
 #include <yaml-cpp/yaml.h>
@@ -23,10 +24,6 @@
 #include "uuvtrack/core/types.h"
 
 namespace uuvtrack {
-
-/// The length a per-DOF gain written as one number expands to. Version 0.1's five DOF; the
-/// 6-DOF core changes this one line.
-inline constexpr int kGainListLength = 5;  // the paper's DOF set; 6-DOF gains are written as lists
 
 /// One step of a path: a map key, or a list index.
 struct KeyStep {
