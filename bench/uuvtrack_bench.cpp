@@ -13,11 +13,11 @@
 #include <vector>
 
 #include "uuvtrack/paper/builtin.h"
-#include "uuvtrack/simulation/disturbance_oscillators.h"
+#include "simulation/disturbance_oscillators.h"
 #include "core/fractional_powers.h"
-#include "uuvtrack/simulation/plant_lanes.h"
+#include "simulation/plant_lanes.h"
 #include "uuvtrack/io/scenario_loader.h"
-#include "uuvtrack/simulation/shared_inputs.h"
+#include "simulation/shared_input_tables.h"
 #include "uuvtrack/simulation/simulation.h"
 #include "simulation/simulation_lanes.h"
 
@@ -287,10 +287,10 @@ void BM_StudyRunsInLanes(benchmark::State& state) {
   const SharedInputs shared{make_shared_inputs(metrics_only).reference, nullptr,
                             make_shared_oscillators(metrics_only)};
   for (auto _ : state) {
-    std::vector<std::unique_ptr<Simulation>> sims;
-    std::vector<Simulation*> runs;
+    std::vector<std::unique_ptr<SimulationLoop>> sims;
+    std::vector<SimulationLoop*> runs;
     for (int l = 0; l < kRunLanes; ++l) {
-      sims.push_back(std::make_unique<Simulation>(metrics_only, *config, l, shared));
+      sims.push_back(std::make_unique<SimulationLoop>(metrics_only, *config, l, shared));
       runs.push_back(sims.back().get());
     }
     run_in_lanes(runs);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "uuvtrack/core/rk4.h"
+#include "model/paper_plant.h"
 #include "model/vehicle_rhs.h"
 
 namespace uuvtrack {
@@ -90,15 +91,19 @@ VehicleModel::VehicleModel(const VehicleParameters& parameters)
   d_lin_diag_ = D_L_.diagonal();
   for (int i = 0; i < kMaxDofs; ++i) m_inv_diag_[i] = mask_[i] > 0 ? 1.0 / m_diag_[i] : 0.0;
   if (diagonal_) M_inv_ = m_inv_diag_.asDiagonal();
+  auto paper = std::make_shared<PaperPlantCoefficients<double>>();
   for (int i = 0; i < kMaxDofs; ++i) {
-    paper_.m[i] = m_diag_[i];
-    paper_.m_inv[i] = m_inv_diag_[i];
-    paper_.d_lin[i] = d_lin_diag_[i];
-    paper_.d_quad[i] = D_quadratic_[i];
+    paper->m[i] = m_diag_[i];
+    paper->m_inv[i] = m_inv_diag_[i];
+    paper->d_lin[i] = d_lin_diag_[i];
+    paper->d_quad[i] = D_quadratic_[i];
   }
-  paper_.net = p_.W - p_.B;
-  for (int i = 0; i < 3; ++i) paper_.gm[i] = gm_[i];
+  paper->net = p_.W - p_.B;
+  for (int i = 0; i < 3; ++i) paper->gm[i] = gm_[i];
+  paper_ = std::move(paper);
 }
+
+const PaperPlantCoefficients<double>& VehicleModel::paper_coefficients() const { return *paper_; }
 
 Mat6 VehicleModel::M_RB() const {
   Mat6 m;
@@ -215,7 +220,7 @@ Vec12 VehicleModel::state_derivative(const Attitude& a, const Vec6& nu, const Ve
   }
   // The paper's vehicle (diagonal M and D_L, roll held, x y z theta psi): J_times, then
   // M^-1 (tau - (C nu + D nu) - g) + J^-1 delta, in one straight line (paper_plant.h).
-  paper_state_derivative(paper_, pitch_yaw(a), nu.data(), tau.data(), delta.data(), x_dot.data());
+  paper_state_derivative(*paper_, pitch_yaw(a), nu.data(), tau.data(), delta.data(), x_dot.data());
   return x_dot;
 }
 
@@ -237,7 +242,7 @@ Vec6 VehicleModel::Theta(const Attitude& a, const Vec6& nu) const {
 
 Vec6 VehicleModel::paper_theta(const Attitude& a, const Vec6& nu) const {
   double theta[6];
-  uuvtrack::paper_theta(paper_, pitch_yaw(a), nu.data(), theta);
+  uuvtrack::paper_theta(*paper_, pitch_yaw(a), nu.data(), theta);
   return Eigen::Map<const Vec6>(theta);
 }
 

@@ -1,10 +1,10 @@
-#include "uuvtrack/simulation/disturbance_oscillators.h"
+#include "simulation/disturbance_oscillators.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "uuvtrack/simulation/shared_inputs.h"
+#include "simulation/shared_input_tables.h"
 #include "model/vehicle_rhs.h"
 #include "simulation/loop_times.h"
 

@@ -6,8 +6,8 @@
 #include <cstddef>
 #include <cstring>
 
-#include "uuvtrack/model/paper_plant.h"
-#include "uuvtrack/simulation/plant_lanes.h"
+#include "model/paper_plant.h"
+#include "simulation/plant_lanes.h"
 
 namespace uuvtrack::lane_moves {
 

@@ -6,7 +6,7 @@
 #include "core/cpu_features.h"
 #include "core/fractional_powers.h"
 #include "control/laws/ntsmc_law.h"
-#include "uuvtrack/model/paper_plant.h"
+#include "model/paper_plant.h"
 
 namespace uuvtrack {
 

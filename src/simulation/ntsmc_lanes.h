@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "uuvtrack/control/laws/ntsmc.h"
-#include "uuvtrack/simulation/plant_lanes.h"
-#include "uuvtrack/simulation/simulation.h"
+#include "simulation/plant_lanes.h"
+#include "simulation/simulation_loop.h"
 
 namespace uuvtrack {
 

@@ -8,8 +8,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "uuvtrack/simulation/disturbance_oscillators.h"
-#include "uuvtrack/simulation/plant_lanes.h"
+#include "simulation/disturbance_oscillators.h"
+#include "simulation/plant_lanes.h"
 
 namespace uuvtrack {
 

@@ -1,4 +1,4 @@
-#include "uuvtrack/simulation/plant_lanes.h"
+#include "simulation/plant_lanes.h"
 
 #include <cmath>
 #include <cstddef>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "core/cpu_features.h"
-#include "uuvtrack/model/paper_plant.h"
+#include "model/paper_plant.h"
 #include "simulation/lane_moves.h"
 
 namespace uuvtrack {

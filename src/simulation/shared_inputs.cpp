@@ -1,5 +1,7 @@
 #include "uuvtrack/simulation/shared_inputs.h"
 
+#include "simulation/shared_input_tables.h"
+
 #include "uuvtrack/control/tracking_error.h"
 #include "model/vehicle_rhs.h"
 #include "simulation/loop_times.h"

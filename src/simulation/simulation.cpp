@@ -1,4 +1,4 @@
-#include "uuvtrack/simulation/simulation.h"
+#include "simulation/simulation_loop.h"
 
 #include <algorithm>
 #include <chrono>
@@ -27,12 +27,13 @@ const Vec6 kNan = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
 
 }  // namespace
 
-Simulation::Simulation(const Scenario& scenario, const ControllerConfig& controller,
+SimulationLoop::SimulationLoop(const Scenario& scenario, const ControllerConfig& controller,
                        std::uint64_t run_index, SharedInputs shared)
-    : Simulation(scenario, controller, make_controller(controller), run_index, std::move(shared)) {
+    : SimulationLoop(scenario, controller, make_controller(controller), run_index,
+                     std::move(shared)) {
 }
 
-Simulation::Simulation(const Scenario& scenario, const ControllerConfig& controller,
+SimulationLoop::SimulationLoop(const Scenario& scenario, const ControllerConfig& controller,
                        std::unique_ptr<Controller> custom, std::uint64_t run_index,
                        SharedInputs shared)
     : scenario_(scenario),
@@ -94,13 +95,13 @@ Simulation::Simulation(const Scenario& scenario, const ControllerConfig& control
     metrics_.add_error(0.0, pose_error(x_.head<6>(), eta_d_at(0, 0.0)));
 }
 
-Vec6 Simulation::eta_d_at(long n, double t) const {
+Vec6 SimulationLoop::eta_d_at(long n, double t) const {
   if (shared_reference_) return shared_reference_->eta_d[static_cast<size_t>(n)];
   if (trajectory_) return trajectory_->at(t).eta_d.cwiseProduct(mask_);
   return x_d_.head<6>();
 }
 
-ReferenceSample Simulation::reference_now(double t, const Attitude& attitude_d) const {
+ReferenceSample SimulationLoop::reference_now(double t, const Attitude& attitude_d) const {
   if (shared_reference_) return shared_reference_->sample[static_cast<size_t>(k_)];
   if (!trajectory_)
     return model_reference_sample(reference_model_, x_d_.head<6>(), attitude_d, x_d_.tail<6>(),
@@ -108,7 +109,7 @@ ReferenceSample Simulation::reference_now(double t, const Attitude& attitude_d) 
   return detail::masked_sample(*trajectory_, t, mask_);
 }
 
-void Simulation::error_now(TrackingError& e, double t, const Vec6& eta, const Attitude& attitude,
+void SimulationLoop::error_now(TrackingError& e, double t, const Vec6& eta, const Attitude& attitude,
                            const Vec6& nu, const Attitude& attitude_d, bool inputs_only) const {
   if (inputs_only)
     set_tracking_error_inputs(e, nominal_, t, eta, attitude, nu, reference_now(t, attitude_d));
@@ -116,7 +117,7 @@ void Simulation::error_now(TrackingError& e, double t, const Vec6& eta, const At
     set_tracking_error(e, nominal_, t, eta, attitude, nu, reference_now(t, attitude_d));
 }
 
-bool Simulation::step() {
+bool SimulationLoop::step() {
   if (finished_) return false;
   ControlPeriod p;
   p.attitude = Attitude(Vec6(x_.head<6>()));
@@ -125,7 +126,7 @@ bool Simulation::step() {
   return finish_period(integrate_period(p.tau, p.attitude));
 }
 
-bool Simulation::step_beside_reference(ControlPeriod& p) {
+bool SimulationLoop::step_beside_reference(ControlPeriod& p) {
   control(p);
   PlantStepInputs& plant = reference_lanes_->plant;
   begin_plant_step(p, plant);
@@ -146,19 +147,19 @@ bool Simulation::step_beside_reference(ControlPeriod& p) {
   return end_plant_step(x_next[0], true);
 }
 
-bool Simulation::plant_steps_in_lanes() const {
+bool SimulationLoop::plant_steps_in_lanes() const {
   return substeps_ == 1 && plant_.paper_straight_line() && !has_current_ &&
          !actuation_.has_thrusters();
 }
 
-void Simulation::begin_control(ControlPeriod& p, bool errors_given_later) {
+void SimulationLoop::begin_control(ControlPeriod& p, bool errors_given_later) {
   if (finished_ || !plant_steps_in_lanes())
-    throw std::logic_error("Simulation::begin_control: a finished run, or one not for lanes");
+    throw std::logic_error("SimulationLoop::begin_control: a finished run, or one not for lanes");
   p.attitude = Attitude(Vec6(x_.head<6>()));
   control_error(p, errors_given_later);
 }
 
-void Simulation::begin_plant_step(const ControlPeriod& p, PlantStepInputs& in,
+void SimulationLoop::begin_plant_step(const ControlPeriod& p, PlantStepInputs& in,
                                   bool deltas_given) {
   in.attitude = p.attitude;
   in.x = x_;
@@ -170,13 +171,13 @@ void Simulation::begin_plant_step(const ControlPeriod& p, PlantStepInputs& in,
   delta_end_of_begun_period_ = in.delta_end;
 }
 
-bool Simulation::end_period(const Vec12& x_next) {
+bool SimulationLoop::end_period(const Vec12& x_next) {
   if (!delta_end_of_begun_period_)
-    throw std::logic_error("Simulation::end_period: no plant step begun");
+    throw std::logic_error("SimulationLoop::end_period: no plant step begun");
   return end_plant_step(x_next, false);
 }
 
-bool Simulation::end_plant_step(const Vec12& x_next, bool reference_stepped) {
+bool SimulationLoop::end_plant_step(const Vec12& x_next, bool reference_stepped) {
   const Vec6 delta_end = *delta_end_of_begun_period_;
   delta_end_of_begun_period_.reset();
   x_ = x_next;
@@ -185,14 +186,14 @@ bool Simulation::end_plant_step(const Vec12& x_next, bool reference_stepped) {
                                         delta_end, reference_stepped));
 }
 
-void Simulation::control(ControlPeriod& p) {
+void SimulationLoop::control(ControlPeriod& p) {
   control_error(p);
   p.tau_cmd = controller_->compute(p.e);
   actuate(p);
   controller_->applied(p.e, p.tau, period_);
 }
 
-void Simulation::control_error(ControlPeriod& p, bool inputs_only) {
+void SimulationLoop::control_error(ControlPeriod& p, bool inputs_only) {
   const double t = time();
   const Vec6 eta = x_.head<6>(), nu = x_.tail<6>();
   p.attitude_d = trajectory_ || shared_reference_ ? Attitude() : Attitude(x_d_.head<6>());
@@ -210,7 +211,7 @@ void Simulation::control_error(ControlPeriod& p, bool inputs_only) {
     error_now(p.e, t, p.eta_m, Attitude(p.eta_m), p.nu_m, p.attitude_d, inputs_only);
 }
 
-void Simulation::actuate(ControlPeriod& p) {
+void SimulationLoop::actuate(ControlPeriod& p) {
   actuation_.command(p.tau_cmd);
   // The force over the first plant step of the period: without thrusters (or with thrusters
   // that follow at once) the force of the whole period; with thruster dynamics, B f after
@@ -242,7 +243,7 @@ void Simulation::actuate(ControlPeriod& p) {
   last_nu_m_ = p.nu_m;
 }
 
-bool Simulation::finish_period(bool ok) {
+bool SimulationLoop::finish_period(bool ok) {
   last_tau_ = actuation_.applied();
   ++k_;
   if (!ok) return false;
@@ -261,7 +262,7 @@ bool Simulation::finish_period(bool ok) {
   return true;
 }
 
-bool Simulation::integrate_period(const Vec6& tau0, Attitude attitude) {
+bool SimulationLoop::integrate_period(const Vec6& tau0, Attitude attitude) {
   // The plant with RK4, the force held over each plant step; delta at the RK stages (start,
   // middle and end of each step; the end value is the next step's start value). The current is
   // held over the plant step and stepped after it. The Eq. 11 reference is integrated alongside
@@ -301,7 +302,7 @@ bool Simulation::integrate_period(const Vec6& tau0, Attitude attitude) {
   return true;
 }
 
-void Simulation::disturbance_over(long n, const detail::PlantStepTimes& times, Vec6& delta_mid,
+void SimulationLoop::disturbance_over(long n, const detail::PlantStepTimes& times, Vec6& delta_mid,
                                   Vec6& delta_end) const {
   if (shared_disturbance_) {
     delta_mid = shared_disturbance_->delta[static_cast<size_t>(2 * n + 1)];
@@ -315,7 +316,7 @@ void Simulation::disturbance_over(long n, const detail::PlantStepTimes& times, V
   }
 }
 
-bool Simulation::after_plant_step(long n, const detail::PlantStepTimes& times,
+bool SimulationLoop::after_plant_step(long n, const detail::PlantStepTimes& times,
                                   const Vec6& delta_end, bool reference_stepped) {
   delta_now_ = delta_end;
   if (!trajectory_ && !shared_reference_ && !reference_stepped)
@@ -326,7 +327,7 @@ bool Simulation::after_plant_step(long n, const detail::PlantStepTimes& times,
   return true;
 }
 
-void Simulation::log_row(double t, const TrackingError& e, const Vec6& tau_cmd, const Vec6& tau,
+void SimulationLoop::log_row(double t, const TrackingError& e, const Vec6& tau_cmd, const Vec6& tau,
                          const Vec6& delta, const Vec6& eta_m, const Vec6& nu_m) {
   LogRow row;
   row.t = t;
@@ -354,7 +355,7 @@ void Simulation::log_row(double t, const TrackingError& e, const Vec6& tau_cmd, 
   if (log_.size() < log_.capacity()) log_.push_back(row);  // never reallocates in the loop
 }
 
-bool Simulation::check_divergence(long n, double t) {
+bool SimulationLoop::check_divergence(long n, double t) {
   const char* cause = nullptr;
   const Vec6 eta_d = eta_d_at(n, t);
   const bool reference_finite = shared_reference_
@@ -381,7 +382,7 @@ bool Simulation::check_divergence(long n, double t) {
   return false;
 }
 
-std::string Simulation::non_finite_signal(double t) const {
+std::string SimulationLoop::non_finite_signal(double t) const {
   const double t0 = std::max(0.0, t - h_);
   const auto blame = [&](const char* what, const VectorSignal& s) -> std::string {
     const std::optional<NonFiniteSample> f = first_non_finite(s, t0, t);
@@ -394,7 +395,7 @@ std::string Simulation::non_finite_signal(double t) const {
   return cause;
 }
 
-RunResult Simulation::result() const {
+RunResult SimulationLoop::result() const {
   RunResult r;
   r.controller = controller_name_;
   r.dofs = scenario_.dofs();
@@ -414,13 +415,34 @@ RunResult Simulation::result() const {
   return r;
 }
 
-RunResult Simulation::take_result() {
+RunResult SimulationLoop::take_result() {
   std::vector<LogRow> log = std::move(log_);
   log_.clear();
   RunResult r = result();  // everything but the log, which is moved, not copied
   r.log = std::move(log);
   return r;
 }
+
+Simulation::Simulation(const Scenario& scenario, const ControllerConfig& controller,
+                       std::uint64_t run_index, SharedInputs shared)
+    : loop_(std::make_unique<SimulationLoop>(scenario, controller, run_index, std::move(shared))) {
+}
+
+Simulation::Simulation(const Scenario& scenario, const ControllerConfig& controller,
+                       std::unique_ptr<Controller> custom, std::uint64_t run_index,
+                       SharedInputs shared)
+    : loop_(std::make_unique<SimulationLoop>(scenario, controller, std::move(custom), run_index,
+                                             std::move(shared))) {}
+
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+Simulation::~Simulation() = default;
+
+bool Simulation::step() { return loop_->step(); }
+bool Simulation::finished() const { return loop_->finished(); }
+double Simulation::time() const { return loop_->time(); }
+RunResult Simulation::result() const { return loop_->result(); }
+RunResult Simulation::take_result() { return loop_->take_result(); }
 
 RunResult simulate(const Scenario& scenario, const ControllerConfig& controller,
                    std::uint64_t run_index, SharedInputs shared) {
@@ -432,7 +454,7 @@ RunResult simulate(const Scenario& scenario, const ControllerConfig& controller,
                    std::unique_ptr<Controller> custom, std::uint64_t run_index,
                    SharedInputs shared) {
   const auto start = std::chrono::steady_clock::now();
-  Simulation sim(scenario, controller, std::move(custom), run_index, std::move(shared));
+  SimulationLoop sim(scenario, controller, std::move(custom), run_index, std::move(shared));
   while (sim.step()) {
   }
   RunResult r = sim.take_result();

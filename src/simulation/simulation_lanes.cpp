@@ -5,7 +5,7 @@
 #include "simulation/lane_moves.h"
 #include "simulation/ntsmc_lanes.h"
 #include "simulation/oscillator_lanes.h"
-#include "uuvtrack/simulation/plant_lanes.h"
+#include "simulation/plant_lanes.h"
 #include "simulation/tracking_error_lanes.h"
 #include "model/vehicle_rhs.h"
 #include "simulation/loop_times.h"
@@ -15,14 +15,14 @@ namespace uuvtrack {
 namespace {
 
 /// Steps a group of at most kRunLanes runs of one plant step h until all have ended.
-void run_group(const std::vector<Simulation*>& group, double h) {
+void run_group(const std::vector<SimulationLoop*>& group, double h) {
   PlantLanes lanes;
   bool active[kRunLanes] = {};
   const int n = static_cast<int>(group.size());
   std::vector<Controller*> controllers;
   bool same_period = true;
   for (int l = 0; l < kRunLanes; ++l) {
-    Simulation* s = group[static_cast<size_t>(l < n ? l : 0)];
+    SimulationLoop* s = group[static_cast<size_t>(l < n ? l : 0)];
     lanes.set_vehicle(l, s->plant());  // a spare lane computes a copy of lane 0
     active[l] = l < n && !s->finished();
     if (l < n) controllers.push_back(&s->controller());
@@ -67,17 +67,17 @@ void run_group(const std::vector<Simulation*>& group, double h) {
   for (;;) {
     const int first = lane_moves::first_active(active);
     if (first < 0) return;
-    each_active([&](Simulation& s, ControlPeriod& p) { s.begin_control(p, errors_in_lanes); });
+    each_active([&](SimulationLoop& s, ControlPeriod& p) { s.begin_control(p, errors_in_lanes); });
     if (errors_in_lanes) errors.compute(period, active);
     if (law_in_lanes)
       law.compute(period, active);
     else
-      each_active([](Simulation& s, ControlPeriod& p) { p.tau_cmd = s.controller().compute(p.e); });
-    each_active([](Simulation& s, ControlPeriod& p) { s.actuate(p); });
+      each_active([](SimulationLoop& s, ControlPeriod& p) { p.tau_cmd = s.controller().compute(p.e); });
+    each_active([](SimulationLoop& s, ControlPeriod& p) { s.actuate(p); });
     if (law_in_lanes)
       law.applied(period, active, period_s);
     else
-      each_active([](Simulation& s, ControlPeriod& p) {
+      each_active([](SimulationLoop& s, ControlPeriod& p) {
         s.controller().applied(p.e, p.tau, s.control_period_s());
       });
     // The plant step's delta at its middle and end: in lanes when every active run is at the
@@ -109,16 +109,16 @@ void run_group(const std::vector<Simulation*>& group, double h) {
 
 }  // namespace
 
-void run_in_lanes(const std::vector<Simulation*>& runs) {
-  std::map<double, std::vector<Simulation*>> by_step;  // runs in lanes, by plant step
-  for (Simulation* s : runs) {
+void run_in_lanes(const std::vector<SimulationLoop*>& runs) {
+  std::map<double, std::vector<SimulationLoop*>> by_step;  // runs in lanes, by plant step
+  for (SimulationLoop* s : runs) {
     if (s->finished()) continue;
     if (!s->plant_steps_in_lanes()) {
       while (s->step()) {
       }
       continue;
     }
-    std::vector<Simulation*>& waiting = by_step[s->plant_step_s()];
+    std::vector<SimulationLoop*>& waiting = by_step[s->plant_step_s()];
     waiting.push_back(s);
     if (waiting.size() == static_cast<size_t>(kRunLanes)) {
       run_group(waiting, s->plant_step_s());

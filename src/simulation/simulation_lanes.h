@@ -4,14 +4,14 @@
 
 #include <vector>
 
-#include "uuvtrack/simulation/simulation.h"
+#include "simulation/simulation_loop.h"
 
 namespace uuvtrack {
 
 /// Runs every simulation to its end (or to divergence). Those whose plant steps can go in
-/// lanes (Simulation::plant_steps_in_lanes) go in groups of up to kRunLanes of the same plant
+/// lanes (SimulationLoop::plant_steps_in_lanes) go in groups of up to kRunLanes of the same plant
 /// step, in the order given; the others run alone. A run that ends early leaves its lane to a
 /// copy of another's inputs until its group ends.
-void run_in_lanes(const std::vector<Simulation*>& runs);
+void run_in_lanes(const std::vector<SimulationLoop*>& runs);
 
 }  // namespace uuvtrack

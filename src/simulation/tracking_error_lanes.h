@@ -7,9 +7,9 @@
 
 #include <vector>
 
-#include "uuvtrack/model/paper_plant.h"
-#include "uuvtrack/simulation/plant_lanes.h"
-#include "uuvtrack/simulation/simulation.h"
+#include "model/paper_plant.h"
+#include "simulation/plant_lanes.h"
+#include "simulation/simulation_loop.h"
 
 namespace uuvtrack {
 
@@ -22,7 +22,7 @@ class TrackingErrorLanes {
   void set_model(int lane, const VehicleModel& model);
 
   /// p[l].e's eta_e, omega_e and Theta_e for each lane l with active[l], from its inputs
-  /// (set_tracking_error_inputs, Simulation::begin_control with errors given later).
+  /// (set_tracking_error_inputs, SimulationLoop::begin_control with errors given later).
   void compute(ControlPeriod (&p)[kRunLanes], const bool (&active)[kRunLanes]) const;
 
   /// Forces the SSE2 build (false) or the widest one this processor runs (true), for tests.

@@ -24,9 +24,9 @@
 #include "uuvtrack/io/results_writer.h"
 #include "uuvtrack/io/scenario_loader.h"
 #include "uuvtrack/io/scenario_tree.h"
-#include "uuvtrack/simulation/shared_inputs.h"
+#include "simulation/shared_input_tables.h"
 #include "simulation/simulation_lanes.h"
-#include "uuvtrack/simulation/simulation.h"
+#include "simulation/simulation_loop.h"
 #include "uuvtrack/study/study_output.h"
 
 namespace uuvtrack {
@@ -210,7 +210,7 @@ class RunControllers {
   RunResult simulate(const Scenario& scenario, const std::string& name, long index,
                      const SharedInputs& inputs) const {
     const auto start = Clock::now();
-    std::unique_ptr<Simulation> sim = simulation(scenario, name, index, inputs);
+    std::unique_ptr<SimulationLoop> sim = simulation(scenario, name, index, inputs);
     while (sim->step()) {
     }
     RunResult r = sim->take_result();
@@ -225,14 +225,14 @@ class RunControllers {
   }
 
   /// The simulation of the controller `name` on the run's scenario, not yet started.
-  std::unique_ptr<Simulation> simulation(const Scenario& scenario, const std::string& name,
+  std::unique_ptr<SimulationLoop> simulation(const Scenario& scenario, const std::string& name,
                                          long index, const SharedInputs& inputs) const {
     const auto run_index = static_cast<std::uint64_t>(index);
     if (const ControllerConfig* c = scenario.find_controller(name))
-      return std::make_unique<Simulation>(scenario, *c, run_index, inputs);
+      return std::make_unique<SimulationLoop>(scenario, *c, run_index, inputs);
     for (size_t k = 0; k < extra_.size(); ++k) {
       if (extra_[k].name == name)
-        return std::make_unique<Simulation>(scenario, configs_[k], extra_[k].make(configs_[k]),
+        return std::make_unique<SimulationLoop>(scenario, configs_[k], extra_[k].make(configs_[k]),
                                             run_index, inputs);
     }
     throw std::logic_error("study: no controller named " + name);
@@ -370,8 +370,8 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
               }
               continue;
             }
-            std::vector<std::unique_ptr<Simulation>> sims;
-            std::vector<Simulation*> group;
+            std::vector<std::unique_ptr<SimulationLoop>> sims;
+            std::vector<SimulationLoop*> group;
             std::vector<size_t> of;  // sims[i] runs on runs[of[i]]
             for (size_t b = 0; b < count; ++b) {
               if (done.count({runs[b].index, name})) continue;

@@ -12,7 +12,7 @@
 #include "uuvtrack/control/controller_registry.h"
 #include "uuvtrack/core/input_error.h"
 #include "uuvtrack/paper/paper_tables.h"
-#include "uuvtrack/simulation/shared_inputs.h"
+#include "simulation/shared_input_tables.h"
 
 namespace uuvtrack {
 

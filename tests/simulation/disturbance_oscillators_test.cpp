@@ -1,7 +1,7 @@
 // The disturbance from shared oscillators is the disturbance: the same bits at every time the
 // loop takes it, whatever the amplitudes, phases and step windows; expressions have none.
 
-#include "uuvtrack/simulation/disturbance_oscillators.h"
+#include "simulation/disturbance_oscillators.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Four runs' plant steps in the lanes of one vector (plant_lanes.h): every lane must give the
 // bits of VehicleModel::rk4_step for its own vehicle, in both builds (SSE2 and the widest).
 
-#include "uuvtrack/simulation/plant_lanes.h"
+#include "simulation/plant_lanes.h"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 // Eq. 11 reference steps it beside its plant, in vector lanes, where the processor has AVX2:
 // against the shared reference, which make_shared_inputs steps alone, that is checked too.)
 
-#include "uuvtrack/simulation/shared_inputs.h"
+#include "simulation/shared_input_tables.h"
 
 #include <gtest/gtest.h>
 

@@ -18,7 +18,7 @@
 #include "support/test_support.h"
 #include "uuvtrack/paper/builtin.h"
 #include "simulation/ntsmc_lanes.h"
-#include "uuvtrack/simulation/shared_inputs.h"
+#include "simulation/shared_input_tables.h"
 
 namespace uuvtrack {
 namespace {
@@ -89,18 +89,18 @@ struct Case {
 };
 
 RunResult alone(const Case& c) {
-  Simulation sim(c.scenario, *c.scenario.find_controller(c.controller), 3, c.shared);
+  SimulationLoop sim(c.scenario, *c.scenario.find_controller(c.controller), 3, c.shared);
   while (sim.step()) {
   }
   return sim.take_result();
 }
 
 void expect_lanes_give_alone_bits(const std::vector<Case>& cases, int expected_in_lanes) {
-  std::vector<std::unique_ptr<Simulation>> sims;
-  std::vector<Simulation*> runs;
+  std::vector<std::unique_ptr<SimulationLoop>> sims;
+  std::vector<SimulationLoop*> runs;
   int in_lanes = 0;
   for (const Case& c : cases) {
-    sims.push_back(std::make_unique<Simulation>(
+    sims.push_back(std::make_unique<SimulationLoop>(
         c.scenario, *c.scenario.find_controller(c.controller), 3, c.shared));
     runs.push_back(sims.back().get());
     in_lanes += sims.back()->plant_steps_in_lanes();
@@ -228,7 +228,7 @@ TEST(SimulationLanes, ARunThatDivergesOrEndsEarlyLeavesTheOthersUntouched) {
                              {varied_scenario(2, 36.0, rng), "fdo-ntsmc", {}},
                              {varied_scenario(1, 2.0, rng), "bsmc", {}}};
   expect_lanes_give_alone_bits(cases, 4);
-  Simulation check(diverging, *diverging.find_controller("ntsmc"));
+  SimulationLoop check(diverging, *diverging.find_controller("ntsmc"));
   while (check.step()) {
   }
   EXPECT_EQ(check.result().status, RunStatus::Diverged);  // the case tests what it says
@@ -245,10 +245,10 @@ TEST(SimulationLanes, RunsThatCannotGoInLanesRunAloneAmongThem) {
                              {substeps, "ntsmc", {}},
                              {varied_scenario(1, 2.0, rng), "bsmc", {}}};
   expect_lanes_give_alone_bits(cases, 2);
-  Simulation alone_only(substeps, *substeps.find_controller("ntsmc"));
+  SimulationLoop alone_only(substeps, *substeps.find_controller("ntsmc"));
   ControlPeriod p;
   EXPECT_THROW(alone_only.begin_control(p), std::logic_error);
-  Simulation lanes_run(cases[0].scenario, *cases[0].scenario.find_controller("fdo-ntsmc"));
+  SimulationLoop lanes_run(cases[0].scenario, *cases[0].scenario.find_controller("fdo-ntsmc"));
   PlantStepInputs in;
   EXPECT_THROW(lanes_run.end_period(in.x), std::logic_error);  // no plant step begun
   lanes_run.begin_control(p);
@@ -275,19 +275,19 @@ TEST(NtsmcLanes, BothBuildsGiveEachControllerItsOwnBits) {
     for (int l = 0; l < kRunLanes; ++l)
       scenarios.push_back(
           with_varied_gains(varied_scenario(1 + l % 2, 1.0, rng), "fdo-ntsmc", rng));
-    std::vector<std::unique_ptr<Simulation>> sims;
+    std::vector<std::unique_ptr<SimulationLoop>> sims;
     std::vector<std::unique_ptr<Controller>> twins;
     NtsmcLanes lanes;
     lanes.use_widest(widest);
     for (int l = 0; l < kRunLanes; ++l) {
       const ControllerConfig& config = *scenarios[l].find_controller("fdo-ntsmc");
-      sims.push_back(std::make_unique<Simulation>(scenarios[l], config));
+      sims.push_back(std::make_unique<SimulationLoop>(scenarios[l], config));
       twins.push_back(make_controller(config));
       lanes.set_controller(l, static_cast<NtsmcController*>(twins.back().get()),
                            sims.back()->nominal());
     }
     const bool active[kRunLanes] = {true, true, false, true};  // a lane left out is untouched
-    const auto plant_step = [](Simulation& s, const ControlPeriod& p) {
+    const auto plant_step = [](SimulationLoop& s, const ControlPeriod& p) {
       PlantStepInputs in;
       s.begin_plant_step(p, in);
       s.end_period(s.plant().rk4_step(in.attitude, in.x, in.tau, in.delta_start, in.delta_mid,
@@ -301,7 +301,7 @@ TEST(NtsmcLanes, BothBuildsGiveEachControllerItsOwnBits) {
       }
       lanes.compute(mine, active);
       for (int l = 0; l < kRunLanes; ++l) {
-        Simulation& s = *sims[l];
+        SimulationLoop& s = *sims[l];
         p[l].tau_cmd = s.controller().compute(p[l].e);
         if (active[l]) {
           ASSERT_TRUE(same_vector(mine[l].tau_cmd, p[l].tau_cmd))

@@ -2,7 +2,7 @@
 // plus merge and resume after a torn write; the summary from the rows.
 
 #include "uuvtrack/study/study_runner.h"
-#include "uuvtrack/simulation/plant_lanes.h"
+#include "simulation/plant_lanes.h"
 
 #include <gtest/gtest.h>
 

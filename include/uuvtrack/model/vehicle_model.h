@@ -9,11 +9,11 @@
 /// nu_r = nu - nu_c is the velocity relative to the water (nu_c: the ocean current,
 /// ocean_current.h).
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "uuvtrack/model/paper_plant.h"
 #include "uuvtrack/actuation/thrusters.h"
 #include "uuvtrack/core/types.h"
 
@@ -69,8 +69,9 @@ struct Attitude {
   Attitude(const Attitude& base, const Vec6& eta_base, const Vec6& eta);
 };
 
-/// Pitch's and yaw's sines and cosines, for the paper's straight line (paper_plant.h).
-inline PitchYaw<double> pitch_yaw(const Attitude& a) { return {a.st, a.ct, a.sp, a.cp}; }
+/// The constants of the paper's straight line (the library's own: src/model/paper_plant.h).
+template <typename T>
+struct PaperPlantCoefficients;
 
 /// A const model: holds parameters and what is derived from them; state is always passed in.
 /// Vectors are 6-vectors; components outside the DOF set are zero on input and output.
@@ -92,7 +93,8 @@ class VehicleModel {
   /// True for the paper's kind of vehicle (diagonal, roll held, pitch and yaw in the DOF set):
   /// state_derivative is then paper_plant.h's straight line over paper_coefficients().
   bool paper_straight_line() const { return diagonal_ && roll_held_ && !output_mask_needed_; }
-  const PaperPlantCoefficients<double>& paper_coefficients() const { return paper_; }
+  /// Those constants (for the library's runs in vector lanes).
+  const PaperPlantCoefficients<double>& paper_coefficients() const;
 
   /// C(nu) = C_RB(nu) + C_A(nu) (nu_r = nu), restricted to the DOF set; skew-symmetric.
   Mat6 C(const Vec6& nu) const;
@@ -188,7 +190,8 @@ class VehicleModel {
   bool diagonal_ = false;
   Vec6 m_diag_, m_inv_diag_, d_lin_diag_;  ///< the diagonals, for the diagonal hot path
   Vec3 gm_;  ///< W r_G - B r_B, N m: the restoring moments' arms
-  PaperPlantCoefficients<double> paper_;  ///< the same for the paper's straight line
+  /// The same for the paper's straight line; immutable, shared by copies of the model.
+  std::shared_ptr<const PaperPlantCoefficients<double>> paper_;
 };
 
 }  // namespace uuvtrack

@@ -14,6 +14,8 @@
 
 #include <cmath>
 
+#include "uuvtrack/model/vehicle_model.h"
+
 namespace uuvtrack {
 
 /// The vehicle's constants that the straight line reads, one value per lane.
@@ -32,6 +34,9 @@ template <typename T>
 struct PitchYaw {
   T st, ct, sp, cp;
 };
+
+/// Pitch's and yaw's sines and cosines.
+inline PitchYaw<double> pitch_yaw(const Attitude& a) { return {a.st, a.ct, a.sp, a.cp}; }
 
 /// |x|: std::abs for a double, the sign bits cleared for a vector of doubles (so that -0 gives
 /// +0 in every lane, as std::abs does).
