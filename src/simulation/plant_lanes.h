@@ -9,6 +9,7 @@
 /// way is (fractional_powers.h). Neither uses fused multiply-add, so both give the same bits.
 
 #include "uuvtrack/model/vehicle_model.h"
+#include "model/paper_plant.h"
 
 namespace uuvtrack {
 

@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -82,11 +83,36 @@ TEST_F(InstallTest, FindPackageConsumerBuildsAndRunsThePaperCondition) {
       << read_text(install_log);
   const fs::path package_dir = prefix / UUVTRACK_INSTALL_LIBDIR / "cmake" / "uuvtrack";
   for (const fs::path& p :
-       {prefix / "include" / "uuvtrack" / "simulation.h",
-        prefix / "include" / "uuvtrack" / "builtin.h", package_dir / "uuvtrackConfig.cmake",
-        package_dir / "uuvtrackConfigVersion.cmake", package_dir / "uuvtrackTargets.cmake"}) {
+       {prefix / "include" / "uuvtrack" / "simulation" / "simulation.h",
+        prefix / "include" / "uuvtrack" / "paper" / "builtin.h",
+        package_dir / "uuvtrackConfig.cmake", package_dir / "uuvtrackConfigVersion.cmake",
+        package_dir / "uuvtrackTargets.cmake"}) {
     EXPECT_TRUE(fs::exists(p)) << "not installed: " << p;
   }
+  // Only the public headers, each in its block's folder, and every header they include is
+  // installed too: no implementation header (src/<block>/) is installed or needed.
+  const fs::path installed = prefix / "include";
+  int headers = 0;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(installed)) {
+    if (!e.is_regular_file()) continue;
+    ++headers;
+    const fs::path relative = fs::relative(e.path(), installed);
+    EXPECT_TRUE(std::distance(relative.begin(), relative.end()) >= 3 &&
+                *relative.begin() == "uuvtrack")
+        << "not in a block folder (uuvtrack/<block>/...): " << relative;
+    EXPECT_TRUE(fs::exists(source_root / "include" / relative))
+        << "installed but not a public header: " << relative;
+    std::istringstream text(read_text(e.path()));
+    for (std::string line; std::getline(text, line);) {
+      const std::string directive = "#include \"";
+      if (line.rfind(directive, 0) != 0) continue;
+      const std::string included = line.substr(directive.size(), line.find('"', directive.size()) -
+                                                                     directive.size());
+      EXPECT_TRUE(fs::exists(installed / included))
+          << relative << " includes \"" << included << "\", which is not installed";
+    }
+  }
+  EXPECT_GT(headers, 40);
 
   // 2. Configure and build the consumer against the prefix only.
   const fs::path configure_log = dir_ / "configure.log";
