@@ -142,11 +142,13 @@ TEST(LosGuidance, SwitchesInsideTheCircleOfAcceptance) {
   for (int k = 0; k < 20000 && !g.update(v.x, v.y, 0).finished; ++k) {
     const LosOutput out = g.update(v.x, v.y, h);
     if (out.leg != leg) {
-      // Each switch happens inside the circle, in order.
+      // Each switch happens in order, on entering the circle: inside it, and less than a
+      // step's travel (0.1 m at 1.8 m/s over 0.05 s) past its rim.
       ASSERT_EQ(out.leg, leg + 1);
       const Vec3& reached = kMower[static_cast<size_t>(out.leg)];
-      EXPECT_LT(std::hypot(v.x - reached[0], v.y - reached[1]), p.acceptance_radius)
-          << "switch to leg " << out.leg;
+      const double distance = std::hypot(v.x - reached[0], v.y - reached[1]);
+      EXPECT_LT(distance, p.acceptance_radius) << "switch to leg " << out.leg;
+      EXPECT_GT(distance, p.acceptance_radius - 0.1) << "switch to leg " << out.leg;
       leg = out.leg;
     }
     // The last half of each leg, once the turn has settled.
