@@ -5,7 +5,8 @@
 # values are what PVS computes from them (run on that commit), given for checking.
 #
 # NOT LOADABLE YET (issue 21): the vehicle loader does not know the keys `hull`, `fins` and
-# `propeller` and stops with an unknown-key error. This file records the data for the loader
+# `propeller`: `uuvtrack validate` rejects the file (exit 2, "neither a scenario ... nor a
+# vehicle file"). This file records the data for the loader
 # and plant that issue 21 adds; docs/auv.md lists what remains.
 #
 # Units SI, angles in rad unless a key ends in _deg; Fossen's body frame (x forward, y
