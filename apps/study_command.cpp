@@ -18,6 +18,7 @@
 #include "uuvtrack/io/scenario_loader.h"
 #include "uuvtrack/io/scenario_tree.h"
 #include "uuvtrack/study/study_file.h"
+#include "uuvtrack/study/study_output.h"
 #include "uuvtrack/study/study_runner.h"
 
 #ifdef UUVTRACK_MPI
@@ -94,6 +95,25 @@ class ProgressLine {
   bool enabled_;
   std::chrono::steady_clock::time_point last_{};
 };
+
+/// --bootstrap B: at least kMinimumResamples.
+void check_resamples(int resamples) {
+  if (resamples < kMinimumResamples)
+    throw InputError(fmt::format(
+        "--bootstrap {}: expected at least {} resamples (fewer make the CIs' endpoints noisy)",
+        resamples, kMinimumResamples));
+}
+
+/// Prints the summary's headline tables (summary.md up to its detail). For a study, returns 3
+/// when runs diverged (their results are written), as `run` does; 0 otherwise.
+int print_summary_headline(const fs::path& dir, bool divergence_exits) {
+  const SummaryHeadline h = read_summary_headline(dir);
+  fmt::print("\n{}\nsummary -> {}\n", h.text, (dir / "summary.md").string());
+  if (!divergence_exits || h.rows_diverged == 0) return 0;
+  fmt::print(stderr, "{} of {} rows diverged: exit code 3 (their results are written)\n",
+             h.rows_diverged, h.rows);
+  return 3;
+}
 
 #ifdef UUVTRACK_MPI
 /// MPI for one `study` command (mpirun -n P uuvtrack study ...): initialised here, finalised
@@ -182,9 +202,8 @@ int command_study_mpi(const StudyCommands& c, const Study& study, StudyOptions o
   write_file_atomic(c.out / "timing.json", timing.dump(2) + "\n");
   fmt::print("{} rows from {} ranks in {} in {:.1f} s\n", rows, mpi.size(),
              (c.out / "runs.csv").string(), wall);
-  fmt::print("summary -> {}\n", (c.out / "summary.md").string());
   if (!c.no_plots) render_figures(c.out, c.out);
-  return 0;
+  return print_summary_headline(c.out, true);
 }
 #endif
 
@@ -202,9 +221,7 @@ int command_study(const StudyCommands& c) {
     throw InputError(fmt::format("--runs {}: expected a whole number >= 1", c.runs));
   if (c.jobs < 1 || c.jobs > 1024)
     throw InputError(fmt::format("--jobs {}: expected a number of threads >= 1", c.jobs));
-  if (c.resamples < 1)
-    throw InputError(
-        fmt::format("--bootstrap {}: expected a number of resamples >= 1", c.resamples));
+  check_resamples(c.resamples);
   const auto [shard, shards] = parse_shard(c.shard);
   const Study study = load_study_file(c.study_file, overrides);
   bool first_process = true;  // messages once, not once per MPI rank
@@ -240,22 +257,18 @@ int command_study(const StudyCommands& c) {
   fmt::print("{} rows written ({} diverged), {} already there; {} rows in {} in {:.1f} s\n",
              o.rows_written, o.rows_diverged, o.rows_skipped, o.rows_total,
              (c.out / "runs.csv").string(), o.wall_time_s);
-  fmt::print("summary -> {}\n", (c.out / "summary.md").string());
   if (!c.no_plots) render_figures(c.out, c.out);
-  return 0;
+  return print_summary_headline(c.out, true);
 }
 
 int command_merge(const StudyCommands& c) {
-  if (c.merge_resamples < 1)
-    throw InputError(
-        fmt::format("--bootstrap {}: expected a number of resamples >= 1", c.merge_resamples));
+  check_resamples(c.merge_resamples);
   const long rows =
       merge_study_dirs(c.merge_dirs, c.merge_out, c.merge_resamples, std::max(1, c.merge_jobs));
   fmt::print("{} rows from {} folders -> {}\n", rows, c.merge_dirs.size(),
              (c.merge_out / "runs.csv").string());
-  fmt::print("summary -> {}\n", (c.merge_out / "summary.md").string());
   if (!c.merge_no_plots) render_figures(c.merge_out, c.merge_out);
-  return 0;
+  return print_summary_headline(c.merge_out, false);
 }
 
 }  // namespace
@@ -291,14 +304,14 @@ std::shared_ptr<StudyCommands> add_study_commands(CLI::App& app) {
                 "summed over the DOFs) in DIR/logs/");
   s->add_flag("--no-plots", c->no_plots, "Do not draw figures or report.html");
   add_set_option(s, c->assignments);
-  s->add_option("--bootstrap", c->resamples, "Bootstrap resamples of the summary's CIs")
+  s->add_option("--bootstrap", c->resamples, "Bootstrap resamples of the summary's CIs (at least 200)")
       ->capture_default_str();
 
   c->merge = app.add_subcommand("merge",
                                 "Combine the runs.csv of a study's shards and write the summaries");
   c->merge->add_option("dirs", c->merge_dirs, "The shards' output folders")->required();
   c->merge->add_option("--out", c->merge_out, "Output folder")->required();
-  c->merge->add_option("--bootstrap", c->merge_resamples, "Bootstrap resamples")
+  c->merge->add_option("--bootstrap", c->merge_resamples, "Bootstrap resamples (at least 200)")
       ->capture_default_str();
   c->merge->add_option("--jobs", c->merge_jobs, "Threads for the summary");
   c->merge->add_flag("--no-plots", c->merge_no_plots, "Do not draw figures or report.html");

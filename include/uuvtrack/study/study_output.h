@@ -6,10 +6,12 @@
 ///   `vary:` key, controller, status, diverged_at_s, every metric per DOF; numbers in
 ///   shortest round-trip form, empty where a metric does not apply;
 /// - summary.json, summary.md: statistics per grid point, controller, metric and DOF, and
-///   paired comparisons between controllers (study_statistics.h);
+///   paired comparisons between controllers (study_statistics.h); summary.md opens with the
+///   headline tables;
 /// - timing.json: wall times, apart from the results.
 
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -73,6 +75,8 @@ struct StudyInfo {
 StudyInfo study_info_from_json(const std::string& text, const std::string& origin);
 
 /// Statistics of one metric and DOF of one controller (over its runs that did not diverge).
+/// Besides runs.csv's metrics, the headline metrics: metric "IAE_sum", DOF "position" (IAE
+/// summed over x, y, z, m s) and "attitude" (over phi, theta, psi present, rad s).
 struct MetricSummary {
   std::string metric, dof;
   Summary stats;
@@ -82,36 +86,65 @@ struct ControllerSummary {
   std::string controller;
   size_t runs = 0;      ///< rows
   size_t diverged = 0;  ///< rows with status diverged
+  Interval divergence_ci;  ///< Clopper-Pearson 95 % CI of diverged / runs
   std::vector<MetricSummary> metrics;
 };
 
-/// A against B on one metric and DOF, over the runs where both ran to the end.
+/// A against B on one metric and DOF: over all runs (a divergence worse than any value: the
+/// primary comparison) and over the runs both finished.
 struct ComparisonSummary {
   std::string a, b, metric, dof;
-  PairedComparison paired;
+  AllRunsComparison all_runs;
+  double all_runs_p_holm = 0;
+  PairedComparison finished;
+  double finished_p_holm = 0;
+};
+
+/// A against B on divergence: McNemar's exact test over the runs of both.
+struct PairSummary {
+  std::string a, b;
+  size_t runs = 0, a_only_diverged = 0, b_only_diverged = 0, both_diverged = 0;
+  double mcnemar_p = 1, p_holm = 1;
 };
 
 struct GridPointSummary {
   long grid_point = 0;
   std::vector<std::pair<std::string, double>> grid_values;  ///< (grid key, value)
   std::vector<ControllerSummary> controllers;
-  std::vector<ComparisonSummary> comparisons;  ///< every pair, the earlier controller as A
+  std::vector<PairSummary> pairs;              ///< every pair, the earlier controller as A
+  std::vector<ComparisonSummary> comparisons;  ///< every pair, metric and DOF
+  size_t family_size = 0;  ///< the tests the Holm correction of this grid point covers
+  std::vector<std::string> warnings;
 };
 
 struct StudySummary {
   long rows = 0;
   long rows_expected = 0;
+  long rows_diverged = 0;
   int resamples = 0;
   std::uint64_t seed = 0;
   std::vector<GridPointSummary> grid_points;
 };
 
+/// The fewest bootstrap resamples a summary accepts.
+constexpr int kMinimumResamples = 200;
+
 /// The summary of a runs table; `jobs` threads share the bootstrap work (the result does not
-/// depend on it).
+/// depend on it). Fewer than kMinimumResamples resamples is an InputError.
 StudySummary summarize_study(const RunsTable& table, const StudyInfo& info, int resamples,
                              int jobs = 1);
 
 std::string summary_json(const StudySummary& summary);
+/// summary.md: the headline tables, the warnings, then the detail per metric and DOF.
 std::string summary_markdown(const StudySummary& summary);
+
+/// What a study's command prints at its end: summary.md up to its detail, and the rows that
+/// diverged (from summary.json), read from the study folder `dir`.
+struct SummaryHeadline {
+  std::string text;
+  long rows = 0;
+  long rows_diverged = 0;
+};
+SummaryHeadline read_summary_headline(const std::filesystem::path& dir);
 
 }  // namespace uuvtrack
