@@ -9,7 +9,7 @@ packages=(build-essential cmake pkg-config git
           libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libmuparser-dev
           libnlopt-cxx-dev
           libgtest-dev libgmock-dev libbenchmark-dev
-          pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest
+          pybind11-dev python3-dev python3-numpy python3-scipy python3-matplotlib python3-pytest
           libopenmpi-dev openmpi-bin)  # MPI only for the optional -DUUVTRACK_MPI=ON (scripts/test-mpi)
 if [[ "${1:-}" == "--with-browser" ]]; then packages+=(chromium); fi
 

@@ -109,7 +109,7 @@ def test_a_python_controller_in_a_study_gives_the_built_in_rows():
     # The law of the study's bsmc, with the base vehicle as its model as the built-in has
     # when the plant varies.
     wrapped = Wrapped(uuvtrack.load_scenario(condition1).controller("bsmc"))
-    result = uuvtrack.study(study, set=["simulation.horizon=1"], bootstrap=50,
+    result = uuvtrack.study(study, set=["simulation.horizon=1"], bootstrap=200,
                             controllers={"bsmc": None, "mine": wrapped})
     table = result.table
     mine, built_in = table[table["controller"] == "mine"], table[table["controller"] == "bsmc"]

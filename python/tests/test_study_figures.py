@@ -21,7 +21,7 @@ pytestmark = pytest.mark.skipif(not os.access(CLI, os.X_OK),
 def run_study(out: Path, *more):
     return subprocess.run([CLI, "study", str(ROOT / "studies/paper-robustness.yaml"), "--out",
                            str(out), "--runs", "4", "--set", "simulation.horizon=1",
-                           "--bootstrap", "100", *more],
+                           "--bootstrap", "200", *more],
                           capture_output=True, text=True, timeout=300, check=False,
                           env=dict(os.environ, UUVTRACK_PYTHON="/usr/bin/python3"))
 

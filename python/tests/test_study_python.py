@@ -71,7 +71,7 @@ def test_dict_study_and_bad_input(tmp_path):
     s = uuvtrack.study({"scenario": str(ROOT / "scenarios/paper/condition1.yaml"),
                         "controllers": ["bsmc"], "runs": 2, "seed": 7,
                         "vary": [{"key": "controllers.bsmc.bsmc.c1", "values": [1, 2]}]},
-                       set=SHORT, bootstrap=50)
+                       set=SHORT, bootstrap=200)
     assert len(s.table) == 4
     assert list(s.table["controllers.bsmc.bsmc.c1"]) == [1.0, 1.0, 2.0, 2.0]
     assert list(s.table["grid_point"]) == [0, 0, 1, 1]

@@ -173,13 +173,17 @@ def make_figures(folder: Path) -> dict:
         return {name: build(runs) for name, build in FIGURES.items()}
 
 
+def _p(p) -> str:
+    return f"{p:.3g}" if p is not None else "—"
+
+
 def _summary_tables(summary: dict) -> str:
     parts = []
     for group in summary["grid_points"]:
         if len(summary["grid_points"]) > 1 or group["grid_values"]:
             values = ", ".join(f"{k} = {v}" for k, v in group["grid_values"].items())
             parts.append(f"<h2>Grid point {group['grid_point']}: {esc(values)}</h2>")
-        for metric in ("ITAE", "IAE"):
+        for metric in ("IAE_sum", "ITAE", "IAE"):
             rows = []
             for name, c in group["controllers"].items():
                 for dof, s in c["metrics"].get(metric, {}).items():
@@ -194,19 +198,26 @@ def _summary_tables(summary: dict) -> str:
                  "divergence rate"], rows))
         rows = []
         for c in group["comparisons"]:
-            if c["metric"] not in ("ITAE", "IAE"):
+            if c["metric"] not in ("IAE_sum", "ITAE", "IAE"):
                 continue
-            ci = c["median_difference_ci95"]
-            rows.append([f"{c['a']} vs {c['b']}", c["metric"], c["dof"], c["n"],
-                         c["win_rate_a"], c["median_difference"],
+            every, done = c["all_runs"], c["finished_runs"]
+            ci = done["median_difference_ci95"]
+            rows.append([f"{c['a']} vs {c['b']}", c["metric"], c["dof"], every["n"],
+                         every["win_rate_a"], _p(every["wilcoxon_p"]), _p(every["p_holm"]),
+                         done["n"], done["median_difference"],
                          f"[{html_parts.format_number(ci[0])}, "
                          f"{html_parts.format_number(ci[1])}]",
-                         f"{c['wilcoxon_p']:.3g}" if c["wilcoxon_p"] is not None else "—"])
+                         _p(done["wilcoxon_p"]), _p(done["p_holm"])])
         parts.append("<h3>Paired comparisons (same draws; win rate: share of runs where the "
-                     "first is lower)</h3>")
+                     "first is lower; all runs: a divergence is worse than any value; "
+                     "finished: the runs both finished)</h3>")
         parts.append(html_parts.table(
-            ["pair", "metric", "DOF", "n", "win rate", "median difference (a - b)", "95 % CI",
-             "Wilcoxon p"], rows))
+            ["pair", "metric", "DOF", "all runs: n", "win rate", "Wilcoxon p", "p Holm",
+             "finished: n", "median difference (a - b)", "95 % CI", "Wilcoxon p", "p Holm"],
+            rows))
+        if group.get("warnings"):
+            parts.append("<h3>Warnings</h3><ul>" + "".join(
+                f"<li>{esc(w)}</li>" for w in group["warnings"]) + "</ul>")
     return "\n".join(parts)
 
 

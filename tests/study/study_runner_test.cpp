@@ -265,8 +265,9 @@ TEST(StudyRunner, SummaryIsTheRowsStatistics) {
   for (const auto& c : g["comparisons"])
     if (c["a"] == "fdo-ntsmc" && c["b"] == "bsmc" && c["metric"] == "ITAE" && c["dof"] == "theta") {
       found = true;
-      EXPECT_EQ(c["n"], 6);
-      EXPECT_DOUBLE_EQ(c["win_rate_a"].get<double>(), wins / 6);
+      EXPECT_EQ(c["finished_runs"]["n"], 6);
+      EXPECT_DOUBLE_EQ(c["finished_runs"]["win_rate_a"].get<double>(), wins / 6);
+      EXPECT_DOUBLE_EQ(c["all_runs"]["win_rate_a"].get<double>(), wins / 6);  // none diverged
     }
   EXPECT_TRUE(found);
   const std::string md = read_text(dir / "summary.md");
