@@ -9,14 +9,14 @@
 #include <nlohmann/json.hpp>
 
 #include "figures.h"
-#include "uuvtrack/io/output_folder.h"
-#include "uuvtrack/io/atomic_file.h"
-#include "uuvtrack/paper/builtin.h"
 #include "uuvtrack/core/input_error.h"
+#include "uuvtrack/io/atomic_file.h"
 #include "uuvtrack/io/key_path.h"
+#include "uuvtrack/io/output_folder.h"
 #include "uuvtrack/io/results_writer.h"
 #include "uuvtrack/io/scenario_loader.h"
 #include "uuvtrack/io/scenario_tree.h"
+#include "uuvtrack/paper/builtin.h"
 #include "uuvtrack/study/study_file.h"
 #include "uuvtrack/study/study_output.h"
 #include "uuvtrack/study/study_runner.h"
@@ -304,7 +304,8 @@ std::shared_ptr<StudyCommands> add_study_commands(CLI::App& app) {
                 "summed over the DOFs) in DIR/logs/");
   s->add_flag("--no-plots", c->no_plots, "Do not draw figures or report.html");
   add_set_option(s, c->assignments);
-  s->add_option("--bootstrap", c->resamples, "Bootstrap resamples of the summary's CIs (at least 200)")
+  s->add_option("--bootstrap", c->resamples,
+                "Bootstrap resamples of the summary's CIs (at least 200)")
       ->capture_default_str();
 
   c->merge = app.add_subcommand("merge",

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "uuvtrack/core/input_error.h"
@@ -100,7 +100,6 @@ const char* kind_name(Variation::Kind k) {
   return "";
 }
 
-
 ordered_json number_json(double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(); }
 
 /// Runs `tasks` (each writes its own slot) on `jobs` threads, each taking the next task.
@@ -165,7 +164,8 @@ std::string share(double x) { return std::isnan(x) ? "-" : fmt::format("{:.3f}",
 std::string p_value(double p) { return std::isnan(p) ? "-" : fmt::format("{:.3g}", p); }
 /// A test's p and how it was computed: "0.0391 (exact)".
 std::string p_text(const WilcoxonTest& w) {
-  return std::isnan(w.p) ? "-" : fmt::format("{} ({})", p_value(w.p), wilcoxon_method_name(w.method));
+  return std::isnan(w.p) ? "-"
+                         : fmt::format("{} ({})", p_value(w.p), wilcoxon_method_name(w.method));
 }
 
 std::string grid_point_title(const GridPointSummary& gp) {
@@ -216,8 +216,8 @@ std::vector<std::string> small_sample_warnings(const GridPointSummary& gp, bool 
   for (const ControllerSummary& c : gp.controllers) {
     const size_t finished = c.runs - c.diverged;
     if (finished == 0)
-      w.push_back(fmt::format("{}{}: no run finished: no statistics of its metrics", where,
-                              c.controller));
+      w.push_back(
+          fmt::format("{}{}: no run finished: no statistics of its metrics", where, c.controller));
     else if (finished < kWarnCiBelow)
       w.push_back(fmt::format(
           "{}{}: {} finished runs (< {}): its bootstrap CIs cover less than 95 % at such n", where,
@@ -288,10 +288,10 @@ std::string headline_tables(const GridPointSummary& gp) {
     return fmt::format("{} {} (n = {})", sig(s->mean, 4), interval(s->mean_ci.ci), s->n);
   };
   for (const ControllerSummary& c : gp.controllers)
-    md += fmt::format("| {} | {} | {:.1f} % [{:.1f}, {:.1f}] | {} | {} |\n", c.controller, c.runs,
-                      100 * divergence_rate(c), 100 * c.divergence_ci.low,
-                      100 * c.divergence_ci.high, mean_text(headline(c, "position")),
-                      mean_text(headline(c, "attitude")));
+    md +=
+        fmt::format("| {} | {} | {:.1f} % [{:.1f}, {:.1f}] | {} | {} |\n", c.controller, c.runs,
+                    100 * divergence_rate(c), 100 * c.divergence_ci.low, 100 * c.divergence_ci.high,
+                    mean_text(headline(c, "position")), mean_text(headline(c, "attitude")));
   if (gp.pairs.empty()) return md;
   md +=
       "\nPairwise, over all runs (a divergence is worse than any value). Verdict: the lower "
@@ -657,7 +657,8 @@ StudySummary summarize_study(const RunsTable& table, const StudyInfo& info, int 
             }
           }
           if (all_a.empty()) continue;
-          gp.comparisons.push_back({present[i], present[j], names[m].first, names[m].second, {}, 0, {}, 0});
+          gp.comparisons.push_back(
+              {present[i], present[j], names[m].first, names[m].second, {}, 0, {}, 0});
           tasks.push_back([&gp, k = gp.comparisons.size() - 1, all_a = std::move(all_a),
                            all_b = std::move(all_b), a = std::move(a), b = std::move(b), resamples,
                            seed = info.seed] {
@@ -740,14 +741,15 @@ std::string summary_json(const StudySummary& s) {
                             {"win_rate_a_ci95", pair_json(all.win_rate_ci)}};
       test_json(all_runs, all.wilcoxon, c.all_runs_p_holm);
       const PairedComparison& f = c.finished;
-      ordered_json finished{{"n", f.n},
-                            {"win_rate_a", number_json(f.win_rate)},
-                            {"win_rate_a_ci95", pair_json(f.win_rate_ci)},
-                            {"median_difference", number_json(f.median_difference)},
-                            {"median_difference_ci95", pair_json(f.median_difference_ci.ci)},
-                            {"median_difference_ci95_mc_se", pair_json(f.median_difference_ci.mc_se)},
-                            {"hodges_lehmann", number_json(f.hodges_lehmann.estimate)},
-                            {"hodges_lehmann_ci95", pair_json(f.hodges_lehmann.ci)}};
+      ordered_json finished{
+          {"n", f.n},
+          {"win_rate_a", number_json(f.win_rate)},
+          {"win_rate_a_ci95", pair_json(f.win_rate_ci)},
+          {"median_difference", number_json(f.median_difference)},
+          {"median_difference_ci95", pair_json(f.median_difference_ci.ci)},
+          {"median_difference_ci95_mc_se", pair_json(f.median_difference_ci.mc_se)},
+          {"hodges_lehmann", number_json(f.hodges_lehmann.estimate)},
+          {"hodges_lehmann_ci95", pair_json(f.hodges_lehmann.ci)}};
       test_json(finished, f.wilcoxon, c.finished_p_holm);
       comparisons.push_back({{"a", c.a},
                              {"b", c.b},
@@ -807,9 +809,10 @@ std::string summary_markdown(const StudySummary& s) {
   for (const GridPointSummary& gp : s.grid_points) {
     if (several || !gp.grid_values.empty()) md += "\n### " + grid_point_title(gp) + "\n";
     for (const ControllerSummary& c : gp.controllers) {
-      md += fmt::format("\n#### {}: {} runs, {} diverged ({:.1f} %, 95 % CI [{:.1f}, {:.1f}] %)\n\n",
-                        c.controller, c.runs, c.diverged, 100 * divergence_rate(c),
-                        100 * c.divergence_ci.low, 100 * c.divergence_ci.high);
+      md +=
+          fmt::format("\n#### {}: {} runs, {} diverged ({:.1f} %, 95 % CI [{:.1f}, {:.1f}] %)\n\n",
+                      c.controller, c.runs, c.diverged, 100 * divergence_rate(c),
+                      100 * c.divergence_ci.low, 100 * c.divergence_ci.high);
       md +=
           "| metric | DOF | n | mean | 95 % CI | std | median | 95 % CI | p5 | p95 | 95 % CI | "
           "min | max |\n";
@@ -817,9 +820,9 @@ std::string summary_markdown(const StudySummary& s) {
       for (const MetricSummary& m : c.metrics) {
         const Summary& st = m.stats;
         md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-                          m.metric, m.dof, st.n, sig(st.mean), interval(st.mean_ci.ci),
-                          sig(st.std), sig(st.median), interval(st.median_ci.ci), sig(st.p5),
-                          sig(st.p95), interval(st.p95_ci.ci), sig(st.min), sig(st.max));
+                          m.metric, m.dof, st.n, sig(st.mean), interval(st.mean_ci.ci), sig(st.std),
+                          sig(st.median), interval(st.median_ci.ci), sig(st.p5), sig(st.p95),
+                          interval(st.p95_ci.ci), sig(st.min), sig(st.max));
       }
     }
     std::string last_pair;

@@ -138,8 +138,8 @@ double binomial_cdf(size_t k, size_t n, double p) {
   double sum = 0;
   for (size_t i = 0; i <= k; ++i) {
     const double ii = static_cast<double>(i);
-    sum += std::exp(log_n_factorial - std::lgamma(ii + 1) - std::lgamma(nn - ii + 1) +
-                    ii * log_p + (nn - ii) * log_q);
+    sum += std::exp(log_n_factorial - std::lgamma(ii + 1) - std::lgamma(nn - ii + 1) + ii * log_p +
+                    (nn - ii) * log_q);
   }
   return std::min(sum, 1.0);
 }
@@ -331,8 +331,9 @@ Interval clopper_pearson_interval(size_t successes, size_t trials) {
   const size_t k = successes, n = trials;
   // low: P(X >= k | p) = 0.025, i.e. P(X <= k - 1 | p) = 0.975 (decreasing in p);
   // high: P(X <= k | p) = 0.025.
-  const double low = k == 0 ? 0.0 : solve_decreasing([&](double p) { return binomial_cdf(k - 1, n, p); },
-                                                    kUpperTail);
+  const double low =
+      k == 0 ? 0.0
+             : solve_decreasing([&](double p) { return binomial_cdf(k - 1, n, p); }, kUpperTail);
   const double high =
       k == n ? 1.0 : solve_decreasing([&](double p) { return binomial_cdf(k, n, p); }, kLowerTail);
   return {low, high};
@@ -343,8 +344,7 @@ Interval wilson_interval(double share, size_t trials) {
   const double n = static_cast<double>(trials), z2 = kZ975 * kZ975;
   const double denominator = 1 + z2 / n;
   const double centre = (share + z2 / (2 * n)) / denominator;
-  const double half =
-      kZ975 * std::sqrt(share * (1 - share) / n + z2 / (4 * n * n)) / denominator;
+  const double half = kZ975 * std::sqrt(share * (1 - share) / n + z2 / (4 * n * n)) / denominator;
   // The ends are exact at a share of 0 or 1 (centre and half cancel, but not in rounding).
   return {share == 0 ? 0.0 : std::max(0.0, centre - half),
           share == 1 ? 1.0 : std::min(1.0, centre + half)};

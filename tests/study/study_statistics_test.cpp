@@ -89,7 +89,7 @@ TEST(StudyStatistics, WilcoxonAgainstScipyAndEnumeration) {
   // scipy.stats.wilcoxon(d, zero_method='wilcox', correction=True, method='approx')
   // -> 0.2511214097048141 (70 values, 4 of them zero, one -0.0).
   const std::vector<double> seventy{
-      -0.5, -1.0, 0.1,  0.7,  1.4,  0.4,  -0.3, -0.5, 1.0,  1.9, 0.6,  -0.9, -0.7, 1.9,
+      -0.5, -1.0, 0.1,  0.7,  1.4,  0.4,  -0.3, -0.5, 1.0,  1.9,  0.6, -0.9, -0.7, 1.9,
       0.5,  -1.4, 0.2,  -0.9, -0.3, -0.2, -0.4, 0.9,  0.2,  -0.3, 0.7, 1.1,  -1.3, 0.0,
       -0.7, 0.1,  -1.0, 0.3,  0.3,  -0.0, -0.7, -0.1, -0.8, -1.1, 0.5, -0.8, 1.5,  1.0,
       -1.7, 0.6,  -0.8, 0.3,  0.3,  -1.7, 0.1,  0.0,  1.3,  -0.9, 1.0, -0.8, -0.0, -0.5,
@@ -220,7 +220,7 @@ TEST(StudyStatistics, WilsonIntervals) {
 }
 
 TEST(StudyStatistics, McNemarAndHolm) {
-  EXPECT_DOUBLE_EQ(mcnemar_exact_p(0, 8), 2.0 / 256);      // 2 x (1/2)^8
+  EXPECT_DOUBLE_EQ(mcnemar_exact_p(0, 8), 2.0 / 256);       // 2 x (1/2)^8
   EXPECT_NEAR(mcnemar_exact_p(1, 4), 2.0 * 6 / 32, 1e-15);  // 2 x (1 + 5) / 32
   EXPECT_EQ(mcnemar_exact_p(3, 3), 1.0);
   EXPECT_EQ(mcnemar_exact_p(0, 0), 1.0);
@@ -274,7 +274,8 @@ TEST(StudyStatistics, AlwaysDivergedLosesEveryRun) {
   EXPECT_EQ(c.wilcoxon.rank_biserial, 1.0);
   EXPECT_EQ(compare_all_runs(b, a).win_rate, 1.0);
   // Two divergences tie: half a win, a zero difference.
-  const AllRunsComparison both = compare_all_runs(std::vector<double>{inf, 1}, std::vector<double>{inf, 2});
+  const AllRunsComparison both =
+      compare_all_runs(std::vector<double>{inf, 1}, std::vector<double>{inf, 2});
   EXPECT_EQ(both.both_diverged, 1u);
   EXPECT_DOUBLE_EQ(both.win_rate, 0.75);
   EXPECT_EQ(both.wilcoxon.zeros, 1u);
