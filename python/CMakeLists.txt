@@ -23,8 +23,11 @@ endif()
 
 set(UUVTRACK_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/uuvtrack)
 
+# One source per block of the library (src/bindings.h) and module.cpp, which calls them.
+file(GLOB uuvtrack_binding_sources LIST_DIRECTORIES false CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # NO_EXTRAS: no LTO (the core library is not built with it, so it would only slow the link).
-pybind11_add_module(_uuvtrack NO_EXTRAS src/bindings.cpp src/gnc_bindings.cpp src/study_bindings.cpp)
+pybind11_add_module(_uuvtrack NO_EXTRAS ${uuvtrack_binding_sources})
 target_link_libraries(_uuvtrack PRIVATE uuvtrack::uuvtrack)
 target_compile_options(_uuvtrack PRIVATE ${UUVTRACK_WARNINGS})
 set_target_properties(_uuvtrack PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${UUVTRACK_PYTHON_PACKAGE_DIR})

@@ -111,7 +111,7 @@ inline Vec6 dof_arg(py::handle obj, const std::string& name, DofSet dofs) {
     throw py::value_error(name + ": expected shape (" + std::to_string(n) + ",) (" +
                           dof_names(dofs) + "), got " + shape_text(a));
   const auto r = a.unchecked<1>();
-  double v[kMaxDofs];
+  double v[kMaxDofs] = {};
   for (int k = 0; k < n; ++k) v[k] = r(k);
   check_finite(v, n, name);
   Vec6 out = Vec6::Zero();

@@ -1,7 +1,8 @@
-// Studies from Python: uuvtrack._uuvtrack.run_study, the engine of uuvtrack.study()
-// (python/uuvtrack/studies.py). The GIL is released while the study runs on its own thread;
-// the calling thread checks for signals every 50 ms, so Ctrl-C stops the study (the runs in
-// progress are written, the folder can be resumed) and raises KeyboardInterrupt.
+// The study block in Python: run_study and tune, the engines of uuvtrack.study()
+// (python/uuvtrack/studies.py) and uuvtrack.tune() (python/uuvtrack/tuning.py). The GIL is
+// released while they run. A study runs on its own thread and the calling thread checks for
+// signals every 50 ms, so Ctrl-C stops it (the runs in progress are written, the folder can be
+// resumed) and raises KeyboardInterrupt; tuning checks for signals between simulations.
 
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -11,18 +12,91 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <mutex>
+#include <optional>
+#include <string>
 #include <thread>
+#include <vector>
 
+#include "bindings.h"
+#include "controller_object.h"
 #include "python_controller.h"
+#include "scenario_objects.h"
 #include "uuvtrack/core/input_error.h"
 #include "uuvtrack/core/names.h"
 #include "uuvtrack/study/study_file.h"
 #include "uuvtrack/study/study_runner.h"
+#include "uuvtrack/study/tuner.h"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
 
 namespace uuvtrack::python {
+
+namespace {
+
+/// tune(): one controller of the scenario tuned as `uuvtrack tune` tunes it; the result as a
+/// dict (see uuvtrack.tune).
+py::dict tune_scenario(const PyScenario& s, const std::string& name, const std::string& objective,
+                       std::optional<std::vector<double>> weights, double effort, double chattering,
+                       int budget, unsigned seed, bool per_dof) {
+  TuneOptions options;
+  options.objective.metric = parse_metric(objective);
+  const DofSet dofs = s.scenario->dofs();
+  if (weights) {
+    if (static_cast<int>(weights->size()) != dofs.size())
+      throw py::value_error("weights: expected " + std::to_string(dofs.size()) +
+                            " numbers (one per DOF: " + dof_names(dofs) + "), got " +
+                            std::to_string(weights->size()));
+    for (int k = 0; k < dofs.size(); ++k) {
+      if (!((*weights)[static_cast<size_t>(k)] >= 0))
+        throw py::value_error("weights: expected numbers >= 0");
+      options.objective.weights[dofs[k]] = (*weights)[static_cast<size_t>(k)];
+    }
+  }
+  if (!(effort >= 0) || !(chattering >= 0))
+    throw py::value_error("effort, chattering: expected penalty weights >= 0");
+  if (budget < 2) throw py::value_error("budget: expected at least 2 simulations");
+  options.budget = budget;
+  options.seed = seed;
+  options.per_dof = per_dof;
+  options.objective.effort_weight = effort;
+  options.objective.chattering_weight = chattering;
+  bool interrupted = false;
+  options.cancelled = [&interrupted] {  // Ctrl-C: Python's handlers run between runs
+    py::gil_scoped_acquire gil;
+    interrupted = PyErr_CheckSignals() != 0;
+    return interrupted;
+  };
+  TuneResult r;
+  RunResult start_run, best_run;
+  try {
+    py::gil_scoped_release release;
+    const std::lock_guard<std::mutex> lock(*s.lock);
+    r = tune(*s.scenario, name, options);
+    start_run = simulate(*s.scenario, r.start);
+    best_run = simulate(*s.scenario, r.best);
+  } catch (const TuneCancelled&) {
+    if (interrupted) throw py::error_already_set();
+    throw;
+  }
+  py::list history;
+  for (const TuneEvaluation& e : r.history)
+    history.append(py::dict("index"_a = e.index, "stage"_a = e.stage, "objective"_a = e.objective,
+                            "diverged"_a = e.diverged, "values"_a = e.values));
+  py::list parameters;
+  for (const TuneParameter& p : r.parameters) parameters.append(p.name());
+  return py::dict("controller"_a = r.controller, "type"_a = r.best.type,
+                  "start_gains"_a = gains_dict(r.start, dofs),
+                  "best_gains"_a = gains_dict(r.best, dofs),
+                  "start_objective"_a = r.start_objective, "best_objective"_a = r.best_objective,
+                  "parameters"_a = parameters, "history"_a = history,
+                  "methods"_a = py::make_tuple(r.global_method, r.local_method),
+                  "snippet"_a = tuned_gains_yaml(r, dofs), "history_csv"_a = tune_history_csv(r),
+                  "report"_a = tune_report_markdown(*s.scenario, r, start_run, best_run));
+}
+
+}  // namespace
 
 void bind_study(py::module_& m) {
   m.def(
@@ -107,6 +181,12 @@ void bind_study(py::module_& m) {
       "Runs the study of YAML/JSON `text` (`origin` names it in messages; its scenario path is "
       "relative to `base_dir`) into the folder `out`, as `uuvtrack study` does; returns the "
       "counts. Bad input: InputError. Ctrl-C: KeyboardInterrupt after the runs in progress.");
+  m.def("tune", &tune_scenario, "scenario"_a, "controller"_a, "objective"_a = "ITAE",
+        "weights"_a = py::none(), "effort"_a = 0.0, "chattering"_a = 0.0, "budget"_a = 100,
+        "seed"_a = 1, "per_dof"_a = false,
+        "Tunes one controller's gains as `uuvtrack tune` does (NLopt GN_ISRES then LN_BOBYQA); "
+        "returns a dict (see uuvtrack.tune). The GIL is released while it runs; Ctrl-C stops it "
+        "between simulations.");
 }
 
 }  // namespace uuvtrack::python
