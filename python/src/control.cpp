@@ -521,8 +521,8 @@ class PyControllerOf final : public PyController {
 
 /// How many controller types get a Python class (the registry has 8 built in), and the most
 /// gains one class takes as keywords (FDO-NTSMC has 9): the sizes of the tables below.
-constexpr size_t kMaxControllerClasses = 32;
-constexpr size_t kMaxClassGains = 16;
+constexpr size_t kMaxControllerClasses = 16;
+constexpr size_t kMaxClassGains = 12;
 
 /// What the I-th registered type's class needs from C++: the class itself, and a new object of
 /// it (owned by the caller).

@@ -396,10 +396,10 @@ const Scenario& scenario_of(const PyScenario& s, const std::vector<std::shared_p
 }
 
 void bind_simulation(py::module_& m) {
+  bind_run_data(m);  // first: Scenario.simulate's signature names it
   ScenarioClass scenario = bind_scenario_class(m);
   bind_scenario_settings(scenario);
   bind_scenario_runs(scenario);
-  bind_run_data(m);
 }
 
 }  // namespace uuvtrack::python
