@@ -1,6 +1,9 @@
 #include "uuvtrack/control/controller_registry.h"
 
+#include <atomic>
 #include <cmath>
+#include <deque>
+#include <mutex>
 #include <stdexcept>
 
 #include "uuvtrack/control/laws/adrc.h"
@@ -91,7 +94,7 @@ const GainSpec* ControllerType::find(std::string_view section, std::string_view 
 
 namespace {
 
-void validate(const ControllerType& type, const std::deque<ControllerType>& known) {
+void validate(const ControllerType& type, const std::vector<ControllerType>& known) {
   if (type.name.empty()) throw std::invalid_argument("a controller type needs a name");
   for (const ControllerType& k : known)
     if (k.name == type.name)
@@ -109,35 +112,52 @@ void validate(const ControllerType& type, const std::deque<ControllerType>& know
     }
 }
 
-std::deque<ControllerType>& registry() {
-  // The built-in types: one line each. Each is defined in its controller's source file.
-  static std::deque<ControllerType> types = [] {
-    std::deque<ControllerType> t;
+/// The registry's lists: every version it has had, kept for the program's life, so that a list
+/// (or a type in it) handed out stays valid and unchanged while a later registration makes the
+/// next version. Readers take the current version without a lock; registrations take turns.
+struct Versions {
+  std::mutex registering;
+  std::deque<std::vector<ControllerType>> all;  // a deque: its elements never move
+  std::atomic<const std::vector<ControllerType>*> current{nullptr};
+
+  Versions() {
+    // The built-in types: one line each. Each is defined in its controller's source file.
+    std::vector<ControllerType> builtin;
     for (ControllerType type :
          {fdo_ntsmc_controller_type(), ntsmc_controller_type(), bsmc_controller_type(),
           pid_controller_type(), computed_torque_controller_type(), ismc_controller_type(),
           super_twisting_controller_type(), adrc_controller_type()}) {
-      validate(type, t);
-      t.push_back(std::move(type));
+      validate(type, builtin);
+      builtin.push_back(std::move(type));
     }
-    return t;
-  }();
-  return types;
+    current.store(&all.emplace_back(std::move(builtin)), std::memory_order_release);
+  }
+};
+
+Versions& versions() {
+  static Versions v;  // made once, on first use, by whichever thread comes first (thread-safe)
+  return v;
 }
 
 }  // namespace
 
-const std::deque<ControllerType>& controller_registry() { return registry(); }
+const std::vector<ControllerType>& controller_registry() {
+  return *versions().current.load(std::memory_order_acquire);
+}
 
 const ControllerType* find_controller_type(std::string_view name) {
-  for (const ControllerType& t : registry())
+  for (const ControllerType& t : controller_registry())
     if (t.name == name) return &t;
   return nullptr;
 }
 
 void register_controller(ControllerType type) {
-  validate(type, registry());
-  registry().push_back(std::move(type));
+  Versions& v = versions();
+  const std::lock_guard<std::mutex> lock(v.registering);
+  std::vector<ControllerType> next = *v.current.load(std::memory_order_acquire);
+  validate(type, next);
+  next.push_back(std::move(type));
+  v.current.store(&v.all.emplace_back(std::move(next)), std::memory_order_release);
 }
 
 }  // namespace uuvtrack

@@ -6,6 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include <nlohmann/json.hpp>
 
 #include "support/test_support.h"
@@ -145,6 +147,32 @@ TEST_F(Registered, ItsGainsAreCheckedByTheirRules) {
     EXPECT_EQ(std::string(e.what()),
               "<gains>: unknown key 'pid': expected one of: type, pd, model");
   }
+}
+
+TEST(ControllerRegistry, AListHandedOutStaysAsItWasWhileAnotherTypeIsRegistered) {
+  // A study's workers read the registry while the program may still register: the list a
+  // reader holds, and the types in it, do not change or move under it (the old registry grew
+  // in place: the list held here grew by one).
+  const std::vector<ControllerType>& before = controller_registry();
+  const size_t size = before.size();
+  const ControllerType* pid = find_controller_type("pid");
+  ASSERT_NE(pid, nullptr);
+  ControllerType another = test_pd_type();
+  another.name = "test-pd-late";
+  std::thread reader([&] {
+    for (int k = 0; k < 2000; ++k) {
+      const std::vector<ControllerType>& now = controller_registry();
+      ASSERT_GE(now.size(), size);
+      ASSERT_EQ(now.front().name, "fdo-ntsmc");
+    }
+  });
+  register_controller(another);
+  reader.join();
+  EXPECT_EQ(before.size(), size);
+  EXPECT_EQ(pid->name, "pid");  // still valid (the sanitized suite would see a freed one)
+  EXPECT_EQ(find_controller_type("pid")->name, "pid");
+  EXPECT_EQ(controller_registry().size(), size + 1);
+  EXPECT_EQ(controller_registry().back().name, "test-pd-late");
 }
 
 TEST(ControllerRegistry, RefusesATakenNameABadDefaultOrNoFactory) {

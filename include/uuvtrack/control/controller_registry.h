@@ -5,7 +5,6 @@
 /// that adding a controller is one header/source pair (which defines its ControllerType) and
 /// one line in src/control/controller_registry.cpp (or one register_controller() call at run time).
 
-#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -97,16 +96,18 @@ struct ControllerType {
 };
 
 /// Every controller type, the built-in ones first (fdo-ntsmc, ntsmc, bsmc, pid,
-/// computed-torque, ismc, super-twisting, adrc), then those registered at run time. A deque:
-/// registering keeps the references and pointers already handed out valid.
-const std::deque<ControllerType>& controller_registry();
+/// computed-torque, ismc, super-twisting, adrc), then those registered at run time. Safe to
+/// read from any thread at any time: a registration makes a new list and leaves the old one,
+/// and the types in it, valid and unchanged (a reader keeps the list it was given).
+const std::vector<ControllerType>& controller_registry();
 
 /// The type of that name, or nullptr.
 const ControllerType* find_controller_type(std::string_view name);
 
 /// Adds a type (e.g. a user's controller, see examples/). Throws std::invalid_argument when
 /// the name is taken or empty, `make` is missing, or a default breaks its rule or bounds.
-/// Register before loading the scenarios that use it; not thread-safe against running code.
+/// Register before loading the scenarios that use it. Safe from any thread: registrations take
+/// turns, and readers see the list before or after one, never in between.
 void register_controller(ControllerType type);
 
 }  // namespace uuvtrack
