@@ -16,6 +16,7 @@ namespace {
 std::mutex g_mutex;               // guards the two below and the commit of a staging folder
 std::filesystem::path g_staging;  // the staging folder being written, or empty
 pid_t g_child = 0;                // the figure-drawing child, or 0
+std::string g_note;               // what the message says of --out, if not the default
 
 sigset_t handled_signals() {
   sigset_t set;
@@ -52,8 +53,9 @@ void remove_staging(const std::filesystem::path& dir) {
     ::waitpid(g_child, nullptr, 0);
   }
   if (!g_staging.empty()) remove_staging(g_staging);
-  std::fprintf(stderr, "\nuuvtrack: %s: stopped; --out is left as it was\n",
-               sig == SIGINT ? "interrupted" : "terminated");
+  std::fprintf(stderr, "\nuuvtrack: %s: stopped; %s\n",
+               sig == SIGINT ? "interrupted" : "terminated",
+               g_note.empty() ? "--out is left as it was" : g_note.c_str());
   std::fflush(stderr);
   ::_exit(sig == SIGINT ? kExitInterrupted : kExitTerminated);
 }
@@ -70,6 +72,11 @@ void install_interrupt_handling() {
 void set_staging(const std::filesystem::path& staging) {
   const std::lock_guard<std::mutex> lock(g_mutex);
   g_staging = staging;
+}
+
+void set_interrupt_note(const std::string& note) {
+  const std::lock_guard<std::mutex> lock(g_mutex);
+  g_note = note;
 }
 
 void set_child(pid_t child) {

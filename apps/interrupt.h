@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <mutex>
+#include <string>
 
 namespace uuvtrack::cli {
 
@@ -21,6 +22,9 @@ void install_interrupt_handling();
 
 /// The staging folder to remove on a signal (empty: none).
 void set_staging(const std::filesystem::path& staging);
+/// What the message on a signal says of --out (empty: "--out is left as it was", true of the
+/// commands that stage their folder). A study writes its folder in place, and says so.
+void set_interrupt_note(const std::string& note);
 /// The child process to stop on a signal (0: none).
 void set_child(pid_t child);
 

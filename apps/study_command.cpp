@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "figures.h"
+#include "interrupt.h"
 #include "uuvtrack/io/output_folder.h"
 #include "uuvtrack/io/atomic_file.h"
 #include "uuvtrack/paper/builtin.h"
@@ -140,9 +141,9 @@ int command_study_mpi(const StudyCommands& c, const Study& study, StudyOptions o
   if (mpi.rank() == 0) {
     try {
       // DIR holds the ranks' shard folders and then the merged study: ours from the start.
-      prepare_output_dir(c.out, "--out");
+      check_output_folder(c.out, "--out", OutputKind::Study);
       fs::create_directories(ranks_dir);
-      write_file_atomic(c.out / kOutputMarker, "A uuvtrack study folder (docs/studies.md).\n");
+      write_file_atomic(c.out / kOutputMarker, kStudyMarkerText);
     } catch (const std::exception& e) {
       error = e.what();
     }
@@ -200,12 +201,15 @@ int command_study(const StudyCommands& c) {
   overrides.assignments = c.assignments;
   if (c.runs_option->count() && c.runs < 1)
     throw InputError(fmt::format("--runs {}: expected a whole number >= 1", c.runs));
-  if (c.jobs < 1 || c.jobs > 1024)
-    throw InputError(fmt::format("--jobs {}: expected a number of threads >= 1", c.jobs));
-  if (c.resamples < 1)
-    throw InputError(
-        fmt::format("--bootstrap {}: expected a number of resamples >= 1", c.resamples));
   const auto [shard, shards] = parse_shard(c.shard);
+  StudyOptions options;
+  options.jobs = c.jobs;
+  options.shard = shard;
+  options.shards = shards;
+  options.resume = c.resume;
+  options.resamples = c.resamples;
+  options.keep_logs = c.keep_logs;
+  check_study_options(options);  // before the study loads: its first run's scenario is built
   const Study study = load_study_file(c.study_file, overrides);
   bool first_process = true;  // messages once, not once per MPI rank
 #ifdef UUVTRACK_MPI
@@ -216,15 +220,6 @@ int command_study(const StudyCommands& c) {
                "note: {} varies vehicle.* keys, but this build's controllers have no model of "
                "their own yet: the controllers see the varied plant (no model mismatch)\n",
                study.file);
-  StudyOptions options;
-  options.jobs = c.jobs;
-  options.shard = shard;
-  options.shards = shards;
-  options.resume = c.resume;
-  options.resamples = c.resamples;
-  if (c.keep_logs < 0)
-    throw InputError(fmt::format("--keep-logs {}: expected a number of runs >= 0", c.keep_logs));
-  options.keep_logs = c.keep_logs;
   ProgressLine progress;
   options.progress = [&](const StudyProgress& p) { progress.update(p); };
 #ifdef UUVTRACK_MPI
@@ -236,6 +231,11 @@ int command_study(const StudyCommands& c) {
       shards > 1 ? fmt::format(" (shard {}/{} of {} runs)", shard, shards, study.run_count()) : "",
       c.out.string());
   std::fflush(stdout);
+  // The study's folder is written in place: a signal leaves the rows written so far.
+  set_interrupt_note(fmt::format(
+      "{} keeps the rows written so far (a new study's folder too): run the same command with "
+      "--resume to continue it",
+      c.out.string()));
   const StudyOutcome o = run_study(study, c.out, options);
   fmt::print("{} rows written ({} diverged), {} already there; {} rows in {} in {:.1f} s\n",
              o.rows_written, o.rows_diverged, o.rows_skipped, o.rows_total,
@@ -246,11 +246,11 @@ int command_study(const StudyCommands& c) {
 }
 
 int command_merge(const StudyCommands& c) {
-  if (c.merge_resamples < 1)
-    throw InputError(
-        fmt::format("--bootstrap {}: expected a number of resamples >= 1", c.merge_resamples));
-  const long rows =
-      merge_study_dirs(c.merge_dirs, c.merge_out, c.merge_resamples, std::max(1, c.merge_jobs));
+  check_merge_options(c.merge_resamples, c.merge_jobs);
+  // The merged folder is written in place, file by file.
+  set_interrupt_note(fmt::format(
+      "{} may hold part of the merged study: merge again into a new folder", c.merge_out.string()));
+  const long rows = merge_study_dirs(c.merge_dirs, c.merge_out, c.merge_resamples, c.merge_jobs);
   fmt::print("{} rows from {} folders -> {}\n", rows, c.merge_dirs.size(),
              (c.merge_out / "runs.csv").string());
   fmt::print("summary -> {}\n", (c.merge_out / "summary.md").string());

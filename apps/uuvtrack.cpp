@@ -21,6 +21,7 @@
 #include "study_command.h"
 #include "tune_command.h"
 #include "uuvtrack/io/atomic_file.h"
+#include "uuvtrack/io/folder_lock.h"
 #include "uuvtrack/paper/builtin.h"
 #include "uuvtrack/io/output_folder.h"
 #include "uuvtrack/paper/paper_tables.h"
@@ -281,6 +282,10 @@ int main(int argc, char** argv) {
     cli::claim_exit(0);
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;
+  } catch (const FolderBusy& e) {
+    cli::claim_exit(0);
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitWriteFailed;
   } catch (const OutputError& e) {
     cli::claim_exit(0);
     fmt::print(stderr, "error: {}; --out is left as it was\n", e.what());

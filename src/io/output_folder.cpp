@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <string_view>
 
 #include "uuvtrack/io/atomic_file.h"
@@ -50,12 +51,22 @@ bool left_by_a_dead_process(const std::string& name, std::string_view prefix) {
 
 bool is_marked(const fs::path& dir) {
   std::error_code ec;
-  return fs::is_regular_file(dir / kOutputMarker, ec);
+  return fs::is_regular_file(fs::symlink_status(dir / kOutputMarker, ec));
+}
+
+/// Whether the folder's marker says it is a study's.
+bool is_study_folder(const fs::path& dir) {
+  if (!is_marked(dir)) return false;
+  std::ifstream in(dir / kOutputMarker, std::ios::binary);
+  std::string text(256, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<size_t>(in.gcount()));
+  return text == kStudyMarkerText;
 }
 
 }  // namespace
 
-fs::path check_output_folder(const fs::path& out, const std::string& label) {
+fs::path check_output_folder(const fs::path& out, const std::string& label, OutputKind kind) {
   std::error_code ec;
   fs::path target = fs::weakly_canonical(fs::absolute(out, ec), ec);
   if (ec) target = fs::absolute(out).lexically_normal();
@@ -80,7 +91,23 @@ fs::path check_output_folder(const fs::path& out, const std::string& label) {
   }
   if (!fs::is_directory(st))
     throw InputError(fmt::format("{} {}: exists and is not a directory", label, out.string()));
-  if (fs::is_empty(target, ec) || is_marked(target)) return target;
+  if (fs::is_empty(target, ec)) return target;
+  if (is_marked(target)) {
+    const bool study = is_study_folder(target);
+    if (kind == OutputKind::Study && !study)
+      throw InputError(fmt::format(
+          "{} {}: is the output folder of another uuvtrack command (a run's, the paper's, a "
+          "tuning's), not a study's: a study writes into its folder in place and would mix "
+          "its files with those; expected a new folder, an empty one or an earlier study's",
+          label, out.string()));
+    if (kind == OutputKind::Replaced && study)
+      throw InputError(fmt::format(
+          "{} {}: is a study's folder: this command would replace it as a whole and the "
+          "study's results would be lost; expected a new folder, an empty one or an earlier "
+          "output of this command",
+          label, out.string()));
+    return target;
+  }
   throw InputError(fmt::format(
       "{} {}: exists, is not empty and is not a uuvtrack output folder (it has no {} file): "
       "refusing to replace it; expected a new folder, an empty one or an earlier output of "

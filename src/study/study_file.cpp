@@ -93,6 +93,10 @@ Variation variation(const Where& w, const YAML::Node& node, const YAML::Node& ba
       break;
     case Kind::Linspace: {
       const double n = whole_number(wk.index(2), list[2], 1, "a whole number of values >= 1");
+      if (n > kMaxStudyRows)  // before the values are made
+        fail(wk.index(2), list[2],
+             fmt::format("at most {:.0f} values (a study has at most {:.0f} rows)", kMaxStudyRows,
+                         kMaxStudyRows));
       for (long k = 0; k < static_cast<long>(n); ++k)
         v.values.push_back(n == 1 ? p[0] : p[0] + (p[1] - p[0]) * static_cast<double>(k) / (n - 1));
       if (n > 1) v.values.back() = p[1];  // exactly b
@@ -276,10 +280,21 @@ Study load_study_text(const std::string& text, const std::string& origin,
                fmt::format("a key not varied already (vary[{}] varies it)", j));
     }
   }
-  const double total = static_cast<double>(s.grid_points()) * static_cast<double>(s.runs);
-  if (total > 1e12)
-    throw InputError(fmt::format("{}: {} runs ({} grid points x runs {}): expected at most 1e12",
-                                 origin, total, s.grid_points(), s.runs));
+  // The size, in doubles (a product of grid axes may not fit a long), before any run is made.
+  double grid = 1;
+  for (const Variation& v : s.vary)
+    if (v.is_grid()) grid *= static_cast<double>(v.values.size());
+  const double total = grid * static_cast<double>(s.runs);
+  const double rows = total * static_cast<double>(s.controllers.size());
+  if (rows > kMaxStudyRows)
+    throw InputError(fmt::format(
+        "{}: {:.0f} rows ({:.0f} runs = {:.0f} grid points x {} {}, x {} controllers): expected "
+        "at most {:.0f} rows (the summary reads every row: about {:.3g} GB for these, {:.3g} GB "
+        "at the limit); use fewer runs, grid values or controllers, or split the study into "
+        "several files",
+        origin, rows, total, grid, overrides.runs > 0 ? "--runs" : "runs:", s.runs,
+        s.controllers.size(), kMaxStudyRows, rows * kStudyBytesPerRow / 1e9,
+        kMaxStudyRows * kStudyBytesPerRow / 1e9));
   // The first run's scenario must load (a varied key of the wrong kind shows here).
   study_run_scenario(s, study_run(s, 0));
   return s;

@@ -220,6 +220,7 @@ RunsTable parse_runs_csv(const std::string& text, const std::string& origin, boo
                                    line_number, index));
     row.controller = row.fields[controller_column];
     row.line = std::move(line);
+    row.line_number = line_number;
     table.rows.push_back(std::move(row));
   }
   if (table.columns.empty()) throw InputError(fmt::format("{}: empty: no header", origin));

@@ -1,12 +1,16 @@
-#include "uuvtrack/io/output_folder.h"
 #include "uuvtrack/study/study_runner.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iterator>
 #include <limits>
@@ -15,34 +19,25 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <system_error>
 #include <thread>
 #include <tuple>
 #include <vector>
 
-#include "uuvtrack/io/atomic_file.h"
+#include "simulation/simulation_lanes.h"
 #include "uuvtrack/core/input_error.h"
+#include "uuvtrack/io/atomic_file.h"
+#include "uuvtrack/io/folder_lock.h"
+#include "uuvtrack/io/output_folder.h"
 #include "uuvtrack/io/results_writer.h"
 #include "uuvtrack/io/scenario_loader.h"
 #include "uuvtrack/io/scenario_tree.h"
 #include "uuvtrack/simulation/shared_inputs.h"
-#include "simulation/simulation_lanes.h"
 #include "uuvtrack/simulation/simulation.h"
 #include "uuvtrack/study/study_output.h"
+#include "uuvtrack/study/study_rows.h"
 
 namespace uuvtrack {
-
-namespace {
-
-/// A study folder is written in place (runs.csv grows as runs complete, --resume continues
-/// it), not staged: it is created with uuvtrack's marker, so that a later --resume or a
-/// re-run may replace it and a foreign folder is still refused.
-void mark_study_folder(const std::filesystem::path& out) {
-  std::filesystem::create_directories(out);
-  write_file_atomic(out / kOutputMarker, "A uuvtrack study folder (docs/studies.md).\n");
-}
-
-}  // namespace
-
 
 namespace fs = std::filesystem;
 
@@ -52,6 +47,52 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// A study folder is written in place (runs.csv grows as runs complete, --resume continues
+/// it), not staged: `out` must be new, empty or a study's folder (not a run's, nor a user's);
+/// it is created with uuvtrack's study marker, so that a later --resume or a re-run may write
+/// it again, and locked, so that one process at a time writes it. Returns the lock.
+std::unique_ptr<FolderLock> open_study_folder(const fs::path& out) {
+  check_output_folder(out, "--out", OutputKind::Study);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec)
+    throw OutputError(fmt::format("--out {}: cannot create the folder: {}", out.string(),
+                                  ec.message()));
+  write_file_atomic(out / kOutputMarker, kStudyMarkerText);
+  return std::make_unique<FolderLock>(out);
+}
+
+/// Whether `path`, a file the study writes in its folder, exists; it must be a regular file
+/// when it does (a planted symlink is never followed, a folder of that name never taken).
+bool file_in_folder(const fs::path& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(path, ec);
+  if (!fs::exists(st)) return false;
+  if (!fs::is_regular_file(st))
+    throw InputError(fmt::format(
+        "{}: {}: refusing to follow or replace it (a study's folder holds regular files only)",
+        path.string(), fs::is_symlink(st) ? "a symbolic link" : "not a regular file"));
+  return true;
+}
+
+/// Starts `jobs - 1` threads running `work`, then runs it on this thread too, and joins them.
+/// A thread that cannot be created is an error naming --jobs, never an abort: the threads
+/// started are stopped through `stop` and joined first.
+void run_on_threads(int jobs, const std::function<void()>& work, std::atomic<bool>* stop) {
+  std::vector<std::thread> pool;
+  try {
+    for (int j = 1; j < jobs; ++j) pool.emplace_back(work);
+  } catch (const std::system_error& e) {
+    if (stop) *stop = true;
+    for (std::thread& t : pool) t.join();
+    throw OutputError(fmt::format(
+        "--jobs {}: cannot start thread {} ({}): the system allows no more; use fewer jobs",
+        jobs, pool.size() + 1, e.what()));
+  }
+  work();
+  for (std::thread& t : pool) t.join();
 }
 
 std::string read_or_fail(const fs::path& path, const std::string& what) {
@@ -64,8 +105,19 @@ std::string read_or_fail(const fs::path& path, const std::string& what) {
 /// the line it was writing.
 class Appender {
  public:
-  explicit Appender(const fs::path& path) : path_(path), f_(std::fopen(path.c_str(), "ab")) {
-    if (!f_) throw std::runtime_error(fmt::format("cannot append to {}", path.string()));
+  /// Opened without following a symlink (O_NOFOLLOW); the file must be a regular one.
+  explicit Appender(const fs::path& path) : path_(path) {
+    const int fd =
+        ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd < 0)
+      throw OutputError(fmt::format("cannot append to {}: {}", path.string(),
+                                    errno == ELOOP ? "a symbolic link (never followed)"
+                                                   : std::strerror(errno)));
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || !(f_ = ::fdopen(fd, "ab"))) {
+      ::close(fd);
+      throw OutputError(fmt::format("cannot append to {}: not a regular file", path.string()));
+    }
   }
   ~Appender() {
     if (f_) std::fclose(f_);
@@ -79,7 +131,7 @@ class Appender {
 
  private:
   fs::path path_;
-  std::FILE* f_;
+  std::FILE* f_ = nullptr;
 };
 
 /// What makes two study.json the same study: everything but where the files were (a shard
@@ -245,6 +297,29 @@ class RunControllers {
 
 }  // namespace
 
+void check_merge_options(int resamples, int jobs) {
+  if (jobs < 1 || jobs > kMaxJobs)
+    throw InputError(
+        fmt::format("--jobs {}: expected a number of threads from 1 to {}", jobs, kMaxJobs));
+  if (resamples < 1 || resamples > kMaxBootstrapResamples)
+    throw InputError(fmt::format(
+        "--bootstrap {}: expected a number of resamples from 1 to {} (each statistic's "
+        "bootstrap holds one number per resample: {:.3g} MB on each thread at {})",
+        resamples, kMaxBootstrapResamples, 8.0 * resamples / 1e6, resamples));
+}
+
+void check_study_options(const StudyOptions& options) {
+  check_merge_options(options.resamples, options.jobs);
+  if (options.shards < 1 || options.shard < 1 || options.shard > options.shards)
+    throw InputError(
+        fmt::format("--shard {}/{}: expected K/N with 1 <= K <= N", options.shard, options.shards));
+  if (options.keep_logs < 0 || options.keep_logs > kMaxKeptLogs)
+    throw InputError(fmt::format(
+        "--keep-logs {}: expected a number of runs from 0 to {} (each kept run is simulated "
+        "again and its whole time series written, for every controller, best and worst)",
+        options.keep_logs, kMaxKeptLogs));
+}
+
 size_t indices_per_take(size_t todo, int jobs) {
   const size_t per_worker = todo / static_cast<size_t>(std::max(1, jobs));
   return std::clamp<size_t>(per_worker, 1, kRunLanes);
@@ -252,11 +327,8 @@ size_t indices_per_take(size_t todo, int jobs) {
 
 StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptions& options) {
   const Clock::time_point t0 = Clock::now();
-  if (options.shards < 1 || options.shard < 1 || options.shard > options.shards)
-    throw InputError(
-        fmt::format("--shard {}/{}: expected K/N with 1 <= K <= N", options.shard, options.shards));
-  prepare_output_dir(out, "--out");
-  mark_study_folder(out);
+  check_study_options(options);
+  const std::unique_ptr<FolderLock> folder_lock = open_study_folder(out);
   const fs::path csv = out / "runs.csv";
   const std::string description = study_json(study);
   const std::string header = runs_csv_header(study);
@@ -265,7 +337,10 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
   std::set<std::pair<long, std::string>> done;
   bool need_header = true;
   std::error_code ec;
-  if (fs::exists(csv, ec)) {
+  for (const char* name : {"study.json", "study.yaml", "timing.json", "summary.json",
+                           "summary.md"})
+    file_in_folder(out / name);
+  if (file_in_folder(csv)) {
     if (!options.resume)
       throw InputError(fmt::format(
           "--out {}: holds a study's runs.csv already: add --resume to continue it, or choose "
@@ -290,6 +365,7 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
       if (text.substr(0, text.find('\n') + 1) != header)
         throw InputError(
             fmt::format("--resume: {}: the header differs from this study's", csv.string()));
+      check_study_rows(table, study, csv.string());
       for (const RunsTable::Row& r : table.rows) done.insert({r.index, r.controller});
     }
   }
@@ -411,10 +487,7 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
         }
       }
     };
-    std::vector<std::thread> pool;
-    for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-    worker();
-    for (std::thread& t : pool) t.join();
+    run_on_threads(jobs, worker, &stop);
     if (error) std::rethrow_exception(error);
     if (options.cancel && options.cancel->load())
       throw StudyCancelled(
@@ -519,10 +592,7 @@ long keep_study_logs(const Study& study, const fs::path& dir, int k, int jobs,
                         log_csv(scenario, r));
     }
   };
-  std::vector<std::thread> pool;
-  for (int j = 1; j < std::max(1, jobs); ++j) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  run_on_threads(std::max(1, jobs), worker, nullptr);
   for (const std::string& controller : study.controllers) {
     std::string list =
         "# score: ITAE summed over the DOFs; for a diverged run, the divergence time in s\n"
@@ -537,10 +607,12 @@ long keep_study_logs(const Study& study, const fs::path& dir, int k, int jobs,
 }
 
 void write_study_summaries(const fs::path& dir, int resamples, int jobs) {
-  const StudyInfo info = study_info_from_json(read_or_fail(dir / "study.json", "study.json"),
-                                              (dir / "study.json").string());
+  const std::string json = read_or_fail(dir / "study.json", "study.json");
+  const StudyInfo info = study_info_from_json(json, (dir / "study.json").string());
   const RunsTable table =
       parse_runs_csv(read_or_fail(dir / "runs.csv", "runs.csv"), (dir / "runs.csv").string());
+  check_study_rows(table, study_rows_from_json(json, (dir / "study.json").string()),
+                   (dir / "runs.csv").string());
   const StudySummary summary = summarize_study(table, info, resamples, jobs);
   write_file_atomic(dir / "summary.md", summary_markdown(summary));
   write_file_atomic(dir / "summary.json", summary_json(summary));
@@ -549,13 +621,17 @@ void write_study_summaries(const fs::path& dir, int resamples, int jobs) {
 long merge_study_dirs(const std::vector<fs::path>& dirs, const fs::path& out, int resamples,
                       int jobs, bool replace_same_study) {
   if (dirs.empty()) throw InputError("merge: expected at least one study folder");
+  check_merge_options(resamples, jobs);
   std::string description, header;
   std::map<std::pair<long, std::string>, std::pair<std::string, fs::path>> rows;
   RunsTable merged;
-  bool out_is_input = false;
   std::error_code ec;
   for (const fs::path& dir : dirs) {
-    if (fs::exists(out, ec) && fs::equivalent(dir, out, ec)) out_is_input = true;
+    if (fs::exists(out, ec) && fs::equivalent(dir, out, ec))
+      throw InputError(fmt::format(
+          "merge: --out {}: is one of the folders merged: the merged study needs a folder of "
+          "its own (a shard's timing.json and logs/ would stay beside it); choose a new one",
+          out.string()));
     const fs::path json = dir / "study.json";
     const fs::path csv = dir / "runs.csv";
     if (!fs::exists(json, ec) || !fs::exists(csv, ec))
@@ -570,6 +646,7 @@ long merge_study_dirs(const std::vector<fs::path>& dirs, const fs::path& out, in
                                    json.string(), (dirs[0] / "study.json").string()));
     const std::string text = read_or_fail(csv, "runs.csv");
     const RunsTable table = parse_runs_csv(text, csv.string());
+    check_study_rows(table, study_rows_from_json(description, json.string()), csv.string());
     const std::string h = text.substr(0, text.find('\n') + 1);
     if (header.empty()) {
       header = h;
@@ -592,11 +669,10 @@ long merge_study_dirs(const std::vector<fs::path>& dirs, const fs::path& out, in
       }
     }
   }
-  prepare_output_dir(out, "--out");
-  mark_study_folder(out);
+  const std::unique_ptr<FolderLock> folder_lock = open_study_folder(out);
   const bool replaceable =
       replace_same_study && same_study(read_text_file(out / "study.json"), description);
-  if (!out_is_input && !replaceable && fs::exists(out / "runs.csv", ec))
+  if (!replaceable && file_in_folder(out / "runs.csv"))
     throw InputError(fmt::format(
         "--out {}: holds a runs.csv that is not among the folders merged: choose an empty "
         "folder",

@@ -13,12 +13,23 @@ namespace uuvtrack {
 /// The file that marks a folder as uuvtrack's output (in every run folder and paper folder).
 inline constexpr const char* kOutputMarker = ".uuvtrack-output";
 
+/// The marker's text in a study's folder, which is written in place (not replaced as a whole):
+/// the one kind of uuvtrack folder a study or a merge may write into, and the one kind a
+/// command that replaces its folder (run, paper) refuses, as it would lose the study.
+inline constexpr const char* kStudyMarkerText = "A uuvtrack study folder (docs/studies.md).\n";
+
+/// What will become of an output folder: replaced as a whole (run, paper), or a study's
+/// folder written in place (study, merge).
+enum class OutputKind { Replaced, Study };
+
 /// Checks that `out` may become an output folder: it does not exist, or is an empty folder,
-/// or is a folder holding kOutputMarker. Returns it absolute, with symlinks resolved.
+/// or is a folder holding kOutputMarker of the right kind (for OutputKind::Study, a study's
+/// marker; otherwise any marker but a study's). Returns it absolute, with symlinks resolved.
 /// Otherwise an InputError "<label> OUT: ..." ("exists and is not a directory", "is not
-/// empty and is not a uuvtrack output folder ...").
+/// empty and is not a uuvtrack output folder ...", "is the folder of a study ...").
 std::filesystem::path check_output_folder(const std::filesystem::path& out,
-                                          const std::string& label = "output folder");
+                                          const std::string& label = "output folder",
+                                          OutputKind kind = OutputKind::Replaced);
 
 /// Removes what interrupted runs left beside `target` (staging and old folders of processes
 /// that no longer exist, e.g. after SIGKILL). Failures are ignored.

@@ -47,6 +47,12 @@ namespace uuvtrack {
 /// the controllers then see the varied plant (no mismatch). The 6-DOF core flips this.
 inline constexpr bool kLoaderAcceptsControllerModel = true;
 
+/// The most rows a study may have (runs x controllers), checked at load before anything is
+/// made: the summary reads runs.csv whole, about kStudyBytesPerRow of memory a row (the row's
+/// text, its fields and their numbers; measured on the paper's 5-DOF rows).
+inline constexpr double kMaxStudyRows = 1e6;
+inline constexpr double kStudyBytesPerRow = 4096;
+
 struct Variation {
   enum class Kind { Values, Linspace, Uniform, Normal, TruncatedNormal, LogUniform };
   std::string key;  ///< a key path of the scenario

@@ -45,6 +45,7 @@ struct RunsTable {
     long index = 0;
     std::string controller;
     std::string line;  ///< the row's text, without newline
+    long line_number = 0;  ///< where it is in the file (the header is line 1)
     std::vector<std::string> fields;
   };
   std::vector<Row> rows;

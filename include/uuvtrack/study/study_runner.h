@@ -55,6 +55,20 @@ struct StudyOptions {
   std::vector<ExtraController> extra_controllers;
 };
 
+/// Limits checked before any run (check_study_options): threads, and bootstrap resamples (each
+/// statistic's bootstrap holds one double per resample, on each thread).
+inline constexpr int kMaxJobs = 1024;
+inline constexpr int kMaxBootstrapResamples = 1'000'000;
+/// Kept logs per controller and end (best, worst): each is a run simulated again and its whole
+/// time series written.
+inline constexpr int kMaxKeptLogs = 1000;
+
+/// Checks the options against those limits (and shard K/N), naming the CLI flag (--jobs,
+/// --bootstrap, --keep-logs, --shard), the value, the limit and what it would take. InputError.
+void check_study_options(const StudyOptions& options);
+/// The same for a merge's --bootstrap and --jobs.
+void check_merge_options(int resamples, int jobs);
+
 /// How many run indices a worker takes at a time: kRunLanes (plant_lanes.h), so that each
 /// controller's runs on them step in vector lanes, but fewer when `todo` indices would
 /// otherwise leave some of the `jobs` workers idle (10 runs on 8 jobs: 1 at a time). At least 1.
@@ -76,17 +90,22 @@ struct StudyOutcome {
   double wall_time_s = 0;
 };
 
-/// Runs the study into `out` (created if missing). Refuses a folder that already has a
-/// runs.csv unless `resume`, and a resume whose study.json differs. A run whose scenario does
+/// Runs the study into `out` (created if missing; refused when it is another kind of folder:
+/// a run's, a user's). Refuses a folder that already has a runs.csv unless `resume`, a resume
+/// whose study.json differs, and rows read back that are not this study's (check_study_rows).
+/// Holds the folder's lock (folder_lock.h) while it writes: FolderBusy when another process
+/// writes it. Never follows a symlink in the folder. A run whose scenario does
 /// not load stops the study with an InputError naming the run (rows written so far stay, and
 /// --resume continues).
 StudyOutcome run_study(const Study& study, const std::filesystem::path& out,
                        const StudyOptions& options);
 
-/// The union of the shards' runs.csv in `dirs` (same study.json, same header; a row present in
-/// several must be identical) into `out`, with the summaries. Returns the rows written. `out`
-/// may hold a runs.csv only when it is one of `dirs`, or, with `replace_same_study`, when its
-/// study.json is the same study's (an MPI run merging its ranks again after --resume).
+/// The union of the shards' runs.csv in `dirs` (same study.json, same header; each row checked
+/// against the study as check_study_rows does; a row present in several must be identical)
+/// into `out`, with the summaries. Returns the rows written. `out` may not be one of `dirs`,
+/// and may hold a runs.csv only with `replace_same_study` when its study.json is the same
+/// study's (an MPI run merging its ranks again after --resume). `out` is locked while written
+/// (FolderBusy when another process writes it).
 long merge_study_dirs(const std::vector<std::filesystem::path>& dirs,
                       const std::filesystem::path& out, int resamples = 1000, int jobs = 1,
                       bool replace_same_study = false);
