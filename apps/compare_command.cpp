@@ -65,8 +65,9 @@ std::string compare_one(const Scenario& s, const TuneFlags& flags, const std::fi
     const TuneResult r = tune(s, c.name, options);
     RunResult start_run = simulate(s, c);
     RunResult best_run = write_tune_outputs(dir / "tune" / c.name, s, r, start_run);
-    fmt::print("[{}] {}: {} {:.6g} -> {:.6g}\n", s.name, c.name,
-               metric_name(options.objective.metric), r.start_objective, r.best_objective);
+    fmt::print("[{}] {}: {} {:.6g} -> {} {:.6g}\n", s.name, c.name,
+               objective_label(options.objective, r.history.front().diverged), r.start_objective,
+               objective_label(options.objective, r.best_diverged), r.best_objective);
     any_diverged = any_diverged || start_run.status == RunStatus::Diverged ||
                    best_run.status == RunStatus::Diverged;
     const std::string one = tuned_gains_yaml(r, s.dofs());
@@ -87,17 +88,33 @@ std::string compare_one(const Scenario& s, const TuneFlags& flags, const std::fi
       "simulations per controller, seed {}.\n\n"
       "| controller | objective default | objective tuned | change | sum IAE default | sum IAE "
       "tuned | sum ITAE default | sum ITAE tuned |\n|---|---|---|---|---|---|---|---|\n",
-      s.name, s.description, s.file, s.simulation.horizon_s, metric_name(options.objective.metric),
+      s.name, s.description, s.file, s.simulation.horizon_s, objective_label(options.objective),
       options.budget, options.seed);
+  // A diverged run's objective is a penalty and its metrics cover only the time before it
+  // diverged: shown as such (as tables.md does), never as numbers that read as tracking.
+  const auto objective = [](double value, bool diverged) {
+    return diverged ? fmt::format("diverged (penalty {:.4g})", value) : fmt::format("{:.4g}", value);
+  };
+  const auto metric_sum = [&](const RunResult& run, const Vec6& metric) {
+    return run.status == RunStatus::Diverged
+               ? fmt::format("diverged at {:.3f} s", run.diverged_at_s)
+               : fmt::format("{:.4f}", sum(metric, dofs));
+  };
   for (size_t k = 0; k < results.size(); ++k) {
     const TuneResult& r = results[k];
-    md += fmt::format("| {} | {:.4g} | {:.4g} | {:+.1f} % | {:.4f} | {:.4f} | {:.4f} | {:.4f} |\n",
-                      r.controller, r.start_objective, r.best_objective,
-                      r.start_objective > 0
-                          ? 100 * (r.best_objective - r.start_objective) / r.start_objective
-                          : 0.0,
-                      sum(defaults[k].metrics.IAE, dofs), sum(tuned[k].metrics.IAE, dofs),
-                      sum(defaults[k].metrics.ITAE, dofs), sum(tuned[k].metrics.ITAE, dofs));
+    const bool start_diverged = r.history.front().diverged;
+    const std::string change =
+        start_diverged || r.best_diverged || !(r.start_objective > 0)
+            ? std::string("-")
+            : fmt::format("{:+.1f} %",
+                          100 * (r.best_objective - r.start_objective) / r.start_objective);
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", r.controller,
+                      objective(r.start_objective, start_diverged),
+                      objective(r.best_objective, r.best_diverged), change,
+                      metric_sum(defaults[k], defaults[k].metrics.IAE),
+                      metric_sum(tuned[k], tuned[k].metrics.IAE),
+                      metric_sum(defaults[k], defaults[k].metrics.ITAE),
+                      metric_sum(tuned[k], tuned[k].metrics.ITAE));
   }
   const auto table = [&](const char* title, const std::vector<RunResult>& runs, bool itae) {
     std::string t = fmt::format("\n{} per DOF:\n\n| controller |", title);
@@ -107,6 +124,12 @@ std::string compare_one(const Scenario& s, const TuneFlags& flags, const std::fi
     t += "\n";
     for (const RunResult& r : runs) {
       t += fmt::format("| {} |", r.controller);
+      if (r.status == RunStatus::Diverged) {
+        for (int k = 0; k < dofs.size(); ++k)
+          t += k == 0 ? fmt::format(" diverged at {:.3f} s |", r.diverged_at_s) : " - |";
+        t += "\n";
+        continue;
+      }
       for (int i : dofs) t += fmt::format(" {:.4f} |", itae ? r.metrics.ITAE[i] : r.metrics.IAE[i]);
       t += "\n";
     }
@@ -127,10 +150,10 @@ int CompareCommand::run() const {
   if (paper) {
     if (!scenario.empty())
       throw InputError("--paper: give either a scenario file or --paper, not both");
-    for (int n = 1; n <= 3; ++n) scenarios.push_back(flags.adjusted(builtin_paper_scenario(n)));
+    for (int n = 1; n <= 3; ++n) scenarios.push_back(flags.load({}, n));
   } else {
     if (scenario.empty()) throw InputError("compare: expected a scenario file (or --paper)");
-    scenarios.push_back(flags.adjusted(load_scenario_file(scenario)));
+    scenarios.push_back(flags.load(scenario));
   }
   for (Scenario& s : scenarios) {
     if (all_types) add_all_types(s);

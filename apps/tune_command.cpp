@@ -11,6 +11,9 @@
 #include "uuvtrack/io/output_folder.h"
 #include "uuvtrack/io/results_writer.h"
 #include "uuvtrack/io/scenario_loader.h"
+#include "uuvtrack/io/scenario_tree.h"
+#include "uuvtrack/paper/builtin.h"
+#include "study_command.h"
 
 namespace uuvtrack::cli {
 
@@ -48,8 +51,7 @@ void TuneFlags::add_to(CLI::App& app) {
       ->check(CLI::Range(2, 1000000));
   app.add_option("--seed", seed, "Random seed of the global search (default 1)");
   app.add_flag("--per-dof", per_dof, "One parameter per gain and DOF (default: one per gain)");
-  app.add_option("--horizon", horizon, "Replace the scenario's horizon (s), e.g. for quick tuning")
-      ->check(CLI::PositiveNumber);
+  app.add_option("--horizon", horizon, "Replace the scenario's horizon (s), e.g. for quick tuning");
 }
 
 TuneOptions TuneFlags::options(DofSet dofs) const {
@@ -86,17 +88,21 @@ TuneOptions TuneFlags::options(DofSet dofs) const {
   return o;
 }
 
-Scenario TuneFlags::adjusted(Scenario s) const {
-  if (horizon > 0) {
-    if (horizon < s.simulation.control_period_s)
-      throw InputError(fmt::format("--horizon {}: expected at least one control period ({} s)",
-                                   horizon, s.simulation.control_period_s));
-    s.simulation.horizon_s = horizon;
-    s.source_text =
-        fmt::format("# uuvtrack: run with --horizon {} s (replacing the horizon written below)\n{}",
-                    horizon, s.source_text);
+Scenario TuneFlags::load(const std::filesystem::path& file, int paper_condition) const {
+  if (horizon.empty())
+    return paper_condition ? builtin_paper_scenario(paper_condition) : load_scenario_file(file);
+  // As `--set simulation.horizon=VALUE`: the scenario's own checks of its horizon apply.
+  const std::vector<std::string> set{"simulation.horizon=" + horizon};
+  try {
+    Scenario s = paper_condition ? paper_scenario(paper_condition, {}, set)
+                                 : load_scenario_file_with(file, set);
+    s.source_text = fmt::format(
+        "# uuvtrack: run with --horizon {} s (replacing the horizon written below)\n{}", horizon,
+        s.source_text);
+    return s;
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("--horizon {}: {}", horizon, e.what()));
   }
-  return s;
 }
 
 RunResult write_tune_outputs(const std::filesystem::path& dir, const Scenario& s,
@@ -110,7 +116,7 @@ RunResult write_tune_outputs(const std::filesystem::path& dir, const Scenario& s
 }
 
 int TuneCommand::run() const {
-  const Scenario s = flags.adjusted(load_scenario_file(scenario));
+  const Scenario s = flags.load(scenario);
   TuneOptions options = flags.options(s.dofs());
   if (!s.find_controller(controller)) {
     std::string known;
@@ -142,12 +148,19 @@ int TuneCommand::run() const {
     const CommitLock lock;
     staging.commit();
   }
-  fmt::print("{}: tuned '{}' ({}) in {} simulations ({:.1f} s): {} {:.6g} -> {:.6g}\n", s.file,
+  const bool start_diverged = r.history.front().diverged;
+  fmt::print("{}: tuned '{}' ({}) in {} simulations ({:.1f} s): {} {:.6g} -> {} {:.6g}\n", s.file,
              controller, r.start.type, r.history.size(), seconds,
-             options.objective.match_targets ? "distance to the paper's table"
-                                             : metric_name(options.objective.metric),
-             r.start_objective, r.best_objective);
+             objective_label(options.objective, start_diverged), r.start_objective,
+             objective_label(options.objective, r.best_diverged), r.best_objective);
   fmt::print("  -> {}/tuned.yaml, history.csv, report.md\n", out.string());
+  if (r.best_diverged) {
+    fmt::print(stderr,
+               "uuvtrack tune: the best evaluation diverged ({} of {} did): no gains were found "
+               "that run to the end; tuned.yaml says so and is no result\n",
+               diverged_evaluations(r), r.history.size());
+    return 3;  // as a run that diverges
+  }
   return 0;
 }
 

@@ -21,14 +21,17 @@ struct TuneFlags {
   int budget = 60;
   unsigned seed = 1;
   bool per_dof = false;
-  double horizon = 0;  ///< > 0: replaces the scenario's horizon, s
+  std::string horizon;  ///< non-empty: replaces the scenario's horizon, s (checked as it is)
   int match_paper = 0;  ///< 1-3: calibrate to the paper's Table N (tune only)
 
   void add_to(CLI::App& app);
   /// The options for a scenario with this DOF set; InputError naming the flag otherwise.
   TuneOptions options(DofSet dofs) const;
-  /// The scenario with the horizon replaced when --horizon was given.
-  Scenario adjusted(Scenario s) const;
+  /// The scenario file, or the paper's condition N (1-3) when `file` is empty, loaded with the
+  /// horizon replaced when --horizon was given: checked as the scenario's own horizon is
+  /// (finite, positive, at least one period, within the run limits), InputError naming
+  /// --horizon otherwise.
+  Scenario load(const std::filesystem::path& file, int paper_condition = 0) const;
 };
 
 struct TuneCommand {

@@ -26,6 +26,20 @@ from uuvtrack import _load_extension
 
 _ext = _load_extension()
 
+# A study folder's marker (output_folder.h: kOutputMarker, kStudyMarkerText) and lock file.
+_MARKER = ".uuvtrack-output"
+_STUDY_MARKER_TEXT = "A uuvtrack study folder (docs/studies.md).\n"
+_LOCK = ".uuvtrack-lock"
+
+
+def _is_study_folder(path: Path) -> bool:
+    """Whether the folder's marker says it is a study's (not a symlink, not another kind)."""
+    marker = Path(path) / _MARKER
+    if marker.is_symlink() or not marker.is_file():
+        return False
+    return marker.read_bytes()[:256] == _STUDY_MARKER_TEXT.encode()
+
+
 # Columns of runs.csv that are not floating-point numbers.
 _INTEGER_COLUMNS = ("index", "grid_point")
 _TEXT_COLUMNS = ("controller", "status")
@@ -52,15 +66,42 @@ class StudyResult:
         return pandas.DataFrame.from_records(self.table)
 
     def to_folder(self, path) -> Path:
-        """Copy the study's files (as `uuvtrack study --out` writes them) to ``path``."""
+        """Copy the study's files (as `uuvtrack study --out` writes them) to ``path``: a new
+        folder, an empty one or an earlier study's folder, which is then replaced as a whole
+        (the copy is made beside it and swapped in). Any other folder (a user's files, the
+        output of `uuvtrack run`) raises InputError and is left as it was."""
         path = Path(path)
-        path.mkdir(parents=True, exist_ok=True)
-        for item in self.folder.iterdir():
-            target = path / item.name
-            if item.is_dir():
-                shutil.copytree(item, target, dirs_exist_ok=True)
+        if path.exists() or path.is_symlink():
+            if path.resolve() == self.folder.resolve():
+                return path
+            if not path.is_dir():
+                raise _ext.InputError(f"to_folder {path}: exists and is not a directory")
+            if any(path.iterdir()) and not _is_study_folder(path):
+                raise _ext.InputError(
+                    f"to_folder {path}: exists, is not empty and is not a study's folder (its "
+                    f"{_MARKER} file is missing or names another kind): refusing to replace it; "
+                    "expected a new folder, an empty one or an earlier study's")
+        path.parent.mkdir(parents=True, exist_ok=True)
+        staging = Path(tempfile.mkdtemp(dir=path.parent, prefix=f".{path.name}.uuvtrack-staging-"))
+        try:
+            for item in self.folder.iterdir():
+                if item.name == _LOCK:
+                    continue
+                if item.is_dir() and not item.is_symlink():
+                    shutil.copytree(item, staging / item.name, symlinks=True)
+                elif item.is_file() and not item.is_symlink():
+                    shutil.copy2(item, staging / item.name)
+            os.chmod(staging, 0o755)  # mkdtemp gives 0700
+            if path.is_dir():
+                old = Path(tempfile.mkdtemp(dir=path.parent, prefix=f".{path.name}.uuvtrack-old-"))
+                os.rename(path, old / "folder")
+                os.rename(staging, path)
+                shutil.rmtree(old, ignore_errors=True)
             else:
-                shutil.copy2(item, target)
+                os.rename(staging, path)
+        except BaseException:
+            shutil.rmtree(staging, ignore_errors=True)
+            raise
         return path
 
     def __repr__(self):

@@ -231,6 +231,15 @@ TuneResult tune(const Scenario& scenario, const std::string& controller,
   }
   if (options.budget < 2)
     throw std::invalid_argument("the tuning budget must be at least 2 simulations");
+  const TuneObjective& o = options.objective;
+  for (const auto& [name, w] : {std::pair{"effort", o.effort_weight},
+                                 std::pair{"chattering", o.chattering_weight}})
+    if (!(std::isfinite(w) && w >= 0))
+      throw InputError(fmt::format("penalty {}={}: expected a finite weight >= 0", name, w));
+  for (int i : scenario.dofs())
+    if (!(std::isfinite(o.weights[i]) && o.weights[i] >= 0))
+      throw InputError(fmt::format("weight of {} {}: expected a finite number >= 0",
+                                   kPoseNames[static_cast<size_t>(i)], o.weights[i]));
   TuneResult r;
   r.controller = controller;
   r.options = options;
@@ -299,7 +308,20 @@ TuneResult tune(const Scenario& scenario, const std::string& controller,
     r.best = *config;  // nothing better found: keep the scenario's gains
     r.best_objective = r.start_objective;
   }
+  // The best evaluation (the first of the lowest objective) diverged, or its metrics were not
+  // finite (objective_of scores those 2 x the penalty).
+  const auto best = std::min_element(
+      r.history.begin(), r.history.end(),
+      [](const TuneEvaluation& a, const TuneEvaluation& b) { return a.objective < b.objective; });
+  r.best_diverged = best->diverged || !(best->objective < 2.0 * kDivergedPenalty);
   return r;
+}
+
+std::string objective_label(const TuneObjective& o, bool diverged) {
+  if (diverged) return "divergence penalty";
+  if (o.match_targets) return "distance to the paper's table";
+  const std::string metric = metric_name(o.metric);
+  return o.effort_weight > 0 || o.chattering_weight > 0 ? metric + " + penalty" : metric;
 }
 
 namespace {
@@ -333,7 +355,21 @@ std::string config_yaml(const ControllerConfig& c, DofSet dofs, const std::strin
 
 }  // namespace
 
+size_t diverged_evaluations(const TuneResult& r) {
+  return static_cast<size_t>(std::count_if(r.history.begin(), r.history.end(),
+                                           [](const TuneEvaluation& e) { return e.diverged; }));
+}
+
 std::string tuned_gains_yaml(const TuneResult& r, DofSet dofs) {
+  if (r.best_diverged)
+    return fmt::format(
+        "# uuvtrack tune: NOT a result: the best evaluation of '{}' diverged ({} of {} "
+        "evaluations did; {} {}, budget {}, seed {}); the gains below are those whose run lasted "
+        "longest, and their objective {} is a divergence penalty.\n# Replaces the scenario's "
+        "controllers map (a model section, if any, is not repeated).\ncontrollers:\n{}",
+        r.controller, diverged_evaluations(r), r.history.size(), r.global_method, r.local_method,
+        r.options.budget, r.options.seed, number_text(r.best_objective),
+        config_yaml(r.best, dofs, "  "));
   return fmt::format(
       "# uuvtrack tune: the best gains found for '{}' ({} {}, budget {}, seed {}); objective "
       "{} -> {}\n# Replaces the scenario's controllers map (a model section, if "

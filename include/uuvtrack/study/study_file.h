@@ -48,10 +48,10 @@ namespace uuvtrack {
 inline constexpr bool kLoaderAcceptsControllerModel = true;
 
 /// The most rows a study may have (runs x controllers), checked at load before anything is
-/// made: the summary reads runs.csv whole, about kStudyBytesPerRow of memory a row (the row's
-/// text, its fields and their numbers; measured on the paper's 5-DOF rows).
+/// made: merge and the summary read runs.csv whole, about kStudyBytesPerRow of memory a row
+/// (measured: `merge` of 6000 rows of the paper's 5 DOFs peaks at 101 MB, of 300 rows at 12 MB).
 inline constexpr double kMaxStudyRows = 1e6;
-inline constexpr double kStudyBytesPerRow = 4096;
+inline constexpr double kStudyBytesPerRow = 16e3;
 
 struct Variation {
   enum class Kind { Values, Linspace, Uniform, Normal, TruncatedNormal, LogUniform };

@@ -92,7 +92,18 @@ struct TuneResult {
   double start_objective = 0, best_objective = 0;
   std::vector<TuneEvaluation> history;
   std::string global_method, local_method;
+  /// The best evaluation diverged (or its metrics were not finite): best_objective is a
+  /// divergence penalty, and `best` is no result.
+  bool best_diverged = false;
 };
+
+/// How many of the result's evaluations diverged.
+size_t diverged_evaluations(const TuneResult& result);
+
+/// What the objective is, as the console and reports name it: "ITAE", "ITAE + penalty" (with
+/// effort or chattering weights), "distance to the paper's table", or "divergence penalty"
+/// when `diverged`.
+std::string objective_label(const TuneObjective& objective, bool diverged = false);
 
 /// The parameters the tuner searches for `config` (its type's non-integer gains).
 std::vector<TuneParameter> tune_parameters(const ControllerConfig& config, DofSet dofs,
@@ -104,7 +115,8 @@ ControllerConfig with_parameters(const ControllerConfig& config,
                                  const std::vector<double>& values, DofSet dofs);
 
 /// Tunes the scenario's controller named `controller`. Throws InputError when it is not
-/// there or has no gain to tune, std::invalid_argument for a budget below 2. The evaluations
+/// there or has no gain to tune, or a weight or penalty is not a finite number >= 0;
+/// std::invalid_argument for a budget below 2. The evaluations
 /// keep metrics only and share the scenario's reference and disturbance (shared_inputs.h),
 /// computed once for the whole search.
 TuneResult tune(const Scenario& scenario, const std::string& controller,
