@@ -34,26 +34,31 @@ std::string read_or_fail(const std::filesystem::path& path, const FileReader& re
 
 }  // namespace
 
+void inline_vehicle_file(YAML::Node& tree, const std::string& origin,
+                         const std::filesystem::path& base_dir, const FileReader& reader) {
+  if (!tree.IsMap()) return;
+  const YAML::Node vehicle = tree["vehicle"];
+  if (!vehicle || !vehicle.IsScalar()) return;
+  const std::filesystem::path path = (base_dir / vehicle.Scalar()).lexically_normal();
+  const std::string vehicle_text = read_or_fail(path, reader, "vehicle file");
+  try {
+    load_vehicle_text(vehicle_text, path.string());  // its own messages, naming its file
+  } catch (const InputError& e) {
+    throw InputError(
+        fmt::format("{} (vehicle of {}:{})", e.what(), origin, vehicle.Mark().line + 1));
+  }
+  YAML::Node inlined = parse(vehicle_text, path.string());
+  if (!inlined["name"]) inlined["name"] = path.stem().string();
+  tree["vehicle"] = inlined;
+}
+
 YAML::Node self_contained_scenario_tree(const std::string& text, const std::string& origin,
                                         const std::filesystem::path& base_dir,
                                         const FileReader& reader) {
   YAML::Node tree = parse(text, origin);
   if (!tree.IsMap()) return tree;  // the loader says what is wrong
   if (!tree["name"]) tree["name"] = std::filesystem::path(origin).stem().string();
-  const YAML::Node vehicle = tree["vehicle"];
-  if (vehicle && vehicle.IsScalar()) {
-    const std::filesystem::path path = (base_dir / vehicle.Scalar()).lexically_normal();
-    const std::string vehicle_text = read_or_fail(path, reader, "vehicle file");
-    try {
-      load_vehicle_text(vehicle_text, path.string());  // its own messages, naming its file
-    } catch (const InputError& e) {
-      throw InputError(
-          fmt::format("{} (vehicle of {}:{})", e.what(), origin, vehicle.Mark().line + 1));
-    }
-    YAML::Node inlined = parse(vehicle_text, path.string());
-    if (!inlined["name"]) inlined["name"] = path.stem().string();
-    tree["vehicle"] = inlined;
-  }
+  inline_vehicle_file(tree, origin, base_dir, reader);
   return tree;
 }
 
@@ -87,6 +92,9 @@ Scenario load_scenario_file_with(const std::filesystem::path& path,
   if (assignments.empty()) return load_scenario_file(path);
   YAML::Node tree = scenario_tree_file(path);
   apply_assignments(tree, assignments, fmt::format("--set (scenario {})", path.string()));
+  // `--set vehicle=PATH` names a file as the scenario's own `vehicle:` key does: relative to
+  // the scenario's folder (or absolute).
+  inline_vehicle_file(tree, path.string() + " (with --set)", path.parent_path(), read_text_file);
   return scenario_from_tree(tree, path.string() + " (with --set)");
 }
 

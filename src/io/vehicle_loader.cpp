@@ -87,6 +87,41 @@ double smallest_eigenvalue(const Mat6& m, DofSet dofs) {
       .minCoeff();
 }
 
+/// An inertia tensor about the origin is physical: symmetric, positive definite, and its
+/// principal moments A <= B <= C satisfy A + B >= C (no body has a moment larger than the sum of
+/// the other two). Checked in full when the matrix is given or all three moments are; with a
+/// moment left out (a DOF outside the set), the given ones are positive already.
+void check_inertia(const Where& w, const YAML::Node& root, const Mat3& I, bool matrix_form) {
+  const bool complete = matrix_form || (I(0, 0) > 0 && I(1, 1) > 0 && I(2, 2) > 0);
+  if (!complete) return;
+  // The key blamed: the matrix, else the moments' (and products') keys of the file.
+  const std::string key = matrix_form ? "inertia" : "I_x";
+  const YAML::Node node = matrix_form ? root["inertia"] : root["I_x"];
+  const double scale = I.cwiseAbs().maxCoeff();
+  if (matrix_form && !I.isApprox(I.transpose(), 1e-9))
+    for (int a = 0; a < 3; ++a)
+      for (int b = a + 1; b < 3; ++b)
+        if (I(a, b) != I(b, a))
+          fail(w.child(key), node,
+               fmt::format("a symmetric inertia matrix (its entries [{0}][{1}] = {2} and [{1}][{0}] "
+                           "= {3} differ)",
+                           a, b, I(a, b), I(b, a)));
+  const Eigen::Vector3d moments =
+      Eigen::SelfAdjointEigenSolver<Mat3>(0.5 * (I + I.transpose()), Eigen::EigenvaluesOnly)
+          .eigenvalues();  // ascending
+  const std::string what = matrix_form ? "the inertia matrix" : "the inertia tensor of I_x, I_y, "
+                                                                "I_z, I_xy, I_xz, I_yz";
+  if (!(moments[0] > 0))
+    fail(w.child(key), node,
+         fmt::format("{} positive definite (its smallest principal moment is {:.6g} kg m^2)",
+                     what, moments[0]));
+  if (moments[0] + moments[1] < moments[2] * (1 - 1e-9) - 1e-12 * scale)
+    fail(w.child(key), node,
+         fmt::format("{} of a body: its principal moments {:.6g}, {:.6g}, {:.6g} kg m^2 break the "
+                     "triangle inequality (the largest must be at most the sum of the other two)",
+                     what, moments[0], moments[1], moments[2]));
+}
+
 }  // namespace
 
 std::string dof_list(DofSet dofs, bool velocity) {
@@ -165,6 +200,7 @@ VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& o
     p.I_o(0, 2) = p.I_o(2, 0) = -ixz;
     p.I_o(1, 2) = p.I_o(2, 1) = -iyz;
   }
+  check_inertia(w, root, p.I_o, static_cast<bool>(root["inertia"]));
 
   // Added mass and linear damping: a full matrix, or the diagonal derivatives.
   const Check non_positive = [](double v) { return v <= 0; };

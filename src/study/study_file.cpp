@@ -231,6 +231,8 @@ Study load_study_text(const std::string& text, const std::string& origin,
   if (!s.assignments.empty()) {
     apply_assignments(s.base_tree, s.assignments,
                       fmt::format("--set (scenario {})", s.scenario_file.string()));
+    inline_vehicle_file(s.base_tree, s.scenario_file.string() + " (with --set)",
+                        s.scenario_file.parent_path(), reader);
     scenario_from_tree(s.base_tree, s.scenario_file.string() + " (with --set)");
   }
 

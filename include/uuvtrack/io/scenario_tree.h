@@ -16,6 +16,13 @@
 
 namespace uuvtrack {
 
+/// Replaces a tree's `vehicle: PATH` (a file name, relative to `base_dir` or absolute) by the
+/// vehicle file's contents, checked first (its own messages, naming its file). Also for a path
+/// set by `--set vehicle=PATH`, which then resolves as the file's own key does.
+void inline_vehicle_file(YAML::Node& tree, const std::string& origin,
+                         const std::filesystem::path& base_dir,
+                         const FileReader& reader = read_text_file);
+
 /// The tree of a scenario's text, made self-contained: a `vehicle:` path (relative to
 /// `base_dir`) is read with `reader` and inlined; a missing `name:` becomes the stem of
 /// `origin`. A syntax error or an unreadable or invalid vehicle file is an InputError.
