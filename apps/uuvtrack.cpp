@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <mutex>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -110,7 +111,12 @@ std::vector<RunResult> run_all(const Scenario& s, const std::vector<ControllerCo
   };
   std::vector<std::thread> pool;
   const size_t threads = std::min(controllers.size(), static_cast<size_t>(std::max(1, jobs)));
-  for (size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
+  try {
+    for (size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
+  } catch (const std::system_error&) {
+    // No more threads to be had: the ones started and this one share the runs (the results
+    // do not depend on how many).
+  }
   worker();
   for (std::thread& t : pool) t.join();
   for (const std::exception_ptr& e : errors)

@@ -219,8 +219,14 @@ int whole_periods(const Where& w, const YAML::Node& node, double control_period_
   const std::string expected =
       fmt::format("a time in s that is a whole multiple{} of the control period {} s",
                   min_periods > 0 ? "" : " (0 or more)", control_period_s);
+  if (rounded > kMaxDelayPeriods && std::isfinite(t))
+    fail(w, node,
+         fmt::format("at most {:.0f} control periods ({:.6g} s at {} s): each period of a delay "
+                     "or sample time is one sample held in memory ({:.3g} GB here)",
+                     kMaxDelayPeriods, kMaxDelayPeriods * control_period_s, control_period_s,
+                     rounded * 48.0 / 1e9));
   if (!(t >= 0) || std::abs(n - rounded) > 1e-9 * std::max(1.0, n) || rounded < min_periods ||
-      rounded > 1e7)
+      rounded > kMaxDelayPeriods)
     fail(w, node, min_periods > 0 ? expected + ", at least one period" : expected);
   return static_cast<int>(rounded);
 }

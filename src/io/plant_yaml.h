@@ -22,7 +22,11 @@ SensorParams sensors(const yaml_reading::Where& w, const YAML::Node& node, doubl
 ActuatorParams actuator(const yaml_reading::Where& w, const YAML::Node& node,
                         double control_period_s, DofSet dofs);
 
-/// A time in s that is a whole multiple n >= `min_periods` of the control period: n.
+/// The most control periods a delay or sample time may span (each is a sample held in memory).
+inline constexpr double kMaxDelayPeriods = 1e7;
+
+/// A time in s that is a whole multiple n >= `min_periods` of the control period, at most
+/// kMaxDelayPeriods of them: n.
 int whole_periods(const yaml_reading::Where& w, const YAML::Node& node, double control_period_s,
                   int min_periods);
 

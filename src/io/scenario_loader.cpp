@@ -508,6 +508,24 @@ Scenario scenario_from_root(const YAML::Node& root, const std::string& text,
   s.actuator_delay = actuator.delay;
   s.environment = plant_yaml::environment(w.child("environment"), root["environment"]);
   s.sensors = plant_yaml::sensors(w.child("sensors"), root["sensors"], period);
+  // A delay longer than the run delivers nothing in it, and would hold its samples for nothing.
+  const double run_periods = std::ceil(s.simulation.horizon_s / period - 1e-9);
+  const auto delay_within_horizon = [&](const Where& wd, const YAML::Node& node, int periods) {
+    if (node && periods > run_periods)
+      fail(wd, node,
+           fmt::format("a delay of at most the horizon ({} s): a longer one delivers nothing "
+                       "during the run and holds {} samples ({:.3g} MB)",
+                       s.simulation.horizon_s, periods, periods * 48.0 / 1e6));
+  };
+  if (root["actuator"].IsMap())
+    delay_within_horizon(w.child("actuator").child("delay"), root["actuator"]["delay"],
+                         s.actuator_delay);
+  if (root["sensors"].IsMap())
+    for (const auto& [name, m] : {std::pair{"pose", &s.sensors.pose},
+                                  std::pair{"velocity", &s.sensors.velocity}})
+      if (root["sensors"][name].IsMap())
+        delay_within_horizon(w.child("sensors").child(name).child("delay"),
+                             root["sensors"][name]["delay"], m->delay);
   if (root["seed"]) {
     const double seed = checked_number(
         w.child("seed"), root["seed"],
