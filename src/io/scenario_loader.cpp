@@ -517,15 +517,14 @@ Scenario scenario_from_root(const YAML::Node& root, const std::string& text,
                        "during the run and holds {} samples ({:.3g} MB)",
                        s.simulation.horizon_s, periods, periods * 48.0 / 1e6));
   };
-  if (root["actuator"].IsMap())
-    delay_within_horizon(w.child("actuator").child("delay"), root["actuator"]["delay"],
-                         s.actuator_delay);
-  if (root["sensors"].IsMap())
+  if (const YAML::Node a = root["actuator"]; a && a.IsMap())
+    delay_within_horizon(w.child("actuator").child("delay"), a["delay"], s.actuator_delay);
+  if (const YAML::Node sensors = root["sensors"]; sensors && sensors.IsMap())
     for (const auto& [name, m] : {std::pair{"pose", &s.sensors.pose},
                                   std::pair{"velocity", &s.sensors.velocity}})
-      if (root["sensors"][name].IsMap())
-        delay_within_horizon(w.child("sensors").child(name).child("delay"),
-                             root["sensors"][name]["delay"], m->delay);
+      if (const YAML::Node channel = sensors[name]; channel && channel.IsMap())
+        delay_within_horizon(w.child("sensors").child(name).child("delay"), channel["delay"],
+                             m->delay);
   if (root["seed"]) {
     const double seed = checked_number(
         w.child("seed"), root["seed"],
