@@ -87,7 +87,7 @@ void run_on_threads(int jobs, const std::function<void()>& work, std::atomic<boo
   } catch (const std::system_error& e) {
     if (stop) *stop = true;
     for (std::thread& t : pool) t.join();
-    throw OutputError(fmt::format(
+    throw InputError(fmt::format(
         "--jobs {}: cannot start thread {} ({}): the system allows no more; use fewer jobs",
         jobs, pool.size() + 1, e.what()));
   }

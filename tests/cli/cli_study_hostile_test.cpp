@@ -235,6 +235,18 @@ TEST(CliStudyHostile, LimitsAreCheckedBeforeAnyRunNamingFlagValueAndLimit) {
   EXPECT_FALSE(fs::exists(dir / "c"));
 }
 
+TEST(CliStudyHostile, AThreadThatCannotStartIsAClearErrorNotAnAbort) {
+  TempDir dir;
+  // 400 MB of address space: a few dozen thread stacks, not 1000.
+  const CliResult r = run_cli(
+      {"study", kStudy.string(), "--out", (dir / "s").string(), "--runs", "400", "--set",
+       "simulation.horizon=0.05", "--jobs", "1000", "--bootstrap", "10", "--no-plots"},
+      "ulimit -v 400000; ");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--jobs 1000: cannot start thread"));
+  EXPECT_THAT(r.err, Not(HasSubstr("terminate called")));
+}
+
 TEST(CliStudyHostile, TheInterruptMessageOfAStudySaysResume) {
   TempDir dir;
   // A study long enough to be interrupted while it runs.
