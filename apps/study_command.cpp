@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "figures.h"
+#include "interrupt.h"
 #include "uuvtrack/core/input_error.h"
 #include "uuvtrack/io/atomic_file.h"
 #include "uuvtrack/io/key_path.h"
@@ -96,14 +97,6 @@ class ProgressLine {
   std::chrono::steady_clock::time_point last_{};
 };
 
-/// --bootstrap B: at least kMinimumResamples.
-void check_resamples(int resamples) {
-  if (resamples < kMinimumResamples)
-    throw InputError(fmt::format(
-        "--bootstrap {}: expected at least {} resamples (fewer make the CIs' endpoints noisy)",
-        resamples, kMinimumResamples));
-}
-
 /// Prints the summary's headline tables (summary.md up to its detail). For a study, returns 3
 /// when runs diverged (their results are written), as `run` does; 0 otherwise.
 int print_summary_headline(const fs::path& dir, bool divergence_exits) {
@@ -160,9 +153,9 @@ int command_study_mpi(const StudyCommands& c, const Study& study, StudyOptions o
   if (mpi.rank() == 0) {
     try {
       // DIR holds the ranks' shard folders and then the merged study: ours from the start.
-      prepare_output_dir(c.out, "--out");
+      check_output_folder(c.out, "--out", OutputKind::Study);
       fs::create_directories(ranks_dir);
-      write_file_atomic(c.out / kOutputMarker, "A uuvtrack study folder (docs/studies.md).\n");
+      write_file_atomic(c.out / kOutputMarker, kStudyMarkerText);
     } catch (const std::exception& e) {
       error = e.what();
     }
@@ -219,10 +212,15 @@ int command_study(const StudyCommands& c) {
   overrides.assignments = c.assignments;
   if (c.runs_option->count() && c.runs < 1)
     throw InputError(fmt::format("--runs {}: expected a whole number >= 1", c.runs));
-  if (c.jobs < 1 || c.jobs > 1024)
-    throw InputError(fmt::format("--jobs {}: expected a number of threads >= 1", c.jobs));
-  check_resamples(c.resamples);
   const auto [shard, shards] = parse_shard(c.shard);
+  StudyOptions options;
+  options.jobs = c.jobs;
+  options.shard = shard;
+  options.shards = shards;
+  options.resume = c.resume;
+  options.resamples = c.resamples;
+  options.keep_logs = c.keep_logs;
+  check_study_options(options);  // before the study loads: its first run's scenario is built
   const Study study = load_study_file(c.study_file, overrides);
   bool first_process = true;  // messages once, not once per MPI rank
 #ifdef UUVTRACK_MPI
@@ -233,15 +231,6 @@ int command_study(const StudyCommands& c) {
                "note: {} varies vehicle.* keys, but this build's controllers have no model of "
                "their own yet: the controllers see the varied plant (no model mismatch)\n",
                study.file);
-  StudyOptions options;
-  options.jobs = c.jobs;
-  options.shard = shard;
-  options.shards = shards;
-  options.resume = c.resume;
-  options.resamples = c.resamples;
-  if (c.keep_logs < 0)
-    throw InputError(fmt::format("--keep-logs {}: expected a number of runs >= 0", c.keep_logs));
-  options.keep_logs = c.keep_logs;
   ProgressLine progress;
   options.progress = [&](const StudyProgress& p) { progress.update(p); };
 #ifdef UUVTRACK_MPI
@@ -253,6 +242,11 @@ int command_study(const StudyCommands& c) {
       shards > 1 ? fmt::format(" (shard {}/{} of {} runs)", shard, shards, study.run_count()) : "",
       c.out.string());
   std::fflush(stdout);
+  // The study's folder is written in place: a signal leaves the rows written so far.
+  set_interrupt_note(fmt::format(
+      "{} keeps the rows written so far (a new study's folder too): run the same command with "
+      "--resume to continue it",
+      c.out.string()));
   const StudyOutcome o = run_study(study, c.out, options);
   fmt::print("{} rows written ({} diverged), {} already there; {} rows in {} in {:.1f} s\n",
              o.rows_written, o.rows_diverged, o.rows_skipped, o.rows_total,
@@ -262,9 +256,11 @@ int command_study(const StudyCommands& c) {
 }
 
 int command_merge(const StudyCommands& c) {
-  check_resamples(c.merge_resamples);
-  const long rows =
-      merge_study_dirs(c.merge_dirs, c.merge_out, c.merge_resamples, std::max(1, c.merge_jobs));
+  check_merge_options(c.merge_resamples, c.merge_jobs);
+  // The merged folder is written in place, file by file.
+  set_interrupt_note(fmt::format(
+      "{} may hold part of the merged study: merge again into a new folder", c.merge_out.string()));
+  const long rows = merge_study_dirs(c.merge_dirs, c.merge_out, c.merge_resamples, c.merge_jobs);
   fmt::print("{} rows from {} folders -> {}\n", rows, c.merge_dirs.size(),
              (c.merge_out / "runs.csv").string());
   if (!c.merge_no_plots) render_figures(c.merge_out, c.merge_out);

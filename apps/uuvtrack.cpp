@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <mutex>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -21,6 +22,7 @@
 #include "study_command.h"
 #include "tune_command.h"
 #include "uuvtrack/io/atomic_file.h"
+#include "uuvtrack/io/folder_lock.h"
 #include "uuvtrack/paper/builtin.h"
 #include "uuvtrack/io/output_folder.h"
 #include "uuvtrack/paper/paper_tables.h"
@@ -109,7 +111,12 @@ std::vector<RunResult> run_all(const Scenario& s, const std::vector<ControllerCo
   };
   std::vector<std::thread> pool;
   const size_t threads = std::min(controllers.size(), static_cast<size_t>(std::max(1, jobs)));
-  for (size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
+  try {
+    for (size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
+  } catch (const std::system_error&) {
+    // No more threads to be had: the ones started and this one share the runs (the results
+    // do not depend on how many).
+  }
   worker();
   for (std::thread& t : pool) t.join();
   for (const std::exception_ptr& e : errors)
@@ -281,6 +288,10 @@ int main(int argc, char** argv) {
     cli::claim_exit(0);
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;
+  } catch (const FolderBusy& e) {
+    cli::claim_exit(0);
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitWriteFailed;
   } catch (const OutputError& e) {
     cli::claim_exit(0);
     fmt::print(stderr, "error: {}; --out is left as it was\n", e.what());

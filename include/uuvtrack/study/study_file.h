@@ -47,6 +47,12 @@ namespace uuvtrack {
 /// the controllers then see the varied plant (no mismatch). The 6-DOF core flips this.
 inline constexpr bool kLoaderAcceptsControllerModel = true;
 
+/// The most rows a study may have (runs x controllers), checked at load before anything is
+/// made: merge and the summary read runs.csv whole, about kStudyBytesPerRow of memory a row
+/// (measured: `merge` of 6000 rows of the paper's 5 DOFs peaks at 101 MB, of 300 rows at 12 MB).
+inline constexpr double kMaxStudyRows = 1e6;
+inline constexpr double kStudyBytesPerRow = 16e3;
+
 struct Variation {
   enum class Kind { Values, Linspace, Uniform, Normal, TruncatedNormal, LogUniform };
   std::string key;  ///< a key path of the scenario
