@@ -80,10 +80,49 @@ int run_child(const std::vector<std::string>& args, bool quiet) {
 
 }  // namespace
 
-bool render_figures(const std::filesystem::path& dir, const std::filesystem::path& shown) {
+std::vector<std::string> FigureOptions::render_arguments() const {
+  std::vector<std::string> args;
+  if (!formats.empty()) args.insert(args.end(), {"--formats", formats});
+  if (!labels.empty()) {
+    args.emplace_back("--labels");
+    args.insert(args.end(), labels.begin(), labels.end());
+  }
+  return args;
+}
+
+void add_figure_options(CLI::App& app, FigureOptions& options) {
+  app.add_option("--formats", options.formats,
+                 "Figure formats, comma-separated: png, svg, pdf (default png,svg; PNG is always "
+                 "drawn, for the report)")
+      ->check([](const std::string& text) -> std::string {
+        std::string rest = text;
+        while (!rest.empty()) {
+          const size_t comma = rest.find(',');
+          const std::string item = rest.substr(0, comma);
+          if (item != "png" && item != "svg" && item != "pdf")
+            return "'" + item + "' is not a figure format: expected png, svg or pdf";
+          rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
+        }
+        return text.empty() ? "expected png, svg or pdf" : "";
+      });
+  app.add_option("--labels", options.labels,
+                 "NAME=LABEL: the legend label of controller NAME, e.g. "
+                 "fdo-ntsmc='FDO-NTSMC (ours)' (repeatable; default: the type's display name)")
+      ->check([](const std::string& item) -> std::string {
+        const size_t eq = item.find('=');
+        return eq == std::string::npos || eq == 0 || eq + 1 == item.size()
+                   ? "'" + item + "': expected NAME=LABEL"
+                   : "";
+      });
+}
+
+bool render_figures(const std::filesystem::path& dir, const std::filesystem::path& shown,
+                    const FigureOptions& options) {
   std::fflush(stdout);  // our lines first, then the child's
-  const std::string later = "PYTHONPATH=" + quoted(UUVTRACK_PYTHON_DIR) + " " + quoted(python()) +
-                            " -m uuvtrack.render " + quoted(shown.string());
+  const std::vector<std::string> extra = options.render_arguments();
+  std::string later = "PYTHONPATH=" + quoted(UUVTRACK_PYTHON_DIR) + " " + quoted(python()) +
+                      " -m uuvtrack.render " + quoted(shown.string());
+  for (const std::string& a : extra) later += " " + quoted(a);
   if (run_child({python(), "-c", "import matplotlib, numpy"}, true) != 0) {
     fmt::print(stderr,
                "note: figures and report.html skipped: {} with numpy and matplotlib is needed "
@@ -92,7 +131,9 @@ bool render_figures(const std::filesystem::path& dir, const std::filesystem::pat
                python(), later);
     return false;
   }
-  if (run_child({python(), "-m", "uuvtrack.render", dir.string()}, false) != 0) {
+  std::vector<std::string> args{python(), "-m", "uuvtrack.render", dir.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  if (run_child(args, false) != 0) {
     fmt::print(
         stderr,
         "warning: drawing the figures failed (see above); CSV, JSON and tables are complete. "

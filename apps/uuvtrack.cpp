@@ -29,7 +29,10 @@
 #include "uuvtrack/io/scenario_tree.h"
 #include "uuvtrack/simulation/shared_inputs.h"
 #include "uuvtrack/simulation/simulation.h"
+#include "uuvtrack/control/controller_registry.h"
+#include "uuvtrack/core/names.h"
 #include "uuvtrack/core/version.h"
+#include "uuvtrack/study/study_file.h"
 
 namespace fs = std::filesystem;
 using namespace uuvtrack;
@@ -52,22 +55,67 @@ struct Staging {
   }
 };
 
-/// The scenario's controllers, or only those named (in the order named).
-std::vector<ControllerConfig> selected_controllers(const Scenario& s,
+/// A controller `--controller` adds: `TYPE` (named by its type) or `NAME=TYPE`, of a registered
+/// type, at the type's documented defaults, computing with the plant's vehicle in its DOF set.
+ControllerConfig added_controller(const Scenario& s, const std::string& name,
+                                  const std::string& type, const std::string& given) {
+  if (!is_identifier(name))
+    throw InputError(fmt::format("--controller '{}': the name '{}': expected {}", given, name,
+                                 kIdentifierRule));
+  if (!is_controller_type(type)) {
+    std::string known;
+    for (const ControllerConfig& k : s.controllers) known += (known.empty() ? "" : ", ") + k.name;
+    std::string types;
+    for (const std::string& t : controller_types()) types += (types.empty() ? "" : ", ") + t;
+    throw InputError(fmt::format(
+        "--controller '{}': no such controller in {} ({}) and no registered type '{}': expected "
+        "one of the scenario's, a type ({}), NAME=TYPE or all",
+        given, s.file, known, type, types));
+  }
+  if (s.find_controller(name))
+    throw InputError(fmt::format("--controller '{}': {} already has a controller named '{}'",
+                                 given, s.file, name));
+  ControllerConfig c = default_controller_config(type, s.vehicle);
+  c.name = name;
+  return c;
+}
+
+/// The controllers to run, by `--controller` (none: the scenario's). A name the scenario lists
+/// selects it; a registered type it lacks, `NAME=TYPE` or `all` (every registered type it
+/// lacks) adds one, also to `s.controllers`, so that metrics.json lists it with its gains.
+/// Selections run in the order named; with additions only, the scenario's controllers all run
+/// first.
+std::vector<ControllerConfig> selected_controllers(Scenario& s,
                                                    const std::vector<std::string>& names) {
   if (names.empty()) return s.controllers;
-  std::vector<ControllerConfig> out;
-  for (const std::string& name : names) {
-    if (std::count(names.begin(), names.end(), name) > 1)
-      throw InputError(fmt::format("--controller '{}': named more than once", name));
-    const ControllerConfig* c = s.find_controller(name);
-    if (!c) {
-      std::string known;
-      for (const ControllerConfig& k : s.controllers) known += (known.empty() ? "" : ", ") + k.name;
-      throw InputError(fmt::format(
-          "--controller '{}': no such controller in {}: expected one of: {}", name, s.file, known));
+  std::vector<ControllerConfig> selected, added;
+  for (const std::string& given : names) {
+    if (std::count(names.begin(), names.end(), given) > 1)
+      throw InputError(fmt::format("--controller '{}': named more than once", given));
+    const size_t eq = given.find('=');
+    if (given == "all") {
+      for (const ControllerType& t : controller_registry()) {
+        bool present = s.find_controller(t.name) != nullptr;
+        for (const ControllerConfig& c : s.controllers) present = present || c.type == t.name;
+        for (const ControllerConfig& c : added) present = present || c.name == t.name;
+        if (!present) added.push_back(added_controller(s, t.name, t.name, given));
+      }
+    } else if (eq != std::string::npos) {
+      added.push_back(added_controller(s, given.substr(0, eq), given.substr(eq + 1), given));
+    } else if (const ControllerConfig* c = s.find_controller(given)) {
+      selected.push_back(*c);
+    } else {
+      added.push_back(added_controller(s, given, given, given));
     }
-    out.push_back(*c);
+    for (size_t i = 0; i + 1 < added.size(); ++i)
+      if (added[i].name == added.back().name)
+        throw InputError(fmt::format("--controller '{}': '{}' is added twice", given,
+                                     added.back().name));
+  }
+  std::vector<ControllerConfig> out = selected.empty() ? s.controllers : selected;
+  for (const ControllerConfig& c : added) {
+    s.controllers.push_back(c);
+    out.push_back(c);
   }
   return out;
 }
@@ -118,22 +166,26 @@ std::vector<RunResult> run_all(const Scenario& s, const std::vector<ControllerCo
   return results;
 }
 
+/// One line per controller: per-DOF IAE and ITAE, then the IAE of the position and attitude
+/// errors' norms (m s, rad s), each to 4 significant figures.
 void print_summary(const std::vector<RunResult>& results) {
   const auto list = [](const RunResult& r, const Vec6& v) {
     std::string out;
-    for (int i : r.dofs) out += fmt::format("{}{:.4f}", out.empty() ? "" : " ", v[i]);
+    for (int i : r.dofs) out += fmt::format("{}{}", out.empty() ? "" : " ", significant(v[i]));
     return out;
   };
   for (const RunResult& r : results)
-    fmt::print("  {:<10} {:<8} IAE [{}]  ITAE [{}]\n", r.controller,
-               r.status == RunStatus::Ok ? "ok" : "DIVERGED", list(r, r.metrics.IAE),
-               list(r, r.metrics.ITAE));
+    fmt::print("  {:<10} {:<8} IAE [{}]  ITAE [{}]  IAE |p-p_d| {}  IAE |att err| {}\n",
+               r.controller, r.status == RunStatus::Ok ? "ok" : "DIVERGED",
+               list(r, r.metrics.IAE), list(r, r.metrics.ITAE),
+               significant(r.metrics.IAE_position_norm), significant(r.metrics.IAE_attitude_norm));
 }
 
 int command_run(const fs::path& scenario_file, const fs::path& out,
                 const std::vector<std::string>& names, bool plots,
-                const std::vector<std::string>& sets, int jobs) {
-  const Scenario s = load_scenario_file_with(scenario_file, sets);
+                const std::vector<std::string>& sets, int jobs,
+                const cli::FigureOptions& figures) {
+  Scenario s = load_scenario_file_with(scenario_file, sets);
   const std::vector<ControllerConfig> controllers = selected_controllers(s, names);
   Staging staging(out);  // everything is written there, then swapped in as a whole
   cli::Progress progress;
@@ -142,13 +194,14 @@ int command_run(const fs::path& scenario_file, const fs::path& out,
   write_run_folder(staging.folder.path(), s, results);
   fmt::print("{} -> {}\n", s.file, out.string());
   print_summary(results);
-  if (plots) cli::render_figures(staging.folder.path(), out);
+  if (plots) cli::render_figures(staging.folder.path(), out, figures);
   staging.commit();
   return any_diverged ? kExitDiverged : kExitOk;
 }
 
 int command_paper(const fs::path& out, const fs::path& scenarios_dir, bool plots,
-                  const std::vector<std::string>& sets, int jobs) {
+                  const std::vector<std::string>& sets, int jobs,
+                  const cli::FigureOptions& figures) {
   std::vector<Scenario> scenarios;
   for (int n = 1; n <= 3; ++n) scenarios.push_back(cli::paper_scenario(n, scenarios_dir, sets));
   Staging staging(out);
@@ -168,9 +221,21 @@ int command_paper(const fs::path& out, const fs::path& scenarios_dir, bool plots
   write_file_atomic(dir / "tables.csv", tables_csv(all));
   write_file_atomic(dir / "tables.md", tables_markdown(all));
   fmt::print("Tables 1-3, ours beside the paper's -> {}\n", (out / "tables.md").string());
-  if (plots) cli::render_figures(dir, out);
+  if (plots) cli::render_figures(dir, out, figures);
   staging.commit();
   return any_diverged ? kExitDiverged : kExitOk;
+}
+
+/// Redraws the figures and report(s) of an earlier output folder from its files: nothing is
+/// simulated. Each file is replaced atomically.
+int command_plot(const fs::path& dir, const cli::FigureOptions& figures) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec) || !fs::exists(dir / kOutputMarker, ec))
+    throw InputError(fmt::format(
+        "{}: not an output folder of uuvtrack run, paper or study (it has no {}): expected "
+        "the --out folder of an earlier run",
+        dir.string(), kOutputMarker));
+  return cli::render_figures(dir, dir, figures) ? kExitOk : kExitBadInput;
 }
 
 int command_validate(const std::vector<fs::path>& files) {
@@ -180,13 +245,24 @@ int command_validate(const std::vector<fs::path>& files) {
       const std::string kind = detect_file_kind(file);
       if (kind == "vehicle") {
         const VehicleParameters v = load_vehicle_file(file);
-        fmt::print("{}: ok (vehicle '{}', m = {} kg)\n", file.string(), v.name, v.m);
+        std::string dofs;
+        for (int i : v.dofs) dofs += fmt::format("{}{}", dofs.empty() ? "" : ", ", kPoseNames[static_cast<size_t>(i)]);
+        fmt::print("{}: ok (vehicle file: '{}', m = {} kg, DOF set [{}])\n", file.string(),
+                   v.name, v.m, dofs);
+      } else if (kind == "study") {
+        const Study st = load_study_file(file);  // its scenario is loaded and checked too
+        std::string names;
+        for (const std::string& c : st.controllers) names += (names.empty() ? "" : ", ") + c;
+        fmt::print("{}: ok (study file: scenario {}, {} runs ({} grid point(s) x {} draw(s)), "
+                   "controllers {})\n",
+                   file.string(), st.scenario_file.string(), st.run_count(), st.grid_points(),
+                   st.runs, names);
       } else {
         const Scenario s = load_scenario_file(file);
         std::string names;
         for (const ControllerConfig& c : s.controllers)
           names += (names.empty() ? "" : ", ") + c.name;
-        fmt::print("{}: ok (scenario '{}': vehicle '{}', T = {} s, controllers {})\n",
+        fmt::print("{}: ok (scenario file: '{}', vehicle '{}', T = {} s, controllers {})\n",
                    file.string(), s.name, s.vehicle.name, s.simulation.horizon_s, names);
       }
     } catch (const InputError& e) {
@@ -222,13 +298,19 @@ int main(int argc, char** argv) {
   run->add_option("--out", run_out,
                   "Output folder: created, or replaced as a whole when it is an earlier output")
       ->required();
-  run->add_option("--controller", controller_names, "Run only this controller (repeatable)");
+  run->add_option("--controller", controller_names,
+                  "Repeatable. A controller of the scenario: run only those named. A registered "
+                  "type it lacks (e.g. pid), NAME=TYPE, or 'all' (every registered type it "
+                  "lacks): add it at the type's documented defaults (with only additions, the "
+                  "scenario's controllers run too)");
   run->add_flag("--no-plots", run_no_plots, "Do not draw figures or report.html");
   int run_jobs = 1;
   run->add_option("--jobs", run_jobs, "Threads for the controllers (results do not depend on it)")
       ->check(CLI::PositiveNumber);
   std::vector<std::string> run_sets, paper_sets;
   cli::add_set_option(run, run_sets);
+  cli::FigureOptions run_figures, paper_figures, plot_figures;
+  cli::add_figure_options(*run, run_figures);
 
   fs::path paper_out, paper_scenarios;
   bool paper_no_plots = false;
@@ -248,12 +330,22 @@ int main(int argc, char** argv) {
                    "Threads for each condition's controllers (results do not depend on it)")
       ->check(CLI::PositiveNumber);
   cli::add_set_option(paper, paper_sets);
+  cli::add_figure_options(*paper, paper_figures);
+  fs::path plot_dir;
+  CLI::App* plot = app.add_subcommand(
+      "plot", "Redraw the figures and report.html of an earlier output folder from its CSVs and "
+              "metrics.json, without simulating (other --formats or --labels)");
+  plot->add_option("dir", plot_dir, "Output folder of uuvtrack run or paper")->required();
+  cli::add_figure_options(*plot, plot_figures);
   const auto study_commands = cli::add_study_commands(app);
 
   std::vector<fs::path> validate_files;
   CLI::App* validate =
-      app.add_subcommand("validate", "Check scenario or vehicle files and say what is wrong");
-  validate->add_option("files", validate_files, "Scenario or vehicle YAML files")->required();
+      app.add_subcommand("validate",
+                         "Check scenario, study or vehicle files: say which kind each is (told "
+                         "from its keys) and what is wrong, or ok");
+  validate->add_option("files", validate_files, "Scenario, study or vehicle YAML files")
+      ->required();
 
   const std::unique_ptr<cli::TuneCommand> tune = cli::add_tune_command(app);
   const std::unique_ptr<cli::CompareCommand> compare = cli::add_compare_command(app);
@@ -269,10 +361,12 @@ int main(int argc, char** argv) {
   try {
     if (*run)
       return cli::claim_exit(
-          command_run(scenario_file, run_out, controller_names, !run_no_plots, run_sets, run_jobs));
+          command_run(scenario_file, run_out, controller_names, !run_no_plots, run_sets, run_jobs,
+                      run_figures));
     if (*paper)
-      return cli::claim_exit(
-          command_paper(paper_out, paper_scenarios, !paper_no_plots, paper_sets, paper_jobs));
+      return cli::claim_exit(command_paper(paper_out, paper_scenarios, !paper_no_plots,
+                                           paper_sets, paper_jobs, paper_figures));
+    if (*plot) return cli::claim_exit(command_plot(plot_dir, plot_figures));
     if (const std::optional<int> code = cli::run_study_commands(*study_commands)) return *code;
     if (*validate) return cli::claim_exit(command_validate(validate_files));
     if (*tune->app) return cli::claim_exit(tune->run());

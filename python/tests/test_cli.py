@@ -13,7 +13,7 @@ from uuvtrack import report
 
 # The folder holding the uuvtrack package the tests import, for the subprocesses too.
 PYTHON_DIR = os.path.dirname(os.path.dirname(os.path.abspath(uuvtrack.__file__)))
-SUMMARY = re.compile(r"^figures: 7 per folder, (\d+) folder\(s\), reports: (\d+), [\d.]+ s$")
+SUMMARY = re.compile(r"^figures: [\d, ]+ in (\d+) folders?, reports: (\d+), [\d.]+ s$")
 INSTALL_HINT = "apt-get install python3-matplotlib"
 
 # Runs a module as `python3 -m` would, with every import of matplotlib failing as if it

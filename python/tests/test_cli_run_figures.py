@@ -59,7 +59,9 @@ def test_with_matplotlib_the_run_leaves_figures_and_a_report(tmp_path):
     assert r.returncode == 0, r.stderr
     assert (out / "report.html").is_file()
     assert (out / "fig-pose-errors.png").is_file() and (out / "fig-pose-errors.svg").is_file()
-    assert "figures: 7 per folder" in r.stdout
+    # The console counts the figures written (the paper's seven and the top view here).
+    pngs = len(list(out.glob("fig-*.png")))
+    assert pngs == 8 and f"figures: {pngs} in 1 folder," in r.stdout, r.stdout
 
 
 def test_no_plots_draws_nothing(tmp_path):

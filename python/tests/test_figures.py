@@ -199,7 +199,7 @@ def test_saved_figures_are_byte_identical_for_the_same_data(run_folders, tmp_pat
     plots.save_figures(figure, first)
     again = {"fig-pose": plots.make_figures(run_folders[0], ["fig-pose"])["fig-pose"]}
     plots.save_figures(again, second)
-    for fmt in plots.FORMATS:
+    for fmt in plots.DEFAULT_FORMATS:
         assert (first / f"fig-pose.{fmt}").read_bytes() == (second / f"fig-pose.{fmt}").read_bytes()
 
 

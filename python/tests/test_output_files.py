@@ -14,7 +14,7 @@ SVG_ROOT = "{http://www.w3.org/2000/svg}svg"
 
 def expected_files() -> list:
     """File names every rendered run folder holds."""
-    names = [f"{spec.name}.{fmt}" for spec in paper_figures.FIGURES for fmt in plots.FORMATS]
+    names = [f"{spec.name}.{fmt}" for spec in paper_figures.FIGURES for fmt in plots.DEFAULT_FORMATS]
     return names + [plots.CATALOG_FILE, report.REPORT_FILE]
 
 

@@ -31,7 +31,8 @@ Tuning (NLopt, as ``uuvtrack tune``)::
 Figures and reports of output folders: ``uuvtrack.plots``, ``uuvtrack.report``,
 ``uuvtrack.render`` (they need no C++ extension).
 
-``import uuvtrack`` itself imports nothing: the extension (``uuvtrack._uuvtrack``) and
+``uuvtrack.__version__`` is the library's version (CMake's ``project()`` version, as
+``uuvtrack --version`` prints it). ``import uuvtrack`` itself imports nothing: the extension (``uuvtrack._uuvtrack``) and
 numpy load on first use of a name above. See README.md, section "Python".
 """
 import importlib as _importlib
@@ -90,6 +91,8 @@ def _load_extension():
 
 
 def __getattr__(name):
+    if name == "__version__":  # the library's, i.e. CMake's project() version, e.g. "0.3.0"
+        return _load_extension().version()
     if name in _CORE_NAMES:
         from uuvtrack import core
         return getattr(core, name)

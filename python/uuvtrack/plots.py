@@ -1,13 +1,15 @@
-"""Figures of a uuvtrack output folder, one set per run folder, as PNG and SVG.
+"""Figures of a uuvtrack output folder, one set per run folder, as PNG, SVG and PDF.
 
-    python3 -m uuvtrack.plots DIR [--formats png,svg]
+    python3 -m uuvtrack.plots DIR [--formats png,svg,pdf] [--labels NAME=LABEL,...]
 
 DIR is a run folder (metrics.json + CSVs) or a ``paper`` folder (condition*/ subfolders,
 each drawn). Every figure compares all controllers of the run (and the desired trajectory
 where there is one), one panel per DOF of the run's DOF set (metrics.json ``dofs``: the
 paper's five x y z theta psi, or all six); each folder also gets ``figures.json``, which
 names the paper's figure number of every file. ``make_figures(folder)`` returns the
-matplotlib Figures for inspection.
+matplotlib Figures for inspection. Legends name each controller by its type's display name
+(metrics.json ``display_name``: FDO-NTSMC, PID, Computed torque, ...) or by its own name when
+it differs from its type; ``labels`` ({name: label}) replaces any of them.
 
 No pyplot: Figures are built directly on an Agg canvas, so importing this module changes no
 global matplotlib state and opens no window.
@@ -39,7 +41,8 @@ except ImportError as missing:
         exit_for_missing_dependency("uuvtrack.plots", missing)
     raise
 
-FORMATS = ("png", "svg")
+FORMATS = ("png", "svg", "pdf")  # what can be drawn
+DEFAULT_FORMATS = ("png", "svg")
 CATALOG_FILE = "figures.json"
 PNG_DPI = 110
 
@@ -55,7 +58,8 @@ RC = {
     "legend.fontsize": 9,
     "path.simplify": True,
 }
-METADATA = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
+METADATA = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None},
+            "pdf": {"CreationDate": None, "Creator": None, "Producer": None}}
 
 #: Fossen's six DOFs: pose name -> body-velocity name, and the TeX symbol of each pose name.
 VELOCITY_OF = {"x": "u", "y": "v", "z": "w", "phi": "p", "theta": "q", "psi": "r"}
@@ -120,28 +124,63 @@ class Run:
         return text
 
 
-def load_run(folder: Path) -> Run:
+def legend_labels(scenario: dict, names, labels=None) -> dict:
+    """{controller name: legend label}: ``labels`` where given, else the type's display name
+    (metrics.json) for a controller named by its type, else the controller's own name."""
+    entries = scenario.get("controllers") or {}
+    shown = {}
+    for name in names:
+        entry = entries.get(name) or {}
+        display = entry.get("display_name")
+        shown[name] = (labels or {}).get(name) or (
+            display if display and entry.get("type", name) == name else
+            style.KNOWN[name].label if name in style.KNOWN else name)
+    return shown
+
+
+def load_run(folder: Path, labels=None) -> Run:
     """metrics.json and every CSV of one run folder; the DOFs are metrics.json's ``dofs``
-    (the paper's five when it has none)."""
+    (the paper's five when it has none); ``labels`` ({name: label}) rename controllers in
+    the legends."""
     metrics = output_folder.load_metrics(folder)
     controllers = output_folder.load_runs(folder, metrics)
-    return Run(metrics["scenario"], controllers, style.styles_for([c.name for c in controllers]),
+    names = [c.name for c in controllers]
+    return Run(metrics["scenario"], controllers,
+               style.styles_for(names, legend_labels(metrics["scenario"], names, labels)),
                tuple(output_folder.dof_names(metrics)))
 
 
-def make_figures(folder: Path, names=None) -> dict:
+def check_labels(folder: Path, labels) -> None:
+    """ValueError when ``labels`` names a controller that no run folder of ``folder`` has."""
+    if not labels:
+        return
+    known = set()
+    for run_folder in output_folder.run_folders(folder):
+        known |= set(output_folder.load_metrics(run_folder)["controllers"])
+    unknown = sorted(set(labels) - known)
+    if unknown:
+        raise ValueError(f"--labels: no controller {', '.join(map(repr, unknown))} in {folder}; "
+                         f"it has: {', '.join(sorted(known))}")
+
+
+def make_figures(folder: Path, names=None, labels=None) -> dict:
     """The figures ``names`` (default: all) of one run folder, by file stem
     (e.g. ``fig-trajectory-3d``), in the paper's order."""
     from uuvtrack import plant_figures  # it builds on this module's helpers
 
-    run = load_run(folder)
+    run = load_run(folder, labels)
     plant = plant_figures.available(plant_figures.run_columns(run))
     with rc_context(RC):
-        return {name: _builder(name)(run) for name in _figure_names(plant)
+        return {name: _builder(name)(run) for name in _figure_names(plant, run.dofs)
                 if names is None or name in names}
 
 
-def save_figures(figures: dict, folder: Path, formats=FORMATS) -> list:
+def figure_names(folder: Path) -> list:
+    """The file stems of every figure a run folder gets, in order."""
+    return _figure_names(_plant_figures_of(folder), _dofs_of(folder))
+
+
+def save_figures(figures: dict, folder: Path, formats=DEFAULT_FORMATS) -> list:
     """Write every figure as ``folder/NAME.FORMAT`` (atomically); returns the paths."""
     written = []
     with rc_context(RC):
@@ -155,13 +194,23 @@ def save_figures(figures: dict, folder: Path, formats=FORMATS) -> list:
     return written
 
 
-def _figure_names(plant_names=()) -> list:
-    """The paper's figures, then the real plant's that a folder has (``plant_names``)."""
-    return [spec.name for spec in paper_figures.FIGURES] + list(plant_names)
+def _figure_names(plant_names=(), dofs=PAPER_DOFS) -> list:
+    """The paper's figures, the top view (when the run moves in x and y), then the real
+    plant's that a folder has (``plant_names``)."""
+    views = [spec.name for spec in VIEW_FIGURES] if {"x", "y"} <= set(dofs) else []
+    return [spec.name for spec in paper_figures.FIGURES] + views + list(plant_names)
+
+
+def _dofs_of(folder: Path) -> list:
+    """The DOF names of a run folder (the paper's five when it cannot be read)."""
+    try:
+        return output_folder.dof_names(output_folder.load_metrics(folder))
+    except (OSError, ValueError):
+        return list(PAPER_DOFS)
 
 
 def _builder(name: str):
-    """The function that draws figure ``name`` (a paper or a plant figure)."""
+    """The function that draws figure ``name`` (a paper, view or plant figure)."""
     if name in BUILDERS:
         return BUILDERS[name]
     from uuvtrack import plant_figures
@@ -177,7 +226,7 @@ def _plant_figures_of(folder: Path) -> list:
         return []
 
 
-def catalog(folder: Path, scenario: dict, formats=FORMATS) -> dict:
+def catalog(folder: Path, scenario: dict, formats=DEFAULT_FORMATS) -> dict:
     """The content of figures.json: every figure's files, title, caption, paper figure, the
     paper's caption where the paper prints one (``caption_by`` "paper"), else null
     (``caption_by`` "uuvtrack": the title and description are ours); the real plant's
@@ -187,6 +236,7 @@ def catalog(folder: Path, scenario: dict, formats=FORMATS) -> dict:
     condition = paper_figures.condition_of(folder, scenario)
     entries = []
     specs = list(paper_figures.FIGURES)
+    specs += [spec for spec in VIEW_FIGURES if spec.name in figure_names(folder)]
     specs += [plant_figures.spec(name) for name in _plant_figures_of(folder)]
     for spec in specs:
         number = spec.paper_figure(condition) if spec in paper_figures.FIGURES else None
@@ -205,7 +255,7 @@ def catalog(folder: Path, scenario: dict, formats=FORMATS) -> dict:
     return {"condition": condition, "figures": entries}
 
 
-def write_catalog(folder: Path, formats=FORMATS) -> Path:
+def write_catalog(folder: Path, formats=DEFAULT_FORMATS) -> Path:
     """Write figures.json of one run folder; returns its path."""
     scenario = output_folder.load_metrics(folder)["scenario"]
     path = Path(folder) / CATALOG_FILE
@@ -213,17 +263,19 @@ def write_catalog(folder: Path, formats=FORMATS) -> Path:
     return path
 
 
-def render(folder: Path, formats=FORMATS, jobs=None) -> list:
+def render(folder: Path, formats=DEFAULT_FORMATS, jobs=None, labels=None) -> list:
     """Draw and save every figure, and figures.json, of every run folder in ``folder``
-    (a run or a paper folder), with ``jobs`` processes (default: one per CPU); returns the
-    run folders drawn."""
+    (a run or a paper folder), with ``jobs`` processes (default: one per CPU), the legends
+    renamed by ``labels`` ({controller name: label}); returns the run folders drawn."""
     folders = output_folder.run_folders(folder)
-    tasks = [(run_folder, name, formats) for run_folder in folders
-             for name in _figure_names(_plant_figures_of(run_folder))]
+    check_labels(folder, labels)
+    frozen = tuple(sorted((labels or {}).items()))
+    tasks = [(run_folder, name, formats, frozen) for run_folder in folders
+             for name in figure_names(run_folder)]
     jobs = min(jobs or os.cpu_count() or 1, len(tasks))
     if jobs == 1:
         for run_folder in folders:
-            save_figures(make_figures(run_folder), run_folder, formats)
+            save_figures(make_figures(run_folder, labels=labels), run_folder, formats)
     else:
         context = multiprocessing.get_context("fork")
         with ProcessPoolExecutor(jobs, mp_context=context) as pool:
@@ -234,16 +286,16 @@ def render(folder: Path, formats=FORMATS, jobs=None) -> list:
 
 
 @functools.lru_cache(maxsize=4)
-def _cached_run(folder: Path) -> Run:
+def _cached_run(folder: Path, labels: tuple) -> Run:
     """load_run, once per folder in a worker process."""
-    return load_run(folder)
+    return load_run(folder, dict(labels))
 
 
 def _draw_task(task) -> None:
     """Worker: draw and save one figure of one run folder."""
-    folder, name, formats = task
+    folder, name, formats, labels = task
     with rc_context(RC):
-        figure = _builder(name)(_cached_run(folder))
+        figure = _builder(name)(_cached_run(folder, labels))
     save_figures({name: figure}, folder, formats)
 
 
@@ -275,13 +327,47 @@ def trajectory_3d(run: Run) -> Figure:
     axes.set_xlabel("x (m)")
     axes.set_ylabel("y (m)")
     axes.set_zlabel("z (m), depth")
+    # One metre is one metre along every axis: a depth wobble looks as large as it is.
+    axes.set_aspect("equal")
     axes.invert_zaxis()
     axes.set_title(_title(run, "Tracking trajectory"))
-    starts = [Line2D([], [], marker="o", linestyle="none", color="#444444",
-                     markerfacecolor="white", label="start (○ vehicle, □ desired)")]
-    _figure_legend(figure, [axes], extra=starts, loc="lower center", ncol=3)
-    figure.subplots_adjust(left=0.02, right=0.98, top=0.93, bottom=0.16)
+    _figure_legend(figure, [axes], extra=_start_markers(), loc="lower center", ncol=3)
+    figure.subplots_adjust(left=0.02, right=0.98, top=0.95, bottom=0.12)
     return figure
+
+
+def top_view(run: Run) -> Figure:
+    """The paths seen from above (x north, y east, equal scale): every controller's and the
+    desired one, with the start points."""
+    figure = _new_figure((6.5, 6.8))
+    axes = figure.add_subplot()
+    reference = run.reference
+    desired = style.KNOWN[style.DESIRED]
+    paths = [(c.column("y"), c.column("x"), run.styles[c.name], run.label(c),
+              f"controller:{c.name}") for c in run.controllers]
+    paths.append((reference.column("y_d"), reference.column("x_d"), desired, desired.label,
+                  style.DESIRED))
+    for east, north, look, label, gid in paths:
+        axes.plot(east, north, label=label, gid=gid, **look.plot_kwargs())
+        start = _first_finite(east, north)
+        if start is not None:
+            axes.plot(*([v] for v in start), marker="s" if gid == style.DESIRED else "o",
+                      markersize=6, linestyle="none", color=look.color,
+                      markerfacecolor="white", markeredgewidth=1.5, gid=f"start:{gid}")
+    axes.set_xlabel("y (m), east")
+    axes.set_ylabel("x (m), north")
+    axes.set_aspect("equal", adjustable="datalim")
+    axes.set_title(_title(run, "Tracking trajectory, top view"))
+    _figure_legend(figure, [axes], extra=_start_markers(), loc="lower center", ncol=2)
+    rows = (len(run.controllers) + 3) // 2  # legend rows: controllers, desired, start marks
+    figure.subplots_adjust(left=0.12, right=0.97, top=0.95, bottom=0.08 + 0.035 * rows)
+    return figure
+
+
+def _start_markers() -> list:
+    """The legend entry that explains the start markers."""
+    return [Line2D([], [], marker="o", linestyle="none", color="#444444",
+                   markerfacecolor="white", label="start (○ vehicle, □ desired)")]
 
 
 def pose(run: Run) -> Figure:
@@ -343,8 +429,15 @@ def disturbance_observer(run: Run) -> Figure:
     return figure
 
 
+#: Figures beside the paper's, drawn when the run moves in x and y.
+VIEW_FIGURES = [paper_figures.FigureSpec(
+    "fig-top-view", "Tracking trajectory, top view",
+    "The paths seen from above, x (north) up and y (east) to the right, on equal scales; "
+    "markers show the start points.", "")]
+
 BUILDERS = {
     "fig-trajectory-3d": trajectory_3d,
+    "fig-top-view": top_view,
     "fig-pose": pose,
     "fig-pose-errors": pose_errors,
     "fig-control-inputs": control_inputs,
@@ -364,8 +457,8 @@ def _new_figure(size) -> Figure:
 
 
 def _title(run: Run, what: str) -> str:
-    """Figure title: what it shows and which scenario."""
-    return f"{what} — {run.scenario.get('name', '')}".rstrip(" —")
+    """Figure title: what it shows (the scenario is named in the report and file path)."""
+    return what
 
 
 def _dof_panels(run: Run, what: str):
@@ -487,8 +580,8 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python3 -m uuvtrack.plots", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("dir", type=Path, help="output folder of `uuvtrack run` or `paper`")
-    parser.add_argument("--formats", default=",".join(FORMATS),
-                        help="comma-separated figure formats (default: png,svg)")
+    parser.add_argument("--formats", default=",".join(DEFAULT_FORMATS),
+                        help="comma-separated figure formats: png, svg, pdf (default: png,svg)")
     args = parser.parse_args(argv)
     started = time.perf_counter()
     try:
@@ -496,8 +589,8 @@ def main(argv=None) -> int:
     except (OSError, ValueError) as error:
         print(f"uuvtrack.plots: error: {error}", file=sys.stderr)
         return 1
-    print(f"figures: {len(paper_figures.FIGURES)} per folder, {len(folders)} folder(s), "
-          f"{time.perf_counter() - started:.1f} s")
+    print(f"figures: {sum(len(figure_names(f)) for f in folders)} in {len(folders)} "
+          f"folder(s), {time.perf_counter() - started:.1f} s")
     return 0
 
 

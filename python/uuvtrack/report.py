@@ -178,12 +178,15 @@ def scenario_html(scenario: dict, dofs: list) -> str:
         parts.append(f"<p><b>{esc(key)}</b>{esc(unit)}</p>")
         parts.append(table([""] + labels, [[label] + list(row) for label, row in zip(labels, rows)]))
 
+    reference = scenario.get("reference") or {}
     parts.append("<h3>Initial state</h3>")
+    geometric = bool(reference) and not _is_eq11(reference)
     parts.append(table([""] + _dof_header(dofs),
-                       [_vector_row(label, scenario.get(key), dofs)
+                       [_vector_row(label + (" (the reference's start)"
+                                             if geometric and key in ("eta_d0", "nu_d0") else ""),
+                                    scenario.get(key), dofs)
                         for key, label in VECTOR_FIELDS if key in scenario]))
 
-    reference = scenario.get("reference") or {}
     if reference:
         kind = reference.get("kind", PLACEHOLDER)
         details = [reference.get("description")] + (
@@ -192,15 +195,20 @@ def scenario_html(scenario: dict, dofs: list) -> str:
         parts.append(f"<p><b>Reference</b>: {esc(kind)}"
                      f"{esc(' — ' + ', '.join(d for d in details if d)) if any(details) else ''}"
                      "</p>")
-    parts.append("<h3>Disturbances and desired-trajectory force</h3>")
+    # tau_d drives the paper's Eq. 11 reference only; a geometric reference has none (older
+    # folders list it empty).
+    tau_d = scenario.get("tau_d") if _is_eq11(reference) else None
+    parts.append("<h3>Disturbances and desired-trajectory force</h3>" if tau_d
+                 else "<h3>Disturbances</h3>")
     expressions = []
     for i, dof in enumerate(dofs):
-        tau_d = (scenario.get("tau_d") or [None] * len(dofs))[i]
         delta = (scenario.get("delta") or [None] * len(dofs))[i]
-        expressions.append([DOF_LABELS.get(dof, dof), Html(cell(tau_d, "expr")),
-                            Html(cell(delta, "expr"))])
-    parts.append(table(["DOF", "τ_d(t) (desired trajectory)", "δ(t) (disturbance)"],
-                       expressions))
+        row = [DOF_LABELS.get(dof, dof)]
+        if tau_d:
+            row.append(Html(cell(tau_d[i] if i < len(tau_d) else None, "expr")))
+        expressions.append(row + [Html(cell(delta, "expr"))])
+    parts.append(table(["DOF"] + (["τ_d(t) (desired trajectory)"] if tau_d else [])
+                       + ["δ(t) (disturbance)"], expressions))
 
     steps = scenario.get("step_disturbances") or []
     parts.append("<h3>Step disturbances</h3>")
@@ -369,8 +377,9 @@ def figures_html(folder: Path, link_prefix: str = "") -> str:
         elif number is not None:
             caption += (f" <span class=\"muted ours\">The paper prints no caption under its "
                         f"Fig. {esc(number)}; this caption is uuvtrack's.</span>")
-        if "svg" in files and (Path(folder) / files["svg"]).is_file():
-            caption += f' <a href="{esc(link_prefix + files["svg"])}">SVG</a>'
+        for fmt in ("svg", "pdf"):  # links to the vector files that were made
+            if fmt in files and (Path(folder) / files[fmt]).is_file():
+                caption += f' <a href="{esc(link_prefix + files[fmt])}">{fmt.upper()}</a>'
         if "png" in files and png.is_file():
             image = (f'<img src="{png_data_uri(png.read_bytes())}" '
                      f'alt="{esc(entry.get("title", ""))}">')
@@ -393,6 +402,12 @@ def machine_info() -> dict:
     return {"platform": platform.platform(), "machine": platform.machine(),
             "cpu": cpu or "unknown", "cpu_count": os.cpu_count(),
             "python": platform.python_version()}
+
+
+def _is_eq11(reference: dict) -> bool:
+    """True for the paper's Eq. 11 reference (a model driven by tau_d); a folder without a
+    ``reference`` entry (version 0.1) has only that one."""
+    return not reference or str(reference.get("kind", "")).startswith("tau_d")
 
 
 def metadata_html(metrics: dict) -> str:

@@ -232,7 +232,7 @@ def write_report(folder: Path, pngs: dict) -> Path:
     return path
 
 
-def render(folder: Path, formats=plots.FORMATS) -> list:
+def render(folder: Path, formats=plots.DEFAULT_FORMATS) -> list:
     """Draw and save the figures (PNG always, for the report) and report.html; returns the
     paths written."""
     folder = Path(folder)
@@ -249,7 +249,7 @@ def main(argv=None) -> int:
                                      description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("dir", type=Path, help="output folder of `uuvtrack study`")
-    parser.add_argument("--formats", default=",".join(plots.FORMATS))
+    parser.add_argument("--formats", default=",".join(plots.DEFAULT_FORMATS))
     args = parser.parse_args(argv)
     started = time.perf_counter()
     try:

@@ -3,7 +3,7 @@
 Colours are from the Okabe-Ito colour-blind safe palette; the line styles alone tell the
 curves apart when printed in black and white.
 """
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 DESIRED = "desired"
 
@@ -38,15 +38,18 @@ LIMIT = LineStyle("actuator limit", "#777777", (0, (4, 3)), 0.9)
 STEP_WINDOW_COLOR = "#bbbbbb"
 
 
-def styles_for(names: list) -> dict:
-    """A LineStyle for every controller name in ``names`` (known ones keep their fixed look)."""
+def styles_for(names: list, labels=None) -> dict:
+    """A LineStyle for every controller name in ``names`` (known ones keep their fixed look),
+    labelled ``labels[name]`` where given, else by its fixed label or its name."""
     styles = {}
     extra = 0
     for name in names:
         if name in KNOWN:
-            styles[name] = KNOWN[name]
+            look = KNOWN[name]
         else:
-            styles[name] = LineStyle(name, EXTRA_COLORS[extra % len(EXTRA_COLORS)],
-                                     EXTRA_LINESTYLES[extra % len(EXTRA_LINESTYLES)], 1.4)
+            look = LineStyle(name, EXTRA_COLORS[extra % len(EXTRA_COLORS)],
+                             EXTRA_LINESTYLES[extra % len(EXTRA_LINESTYLES)], 1.4)
             extra += 1
+        label = (labels or {}).get(name)
+        styles[name] = replace(look, label=label) if label else look
     return styles

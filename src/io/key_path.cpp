@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "uuvtrack/core/input_error.h"
+#include "uuvtrack/core/names.h"
 #include "uuvtrack/io/scenario_loader.h"
 #include "io/yaml_reading.h"
 
@@ -85,6 +86,13 @@ std::vector<std::string> accepted_keys(const std::vector<KeyStep>& steps, size_t
   return {};
 }
 
+/// A new controller's entry, controllers.<name> (a name the loader accepts): `--set
+/// "controllers.pid={}"` adds a controller, its type its name, at the type's defaults.
+bool is_new_controller_path(const std::vector<KeyStep>& steps, size_t end) {
+  return end == 1 && steps[0].index < 0 && steps[0].key == "controllers" &&
+         steps.size() > 1 && steps[1].index < 0 && is_identifier(steps[1].key);
+}
+
 /// A per-DOF gain: controllers.<name>.<section>.<gain>.
 bool is_gain_path(const std::vector<KeyStep>& steps, size_t end) {
   return end == 4 && steps[0].key == "controllers" &&
@@ -124,7 +132,8 @@ Resolved resolve(const YAML::Node& root, const std::vector<KeyStep>& steps, cons
       if (!child) {
         const std::vector<std::string> accepted = accepted_keys(steps, i, r.nodes);
         const bool acceptable =
-            std::find(accepted.begin(), accepted.end(), steps[i].key) != accepted.end();
+            std::find(accepted.begin(), accepted.end(), steps[i].key) != accepted.end() ||
+            is_new_controller_path(steps, i);
         if (last && create_last && acceptable) return r;
         std::string detail =
             fmt::format("no key '{}' in {}, the nearest existing prefix", steps[i].key, at_shown);

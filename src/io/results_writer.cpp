@@ -2,12 +2,16 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <chrono>
 #include <ctime>
 #include <nlohmann/json.hpp>
 #include <string_view>
 
+#include "uuvtrack/control/controller_registry.h"
+#include "uuvtrack/model/vehicle_model.h"
 #include "uuvtrack/io/atomic_file.h"
 #include "uuvtrack/core/input_error.h"
 #include "uuvtrack/core/names.h"
@@ -148,18 +152,40 @@ ordered_json plant_json(const Scenario& s) {
         {"velocity", channel_json(s.sensors.velocity, period, dofs)}}}};
 }
 
+/// The desired pose and body velocity at t = 0: the scenario's initial.eta_d and nu_d for the
+/// Eq. 11 reference, a geometric reference's own start (its sample at 0, the rate in the body
+/// frame of its pose) otherwise.
+struct DesiredStart {
+  Vec6 eta_d, nu_d;
+};
+DesiredStart desired_start_of(const Scenario& s) {
+  if (!s.reference.trajectory) return {s.initial.eta_d, s.initial.nu_d};
+  const ReferenceSample start = s.reference.trajectory->at(0.0);
+  return {start.eta_d, VehicleModel(s.vehicle).J_inv(start.eta_d) * start.eta_d_dot};
+}
+
 ordered_json scenario_json(const Scenario& s) {
   const DofSet dofs = s.dofs();
+  const DesiredStart desired_start = desired_start_of(s);
   ordered_json steps = ordered_json::array();
   for (const StepWindow& w : s.disturbance.steps)
     steps.push_back(
         {{"start_s", w.start_s}, {"end_s", w.end_s}, {"value", to_json(w.value, dofs)}});
   ordered_json controllers;
-  for (const ControllerConfig& c : s.controllers)
-    controllers[c.name] = {{"type", c.type},
-                           {"model", c.model_description},
-                           {"model_parameters", vehicle_json(c.model)},
-                           {"gains", gains_json(c, dofs)}};
+  for (const ControllerConfig& c : s.controllers) {
+    // The type's display name, and whether the gains are its documented defaults (whose:
+    // the paper's or ours); a type registered and gone again has neither.
+    const ControllerType* type = find_controller_type(c.type);
+    const bool at_defaults = type && c.gains == type->defaults();
+    controllers[c.name] = {
+        {"type", c.type},
+        {"display_name", type ? type->shown_name() : c.type},
+        {"model", c.model_description},
+        {"model_parameters", vehicle_json(c.model)},
+        {"gains", gains_json(c, dofs)},
+        {"gains_are_defaults", at_defaults},
+        {"defaults_by", type ? ordered_json(type->defaults_by) : ordered_json(nullptr)}};
+  }
   const SimulationOptions& o = s.simulation;
   return ordered_json{{"name", s.name},
                       {"description", s.description},
@@ -178,9 +204,11 @@ ordered_json scenario_json(const Scenario& s) {
                       {"eta0", to_json(s.initial.eta, dofs)},
                       {"nu0", to_json(s.initial.nu, dofs)},
                       {"reference", reference_json(s)},
-                      {"eta_d0", to_json(s.initial.eta_d, dofs)},
-                      {"nu_d0", to_json(s.initial.nu_d, dofs)},
-                      {"tau_d", strings(s.reference.tau_d.describe(), dofs)},
+                      {"eta_d0", to_json(desired_start.eta_d, dofs)},
+                      {"nu_d0", to_json(desired_start.nu_d, dofs)},
+                      {"tau_d", s.reference.trajectory
+                                    ? ordered_json(nullptr)
+                                    : strings(s.reference.tau_d.describe(), dofs)},
                       {"delta", strings(s.disturbance.delta.describe(), dofs)},
                       {"step_disturbances", steps},
                       {"tau_limits", s.tau_max ? to_json(*s.tau_max, dofs) : ordered_json(nullptr)},
@@ -351,6 +379,8 @@ std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>&
     c["metrics_duration_s"] = r.metrics.duration_s;
     for (const auto& [name, v] : metric_fields(r.metrics))
       c[name] = v ? to_json(*v, r.dofs) : ordered_json(nullptr);
+    c["IAE_position_norm"] = r.metrics.IAE_position_norm;
+    c["IAE_attitude_norm"] = r.metrics.IAE_attitude_norm;
     if (!scenario.vehicle.thrusters.empty()) {
       const ThrusterMetrics& t = r.thruster_metrics;
       ordered_json max_force = ordered_json::array();
@@ -369,6 +399,20 @@ std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>&
   root["controllers"] = controllers;
   // replace: a path given on the command line need not be UTF-8; the JSON must still be written.
   return root.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
+}
+
+std::string significant(double x, int digits) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  if (x == 0) return "0";
+  const double magnitude = std::abs(x);
+  if (magnitude < 1e-3 || magnitude >= 1e5) return fmt::format("{:.{}e}", x, digits - 1);
+  // Decimals after the point for `digits` significant figures, from the rounded value's
+  // exponent (9.9996 rounds to 10.00, not 9.9996).
+  int exponent = static_cast<int>(std::floor(std::log10(magnitude)));
+  const double scale = std::pow(10.0, digits - 1 - exponent);
+  if (std::round(magnitude * scale) >= std::pow(10.0, digits)) ++exponent;
+  return fmt::format("{:.{}f}", x, std::max(0, digits - 1 - exponent));
 }
 
 std::string metrics_markdown(const Scenario& scenario, const std::vector<RunResult>& results) {
@@ -400,10 +444,18 @@ std::string metrics_markdown(const Scenario& scenario, const std::vector<RunResu
     for (size_t i = 0; i < results.size(); ++i) {
       const Vec6* v = fields[i][m].second;
       out += "| " + results[i].controller + " |";
-      for (int d : dofs) out += v ? fmt::format(" {:.4f} |", (*v)[d]) : std::string(" - |");
+      for (int d : dofs) out += v ? fmt::format(" {} |", significant((*v)[d])) : " - |";
       out += "\n";
     }
   }
+  // The errors' norms: one number per controller, beside the per-DOF IAE above.
+  out += "\n## Error norms\n\n"
+         "IAE of the position error's Euclidean norm ‖p - p_d‖ (x, y, z; m s) and of the "
+         "attitude error's (rad s): one number each, beside the per-DOF IAE.\n\n"
+         "| controller | IAE of ‖p - p_d‖ | IAE of ‖attitude error‖ |\n|---|---|---|\n";
+  for (const RunResult& r : results)
+    out += fmt::format("| {} | {} | {} |\n", r.controller, significant(r.metrics.IAE_position_norm),
+                       significant(r.metrics.IAE_attitude_norm));
   return out;
 }
 

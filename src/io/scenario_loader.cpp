@@ -547,11 +547,12 @@ Scenario load_scenario_file(const std::filesystem::path& path) {
 
 std::string detect_file_kind(const std::filesystem::path& path) {
   const YAML::Node root = parse_yaml(read_or_fail(path, read_text_file, "file"), path.string());
+  if (root["scenario"]) return "study";  // a scenario has no such key; a study names one
   if (root["controllers"] || root["reference"] || root["initial"]) return "scenario";
   if (root["m"] || root["X_udot"] || root["W"]) return "vehicle";
   throw InputError(fmt::format(
-      "{}: neither a scenario (keys controllers, reference, initial) nor a vehicle file "
-      "(keys m, I_y, X_udot, ...)",
+      "{}: neither a scenario (keys controllers, reference, initial), a study (key scenario) "
+      "nor a vehicle file (keys m, I_y, X_udot, ...)",
       path.string()));
 }
 

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <filesystem>
@@ -138,6 +140,14 @@ VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& o
   p.m = required("m", kPositive, "a positive mass in kg");
   p.W = required("W", kNonNegative, "a weight >= 0 in N");
   p.B = required("B", kNonNegative, "a buoyancy >= 0 in N");
+  // A force within 5 % of the mass's number is a mass in kg written where newtons are due
+  // (W = 11.5 for a 11.5 kg vehicle whose weight is 112.8 N).
+  for (const auto& [key, force] : {std::pair{"W", p.W}, std::pair{"B", p.B}})
+    if (std::abs(force - p.m) <= 0.05 * p.m)
+      fail(w.child(key), root[key],
+           fmt::format("a force in N, not a mass: {} = {:g} is within 5 % of m = {:g} kg; the "
+                       "weight m g is {:.4g} N (g = 9.81 m/s^2)",
+                       key, force, p.m, p.m * 9.81));
   if (root["r_G"]) p.r_G = vec3(w.child("r_G"), root["r_G"]);
   if (root["r_B"] && root["z_B"])
     fail(w.child("z_B"), root["z_B"], "either r_B [x, y, z] or z_B (the older form), not both");

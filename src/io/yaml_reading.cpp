@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <vector>
 
 #include "uuvtrack/core/input_error.h"
 #include "uuvtrack/core/signal.h"
@@ -63,7 +65,49 @@ std::string text_value(const Where& w, const YAML::Node& node) {
   return node.Scalar();
 }
 
-/// Rejects keys outside `allowed` (typos must not be silently ignored).
+namespace {
+
+/// The edit distance between a and b, ignoring case (insertions, deletions, substitutions and
+/// swaps of neighbours each count 1).
+size_t edit_distance(const std::string& a, const std::string& b) {
+  const auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (size_t i = 1; i <= a.size(); ++i)
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) && lower(a[i - 2]) == lower(b[j - 1]))
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+/// The allowed key nearest to a mistyped `key` ("horzion" -> "horizon"), or "" when none is
+/// near: at most one edit in four characters, and a single nearest one.
+std::string nearest_key(const std::string& key, const std::vector<std::string>& allowed) {
+  if (key.size() > 64) return "";  // not a typo of a key, and not worth the table
+  std::string best;
+  size_t best_distance = std::max<size_t>(1, key.size() / 4) + 1;
+  bool tie = false;
+  for (const std::string& a : allowed) {
+    const size_t d = edit_distance(key, a);
+    if (d < best_distance) {
+      best = a;
+      best_distance = d;
+      tie = false;
+    } else if (d == best_distance && !best.empty()) {
+      tie = true;
+    }
+  }
+  return tie ? "" : best;
+}
+
+}  // namespace
+
+/// Rejects keys outside `allowed` (typos must not be silently ignored), naming the nearest
+/// allowed key when there is one.
 void check_keys(const Where& w, const YAML::Node& node, const std::vector<std::string>& allowed) {
   require_map(w, node);
   for (const auto& item : node) {
@@ -71,8 +115,11 @@ void check_keys(const Where& w, const YAML::Node& node, const std::vector<std::s
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string list;
       for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw InputError(fmt::format("{}: unknown key '{}': expected one of: {}",
-                                   location(w, item.first), w.child(key).key, list));
+      const std::string near = item.first.IsScalar() ? nearest_key(key, allowed) : "";
+      throw InputError(fmt::format("{}: unknown key '{}': {}expected one of: {}",
+                                   location(w, item.first), w.child(key).key,
+                                   near.empty() ? "" : fmt::format("did you mean '{}'? ", near),
+                                   list));
     }
   }
 }

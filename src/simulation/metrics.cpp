@@ -10,6 +10,7 @@ MetricsAccumulator::MetricsAccumulator(double settling_time_s, const std::option
 
 void MetricsAccumulator::add_error(double t, const Vec6& e) {
   const Vec6 abs_e = e.cwiseAbs();
+  const double position_norm = e.head<3>().norm(), attitude_norm = e.tail<3>().norm();
   if (t >= settling_time_s_) {
     m_.max_abs_error_after_settling = m_.max_abs_error_after_settling.cwiseMax(abs_e);
     m_.reached_settling_time = true;
@@ -20,12 +21,16 @@ void MetricsAccumulator::add_error(double t, const Vec6& e) {
     m_.IAE += 0.5 * dt * (abs_prev + abs_e);
     m_.ITAE += 0.5 * dt * (t_prev_ * abs_prev + t * abs_e);
     m_.ISE += 0.5 * dt * (e_prev_.cwiseAbs2() + e.cwiseAbs2());
+    m_.IAE_position_norm += 0.5 * dt * (position_norm_prev_ + position_norm);
+    m_.IAE_attitude_norm += 0.5 * dt * (attitude_norm_prev_ + attitude_norm);
   } else {
     t_last_ = t;  // the start time
   }
   first_error_ = false;
   t_prev_ = t;
   e_prev_ = e;
+  position_norm_prev_ = position_norm;
+  attitude_norm_prev_ = attitude_norm;
 }
 
 void MetricsAccumulator::add_control(const Vec6& tau_cmd, const Vec6& tau, double dt) {

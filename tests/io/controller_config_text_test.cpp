@@ -79,7 +79,8 @@ TEST(ControllerConfigText, MessagesNameTheOriginAndTheKeyInTheBody) {
   EXPECT_EQ(error_of("bsmc", R"({"fdo": {"L": 30}})"),
             "<gains>: unknown key 'fdo': expected one of: type, bsmc, model");
   EXPECT_EQ(error_of("ntsmc", R"({"ntsmc": {"kapa": 1}})"),
-            "<gains>: unknown key 'ntsmc.kapa': expected one of: p, q, k, alpha, kappa");
+            "<gains>: unknown key 'ntsmc.kapa': did you mean 'kappa'? expected one of: p, q, k, "
+            "alpha, kappa");
   EXPECT_EQ(error_of("x", R"({"type": "foo"})"),
             "<gains>: key 'type': unknown controller 'foo': expected one of: fdo-ntsmc, ntsmc, "
             "bsmc, pid, computed-torque, ismc, super-twisting, adrc");

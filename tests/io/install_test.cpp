@@ -1,6 +1,7 @@
 // The installed package works for a C++ user: this build is installed into a temporary prefix
 // (`cmake --install --component library`), tests/install_consumer is configured against it with
-// find_package(uuvtrack), built, and run. Its IAE must be finite, positive and the very number the
+// find_package(uuvtrack MAJOR.MINOR) of this library's version (an older minor version must be
+// refused: the version file's SameMinorVersion), built, and run. Its IAE must be finite, positive and the very number the
 // library computes in this process (same code, so to rounding). Nothing is written into the
 // source tree: prefix, consumer build and logs live in a temporary folder, removed on success.
 // Takes about half a minute (one configure and one small build).
@@ -17,6 +18,7 @@
 #include <sstream>
 #include <string>
 
+#include "uuvtrack/core/version.h"
 #include "uuvtrack/paper/builtin.h"
 #include "uuvtrack/simulation/simulation.h"
 
@@ -82,21 +84,38 @@ TEST_F(InstallTest, FindPackageConsumerBuildsAndRunsThePaperCondition) {
       << read_text(install_log);
   const fs::path package_dir = prefix / UUVTRACK_INSTALL_LIBDIR / "cmake" / "uuvtrack";
   for (const fs::path& p :
-       {prefix / "include" / "uuvtrack" / "simulation.h",
-        prefix / "include" / "uuvtrack" / "builtin.h", package_dir / "uuvtrackConfig.cmake",
+       {prefix / "include" / "uuvtrack" / "simulation" / "simulation.h",
+        prefix / "include" / "uuvtrack" / "paper" / "builtin.h",
+        package_dir / "uuvtrackConfig.cmake",
         package_dir / "uuvtrackConfigVersion.cmake", package_dir / "uuvtrackTargets.cmake"}) {
     EXPECT_TRUE(fs::exists(p)) << "not installed: " << p;
   }
 
-  // 2. Configure and build the consumer against the prefix only.
+  // 2. Configure the consumer against the prefix only, asking for this version's major.minor
+  // (e.g. 0.3); a request for the minor version before it (0.2) must fail.
+  const std::string full(uuvtrack::version());
+  const size_t minor_end = full.find('.', full.find('.') + 1);
+  ASSERT_NE(minor_end, std::string::npos) << "version " << full;
+  const std::string wanted = full.substr(0, minor_end);
+  const int minor = std::stoi(full.substr(full.find('.') + 1));
+  const auto configure = [&](const std::string& version, const fs::path& build,
+                             const fs::path& log) {
+    return run(quoted(cmake) + " -S " + quoted(source_root / "tests" / "install_consumer") +
+                   " -B " + quoted(build) + " -G " + quoted(UUVTRACK_CMAKE_GENERATOR) +
+                   " -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=" +
+                   quoted(UUVTRACK_CXX_COMPILER) + " -DCMAKE_PREFIX_PATH=" + quoted(prefix) +
+                   " -DUUVTRACK_WANTED_VERSION=" + version,
+               log);
+  };
   const fs::path configure_log = dir_ / "configure.log";
-  ASSERT_EQ(run(quoted(cmake) + " -S " + quoted(source_root / "tests" / "install_consumer") +
-                    " -B " + quoted(consumer_build) + " -G " + quoted(UUVTRACK_CMAKE_GENERATOR) +
-                    " -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=" +
-                    quoted(UUVTRACK_CXX_COMPILER) + " -DCMAKE_PREFIX_PATH=" + quoted(prefix),
-                configure_log),
-            0)
-      << read_text(configure_log);
+  ASSERT_EQ(configure(wanted, consumer_build, configure_log), 0) << read_text(configure_log);
+  if (minor > 0) {
+    const std::string older = full.substr(0, full.find('.') + 1) + std::to_string(minor - 1);
+    const fs::path older_log = dir_ / "configure-older.log";
+    EXPECT_NE(configure(older, dir_ / "consumer-older", older_log), 0)
+        << "find_package(uuvtrack " << older << ") accepted version " << full << ":\n"
+        << read_text(older_log);
+  }
   const fs::path build_log = dir_ / "build.log";
   ASSERT_EQ(run(quoted(cmake) + " --build " + quoted(consumer_build) + " --config Release -j 2",
                 build_log),

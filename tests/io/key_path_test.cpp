@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "uuvtrack/control/controller_registry.h"
 #include "uuvtrack/core/input_error.h"
 #include "uuvtrack/io/scenario_tree.h"
 #include "uuvtrack/simulation/simulation.h"
@@ -121,6 +122,26 @@ TEST(KeyPath, CreatesOnlyLeavesTheLoaderAccepts) {
   EXPECT_THROW(key_number(t, "vehicle.mm", "t"), InputError);
   // The vehicle's keys are all required: none is created.
   EXPECT_THROW(set_key(t, "vehicle.I_x", YAML::Load("1"), "t"), InputError);
+}
+
+TEST(KeyPath, CreatesANewControllerEntry) {
+  // --set "controllers.pid={}": a controller the scenario does not list, at its type's defaults
+  // and in the scenario's DOF set; a named one with its own type and a gain.
+  YAML::Node t = condition1();
+  apply_assignments(t, {"controllers.pid={}", "controllers.slow={type: pid, pid: {kp: 1}}"});
+  const Scenario s = scenario_from_tree(t, "edited");
+  const ControllerConfig* pid = s.find_controller("pid");
+  ASSERT_NE(pid, nullptr);
+  EXPECT_EQ(pid->type, "pid");
+  EXPECT_EQ(pid->gains, find_controller_type("pid")->defaults());
+  const ControllerConfig* slow = s.find_controller("slow");
+  ASSERT_NE(slow, nullptr);
+  EXPECT_EQ(slow->gains.at("pid", "kp")[0], 1.0);
+  // Only a name the loader takes, and not deeper than the new entry itself.
+  EXPECT_THROW(apply_assignments(t, {"controllers.bad name={}"}), InputError);
+  const std::string deep =
+      error_of([&] { apply_assignments(t, {"controllers.ismc.ismc.kp=2"}); });
+  EXPECT_NE(deep.find("set 'controllers.ismc' as a whole first"), std::string::npos) << deep;
 }
 
 TEST(KeyPath, AssignmentsNeedKeyEqualsValue) {

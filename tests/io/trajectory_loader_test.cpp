@@ -221,8 +221,8 @@ TEST(TrajectoryLoader, WaypointErrors) {
             "(or a constant expression such as 0.2*pi)");
   EXPECT_EQ(error_of("waypoints:\n  points:\n    - {t: 0, pos: [0, 0, 5, 0, 0]}\n"
                      "    - {t: 1, pose: [1, 0, 5, 0, 0]}\n"),
-            "s.yaml:3: unknown key 'reference.waypoints.points[0].pos': expected one of: t, "
-            "pose");
+            "s.yaml:3: unknown key 'reference.waypoints.points[0].pos': did you mean 'pose'? "
+            "expected one of: t, pose");
 }
 
 TEST(TrajectoryLoader, EveryKindReadHasFiniteDifferenceRates) {

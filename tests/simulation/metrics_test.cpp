@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace uuvtrack {
 namespace {
 
@@ -20,6 +22,24 @@ TEST(Metrics, IntegralsOfALinearErrorAreExact) {
   EXPECT_NEAR(m.max_abs_error_after_settling[0], 6.0, 1e-12);
   EXPECT_NEAR(m.duration_s, 3.0, 1e-12);
   EXPECT_FALSE(m.fdo_rms_error.has_value());
+}
+
+TEST(Metrics, ErrorNormsIntegrateThePositionAndAttitudeErrorsLengths) {
+  // Position error (3 t, 4 t, 0): its norm is 5 t; attitude error (0, t, -t): sqrt(2) t. On
+  // [0, 2] the trapezoids are exact: int 5 t = 10, int sqrt(2) t = 2 sqrt(2).
+  MetricsAccumulator acc(1.0, std::nullopt, false);
+  const double h = 1e-3;
+  for (int k = 0; k <= 2000; ++k) {
+    const double t = k * h;
+    Vec6 e;
+    e << 3 * t, 4 * t, 0, 0, t, -t;
+    acc.add_error(t, e);
+  }
+  const Metrics m = acc.finish();
+  EXPECT_NEAR(m.IAE_position_norm, 10.0, 1e-9);
+  EXPECT_NEAR(m.IAE_attitude_norm, 2 * std::sqrt(2.0), 1e-9);
+  // Not the sums of the per-DOF IAEs (7 and 4): a norm, not a sum.
+  EXPECT_GT(m.IAE[0] + m.IAE[1], m.IAE_position_norm + 3.0);
 }
 
 TEST(Metrics, ControlEffortVariationAndLimits) {

@@ -89,6 +89,14 @@ struct ControllerType {
   std::function<std::unique_ptr<Controller>(const GainValues&)> make;
   /// Optional: a rule between gains, checked on the DOF set after each section is read.
   std::function<std::optional<GainIssue>(const GainValues&, DofSet)> check;
+  /// Its name in legends, consoles and reports, e.g. "Computed torque"; empty: `name`.
+  std::string display_name = "";
+  /// Whose default gains these are: "paper" (the FDO-NTSMC paper prints them) or "uuvtrack"
+  /// (ours: the paper gives none for this law).
+  std::string defaults_by = "uuvtrack";
+
+  /// display_name, or name when it has none.
+  const std::string& shown_name() const { return display_name.empty() ? name : display_name; }
 
   /// Every gain at its default.
   GainValues defaults() const;

@@ -19,6 +19,11 @@ std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>&
 /// metrics.md: the same as Markdown tables.
 std::string metrics_markdown(const Scenario& scenario, const std::vector<RunResult>& results);
 
+/// `x` to `digits` significant figures for people to read (metrics.md, the console): fixed
+/// notation from 1e-3 to 1e5 ("0.4661", "14.03", "489.2", "0.002519"), else scientific
+/// ("2.519e-05"); "0" for zero, "nan", "inf", "-inf".
+std::string significant(double x, int digits = 4);
+
 /// Checks before anything runs that `dir` may become an output folder (output_folder.h: it is
 /// missing, empty or a uuvtrack output folder) and that a staging folder can be made beside
 /// it; creates its parent folders. Otherwise an InputError "<label> DIR: exists and is not a

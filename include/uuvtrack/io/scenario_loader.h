@@ -64,7 +64,8 @@ std::vector<ControllerGainSection> controller_gain_sections(const std::string& t
 VehicleParameters load_vehicle_file(const std::filesystem::path& path);
 VehicleParameters load_vehicle_text(const std::string& text, const std::string& origin);
 
-/// What a YAML file holds, judged by its top-level keys: "vehicle" or "scenario".
+/// What a YAML file holds, judged by its top-level keys: "vehicle", "scenario" or "study"
+/// (a study file names its scenario under `scenario:`).
 /// Throws InputError when it is neither or does not parse.
 std::string detect_file_kind(const std::filesystem::path& path);
 

@@ -21,6 +21,10 @@ struct Metrics {
   Vec6 max_abs_tau = Vec6::Zero();          ///< N and N m
   Vec6 fraction_at_limit = Vec6::Zero();    ///< share of control periods with |tau_cmd| >= limit
   std::optional<Vec6> fdo_rms_error;        ///< RMS of z1 - delta at control instants
+  /// int |p - p_d| dt, the Euclidean norm of the position error (x, y, z), m s
+  double IAE_position_norm = 0;
+  /// int |(e_phi, e_theta, e_psi)| dt, the norm of the (wrapped) attitude error, rad s
+  double IAE_attitude_norm = 0;
   double duration_s = 0;                    ///< time the metrics cover (shorter if diverged)
 };
 
@@ -44,6 +48,7 @@ class MetricsAccumulator {
   bool first_error_ = true;
   double t_prev_ = 0;
   Vec6 e_prev_ = Vec6::Zero();
+  double position_norm_prev_ = 0, attitude_norm_prev_ = 0;  // |e| of e_prev_'s two halves
   double t_last_ = 0;
   Vec6 tau_prev_ = Vec6::Zero();
   long control_count_ = 0;

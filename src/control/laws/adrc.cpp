@@ -53,7 +53,9 @@ ControllerType adrc_controller_type() {
             c.wo = g.at("adrc", "wo");
             return std::make_unique<AdrcController>(c);
           },
-          nullptr};
+          nullptr,
+          "ADRC",
+          "uuvtrack"};
 }
 
 }  // namespace uuvtrack

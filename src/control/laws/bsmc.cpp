@@ -41,7 +41,9 @@ ControllerType bsmc_controller_type() {
             b.phi = g.at("bsmc", "phi");
             return std::make_unique<BsmcController>(b);
           },
-          nullptr};
+          nullptr,
+          "BSMC",
+          "uuvtrack"};
 }
 
 }  // namespace uuvtrack

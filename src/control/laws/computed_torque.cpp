@@ -36,7 +36,9 @@ ControllerType computed_torque_controller_type() {
         c.ki = g.at("computed-torque", "ki");
         return std::make_unique<ComputedTorqueController>(c);
       },
-      nullptr};
+      nullptr,
+      "Computed torque",
+      "uuvtrack"};
 }
 
 }  // namespace uuvtrack

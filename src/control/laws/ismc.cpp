@@ -54,7 +54,9 @@ ControllerType ismc_controller_type() {
         c.phi = g.at("ismc", "phi");
         return std::make_unique<IsmcController>(c);
       },
-      nullptr};
+      nullptr,
+      "ISMC",
+      "uuvtrack"};
 }
 
 }  // namespace uuvtrack

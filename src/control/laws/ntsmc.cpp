@@ -109,7 +109,9 @@ ControllerType fdo_ntsmc_controller_type() {
           [](const GainValues& g) {
             return std::make_unique<NtsmcController>(ntsmc_gains(g), fdo_gains(g));
           },
-          q_over_p_issue};
+          q_over_p_issue,
+          "FDO-NTSMC",
+          "paper"};
 }
 
 ControllerType ntsmc_controller_type() {
@@ -120,7 +122,9 @@ ControllerType ntsmc_controller_type() {
           [](const GainValues& g) {
             return std::make_unique<NtsmcController>(ntsmc_gains(g), std::nullopt);
           },
-          q_over_p_issue};
+          q_over_p_issue,
+          "NTSMC",
+          "paper"};
 }
 
 }  // namespace uuvtrack

@@ -45,7 +45,9 @@ ControllerType pid_controller_type() {
             p.kb = g.at("pid", "kb");
             return std::make_unique<PidController>(p);
           },
-          nullptr};
+          nullptr,
+          "PID",
+          "uuvtrack"};
 }
 
 }  // namespace uuvtrack

@@ -42,7 +42,9 @@ ControllerType super_twisting_controller_type() {
             c.k2 = g.at("super-twisting", "k2");
             return std::make_unique<SuperTwistingController>(c);
           },
-          nullptr};
+          nullptr,
+          "Super-twisting",
+          "uuvtrack"};
 }
 
 }  // namespace uuvtrack
