@@ -187,7 +187,13 @@ def save_figures(figures: dict, folder: Path, formats=DEFAULT_FORMATS) -> list:
         for name, figure in figures.items():
             for fmt in formats:
                 buffer = io.BytesIO()
-                figure.savefig(buffer, format=fmt, dpi=PNG_DPI, metadata=METADATA[fmt])
+                # Cropped to what is drawn: no blank band under a legend, in any format (a
+                # 3D axis's z label is not counted by matplotlib unless named).
+                z_labels = [a.zaxis.label for a in figure.axes if hasattr(a, "zaxis")]
+                counted = figure.get_default_bbox_extra_artists() + z_labels
+                figure.savefig(buffer, format=fmt, dpi=PNG_DPI, metadata=METADATA[fmt],
+                               bbox_inches="tight", pad_inches=0.08,
+                               bbox_extra_artists=counted)
                 path = Path(folder) / f"{name}.{fmt}"
                 atomic.write_bytes(path, buffer.getvalue())
                 written.append(path)
@@ -304,7 +310,7 @@ def _draw_task(task) -> None:
 def trajectory_3d(run: Run) -> Figure:
     """Paper Figs. 2/9/16: the 3D paths, z drawn downwards (depth); z = 0 for a vehicle that
     does not move in heave."""
-    figure = _new_figure((8, 6.5))
+    figure = _new_figure((8, 6))
     axes = figure.add_subplot(projection="3d")
     reference = run.reference
 
@@ -331,15 +337,17 @@ def trajectory_3d(run: Run) -> Figure:
     axes.set_aspect("equal")
     axes.invert_zaxis()
     axes.set_title(_title(run, "Tracking trajectory"))
-    _figure_legend(figure, [axes], extra=_start_markers(), loc="lower center", ncol=3)
-    figure.subplots_adjust(left=0.02, right=0.98, top=0.95, bottom=0.12)
+    # Below the figure (saving crops to what is drawn), where no projected tick can reach.
+    _figure_legend(figure, [axes], extra=_start_markers(), loc="upper center", ncol=3,
+                   anchor=(0.5, 0.02))
+    figure.subplots_adjust(left=0.02, right=0.98, top=0.95, bottom=0.04)
     return figure
 
 
 def top_view(run: Run) -> Figure:
     """The paths seen from above (x north, y east, equal scale): every controller's and the
     desired one, with the start points."""
-    figure = _new_figure((6.5, 6.8))
+    figure = _new_figure((6.5, 6.2))
     axes = figure.add_subplot()
     reference = run.reference
     desired = style.KNOWN[style.DESIRED]
@@ -358,9 +366,9 @@ def top_view(run: Run) -> Figure:
     axes.set_ylabel("x (m), north")
     axes.set_aspect("equal", adjustable="datalim")
     axes.set_title(_title(run, "Tracking trajectory, top view"))
-    _figure_legend(figure, [axes], extra=_start_markers(), loc="lower center", ncol=2)
-    rows = (len(run.controllers) + 3) // 2  # legend rows: controllers, desired, start marks
-    figure.subplots_adjust(left=0.12, right=0.97, top=0.95, bottom=0.08 + 0.035 * rows)
+    _figure_legend(figure, [axes], extra=_start_markers(), loc="upper center", ncol=2,
+                   anchor=(0.5, 0.0))
+    figure.subplots_adjust(left=0.12, right=0.97, top=0.95, bottom=0.09)
     return figure
 
 
@@ -535,9 +543,10 @@ def _decorate(axes, run: Run, symbol: str, unit: str) -> None:
         axes.set_xlim(0, horizon)
 
 
-def _figure_legend(figure: Figure, panels, extra=(), loc=None, ncol=1) -> None:
+def _figure_legend(figure: Figure, panels, extra=(), loc=None, ncol=1, anchor=None) -> None:
     """One legend for the whole figure: every distinct label of the panels, in order, in
-    the free cell after the last panel (or at ``loc``)."""
+    the free cell after the last panel (or at ``loc``, of the point ``anchor`` in figure
+    coordinates when given)."""
     handles, labels = [], []
     for axes in panels:
         for handle, label in zip(*axes.get_legend_handles_labels()):
@@ -549,11 +558,16 @@ def _figure_legend(figure: Figure, panels, extra=(), loc=None, ncol=1) -> None:
     if loc is None:
         cell = _legend_cell(panels).get_position(figure)
         wide = len(panels) % 2 == 0  # a whole row below the panels: the labels side by side
-        figure.legend(handles, labels, loc="center", bbox_to_anchor=cell.bounds,
-                      bbox_transform=figure.transFigure, frameon=False, handlelength=3.5,
-                      ncol=min(len(labels), 3) if wide else 1)
+        # A row below the panels: the legend at its top, right under the panels (the figure
+        # is cropped below it when saved); the free sixth cell: the legend in its middle.
+        figure.legend(handles, labels, loc="upper center" if wide else "center",
+                      bbox_to_anchor=cell.bounds, bbox_transform=figure.transFigure,
+                      frameon=False, handlelength=3.5, ncol=min(len(labels), 3) if wide else 1)
     else:
-        figure.legend(handles, labels, loc=loc, ncol=ncol, frameon=False, handlelength=3.5)
+        placed = {} if anchor is None else {"bbox_to_anchor": anchor,
+                                            "bbox_transform": figure.transFigure}
+        figure.legend(handles, labels, loc=loc, ncol=ncol, frameon=False, handlelength=3.5,
+                      **placed)
 
 
 def _first_finite(*series):
