@@ -124,3 +124,13 @@ def test_plot_refuses_what_is_not_an_output_folder(tmp_path):
     run("run", HELIX, "--out", out, "--no-plots", "--controller", "fdo-ntsmc", *SHORT)
     bad = run("plot", out, "--labels", "nope=X", check=False)
     assert bad.returncode != 0 and "no controller 'nope'" in bad.stderr
+
+
+def test_validate_reads_scenario_study_and_vehicle_files_and_says_which():
+    study = REPO / "studies" / "paper-robustness.yaml"
+    vehicle = REPO / "vehicles" / "bluerov2-heavy.yaml"
+    done = run("validate", HELIX, study, vehicle)
+    lines = done.stdout.splitlines()
+    assert lines[0].startswith(f"{HELIX}: ok (scenario file:"), lines
+    assert lines[1].startswith(f"{study}: ok (study file: scenario "), lines
+    assert lines[2].startswith(f"{vehicle}: ok (vehicle file: 'bluerov2-heavy'"), lines

@@ -62,7 +62,8 @@ def controllers_with_observer(metrics, folder) -> set:
 
 def test_every_paper_figure_is_drawn(drawn):
     for _, figures in drawn:
-        assert list(figures) == [spec.name for spec in paper_figures.FIGURES]
+        # The paper's, then the top view (every run here moves in x and y).
+        assert list(figures) == [spec.name for spec in paper_figures.FIGURES] + ["fig-top-view"]
 
 
 @pytest.mark.parametrize("name", sorted(TRANSLATIONAL_AND_ROTATIONAL_UNITS))

@@ -45,7 +45,8 @@ def test_svgs_are_valid_svg_documents(run_folders):
 def test_catalog_lists_every_figure_with_its_files(run_folders):
     for folder in run_folders:
         catalog = json.loads((folder / plots.CATALOG_FILE).read_text())
-        assert [e["name"] for e in catalog["figures"]] == [s.name for s in paper_figures.FIGURES]
+        assert [e["name"] for e in catalog["figures"]] == (
+            [s.name for s in paper_figures.FIGURES] + ["fig-top-view"])
         for entry in catalog["figures"]:
             for name in entry["files"].values():
                 assert (folder / name).is_file()
@@ -56,10 +57,10 @@ def test_catalog_numbers_figures_as_the_paper(paper_root, condition, first):
     catalog = json.loads((paper_root / f"condition{condition}" / plots.CATALOG_FILE).read_text())
     assert catalog["condition"] == condition
     numbers = [e["paper_figure"] for e in catalog["figures"]]
-    assert numbers == list(range(first, first + 7))
+    assert numbers == list(range(first, first + 7)) + [None]  # the top view is not the paper's
     assert catalog["figures"][0]["paper_caption"] == (
         f"Fig. {first} Tracking trajectory under condition {condition}")
-    assert catalog["figures"][-1]["paper_caption"].startswith(
+    assert catalog["figures"][6]["paper_caption"].startswith(
         f"Fig. {first + 6} Underwater disturbance and observed values")
     # The paper prints captions under these figures only; the others' captions are ours.
     captioned = {2: "Tracking trajectory", 8: "Underwater disturbance and observed values",

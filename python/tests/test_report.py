@@ -56,13 +56,13 @@ def test_reports_load_nothing_from_outside(run_folders, paper_root):
 def test_every_figure_is_embedded_with_the_paper_number(paper_root):
     for number, folder in enumerate(output_folder.run_folders(paper_root)):
         parsed = Tags((folder / report.REPORT_FILE).read_text())
-        assert len(parsed.find("img")) == 7
+        assert len(parsed.find("img")) == 8  # the paper's seven and the top view
         first = {0: 2, 1: 9, 2: 16}[number]
         text = "".join(parsed.text)
         for figure in range(first, first + 7):
             assert f"Fig. {figure}:" in text
     summary = Tags((paper_root / report.REPORT_FILE).read_text())
-    assert len(summary.find("img")) == 7 * len(output_folder.run_folders(paper_root))
+    assert len(summary.find("img")) == 8 * len(output_folder.run_folders(paper_root))
 
 
 def test_only_the_papers_own_captions_are_quoted(paper_root):

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <random>
 
+#include "uuvtrack/actuation/actuator_delay.h"
 #include "uuvtrack/core/random_streams.h"
 
 namespace uuvtrack {
