@@ -11,6 +11,7 @@
 #include "support/plant_test_support.h"
 #include "uuvtrack/environment/ocean_current.h"
 #include "uuvtrack/sensing/sensors.h"
+#include "uuvtrack/actuation/actuator_delay.h"
 #include "uuvtrack/actuation/thrust_allocation.h"
 #include "uuvtrack/actuation/thruster_dynamics.h"
 
