@@ -237,7 +237,10 @@ TEST(CliBadInput, UnknownControllerOnTheCommandLine) {
   EXPECT_EQ(run.exit_code, kBadInput);
   EXPECT_THAT(run.err, HasSubstr("--controller 'foo'"));
   EXPECT_THAT(run.err, HasSubstr(kCondition1.string()));
-  EXPECT_THAT(run.err, HasSubstr("expected one of: fdo-ntsmc, ntsmc, bsmc"));
+  // The scenario's controllers, and the registered types that could be added instead.
+  EXPECT_THAT(run.err, HasSubstr("(fdo-ntsmc, ntsmc, bsmc)"));
+  EXPECT_THAT(run.err, HasSubstr("no registered type 'foo'"));
+  EXPECT_THAT(run.err, HasSubstr("pid, computed-torque, ismc, super-twisting, adrc"));
   EXPECT_FALSE(fs::exists(tmp / "out"));
 }
 

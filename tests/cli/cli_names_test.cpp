@@ -83,7 +83,7 @@ TEST(CliNames, AFileStemThatIsNoNameGivesTheNameScenario) {
   const fs::path scenario = tmp.condition1_variant("my run.yaml", "name: condition1\n", "");
   const CliResult r = run_cli({"validate", scenario});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("ok (scenario 'scenario'"));
+  EXPECT_THAT(r.out, HasSubstr("ok (scenario file: 'scenario'"));
 }
 
 }  // namespace

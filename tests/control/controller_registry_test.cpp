@@ -143,7 +143,7 @@ TEST_F(Registered, ItsGainsAreCheckedByTheirRules) {
     FAIL() << "no InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "<gains>: unknown key 'pid': expected one of: type, pd, model");
+              "<gains>: unknown key 'pid': did you mean 'pd'? expected one of: type, pd, model");
   }
 }
 
