@@ -62,7 +62,8 @@ def controllers_with_observer(metrics, folder) -> set:
 
 def test_every_paper_figure_is_drawn(drawn):
     for _, figures in drawn:
-        assert list(figures) == [spec.name for spec in paper_figures.FIGURES]
+        # The paper's, then the top view (every run here moves in x and y).
+        assert list(figures) == [spec.name for spec in paper_figures.FIGURES] + ["fig-top-view"]
 
 
 @pytest.mark.parametrize("name", sorted(TRANSLATIONAL_AND_ROTATIONAL_UNITS))
@@ -199,7 +200,7 @@ def test_saved_figures_are_byte_identical_for_the_same_data(run_folders, tmp_pat
     plots.save_figures(figure, first)
     again = {"fig-pose": plots.make_figures(run_folders[0], ["fig-pose"])["fig-pose"]}
     plots.save_figures(again, second)
-    for fmt in plots.FORMATS:
+    for fmt in plots.DEFAULT_FORMATS:
         assert (first / f"fig-pose.{fmt}").read_bytes() == (second / f"fig-pose.{fmt}").read_bytes()
 
 
