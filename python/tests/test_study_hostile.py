@@ -17,7 +17,7 @@ STUDY = ROOT / "studies" / "paper-robustness.yaml"
 
 @pytest.fixture(scope="module")
 def result():
-    return uuvtrack.study(STUDY, runs=2, set=["simulation.horizon=0.3"], bootstrap=20)
+    return uuvtrack.study(STUDY, runs=2, set=["simulation.horizon=0.3"], bootstrap=200)
 
 
 def test_a_users_folder_is_refused_and_left_as_it_was(result, tmp_path):

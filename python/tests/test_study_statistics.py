@@ -445,4 +445,4 @@ def test_bootstrap_below_200_is_refused(tmp_path):
                         str(tmp_path / "o"), "--bootstrap", "199", "--runs", "2"],
                        capture_output=True, text=True)
     assert r.returncode == 2
-    assert "--bootstrap 199: expected at least 200" in r.stderr
+    assert "--bootstrap 199: expected a number of resamples from 200 to" in r.stderr

@@ -23,7 +23,7 @@ const fs::path kStudy = kSourceDir / "studies/paper-robustness.yaml";
 std::vector<std::string> study_args(const fs::path& out, std::vector<std::string> more = {}) {
   std::vector<std::string> args{"study",       kStudy.string(), "--out",    out.string(),
                                 "--runs",      "3",             "--set",    "simulation.horizon=0.3",
-                                "--bootstrap", "50",            "--no-plots"};
+                                "--bootstrap", "200",           "--no-plots"};
   args.insert(args.end(), more.begin(), more.end());
   return args;
 }
@@ -207,7 +207,7 @@ TEST(CliStudyHostile, LimitsAreCheckedBeforeAnyRunNamingFlagValueAndLimit) {
   CliResult r = run_cli({"study", kStudy.string(), "--out", (dir / "a").string(), "--bootstrap",
                          "1000000000"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.err, HasSubstr("--bootstrap 1000000000: expected a number of resamples from 1 "
+  EXPECT_THAT(r.err, HasSubstr("--bootstrap 1000000000: expected a number of resamples from 200 "
                                "to 1000000"));
   r = run_cli(study_args(dir / "a", {"--jobs", "10000"}));
   EXPECT_EQ(r.exit_code, 2);
@@ -240,7 +240,7 @@ TEST(CliStudyHostile, AThreadThatCannotStartIsAClearErrorNotAnAbort) {
   // 400 MB of address space: a few dozen thread stacks, not 1000.
   const CliResult r = run_cli(
       {"study", kStudy.string(), "--out", (dir / "s").string(), "--runs", "400", "--set",
-       "simulation.horizon=0.05", "--jobs", "1000", "--bootstrap", "10", "--no-plots"},
+       "simulation.horizon=0.05", "--jobs", "1000", "--bootstrap", "200", "--no-plots"},
       "ulimit -v 400000; ");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr("--jobs 1000: cannot start thread"));
