@@ -27,7 +27,7 @@ namespace detail {
 struct PlantStepTimes;  // a plant step's start, middle and end (loop_times.h)
 }
 
-/// A control period between its parts (Simulation::begin_control and what follows it).
+/// A control period between its parts (SimulationLoop::begin_control and what follows it).
 struct ControlPeriod {
   Attitude attitude;        ///< the plant's, at the control instant
   Attitude attitude_d;      ///< the Eq. 11 reference's (unused for other references)
