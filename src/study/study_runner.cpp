@@ -27,6 +27,7 @@
 #include "simulation/simulation_lanes.h"
 #include "uuvtrack/core/input_error.h"
 #include "uuvtrack/io/atomic_file.h"
+#include "uuvtrack/io/input_file.h"
 #include "uuvtrack/io/folder_lock.h"
 #include "uuvtrack/io/output_folder.h"
 #include "uuvtrack/io/results_writer.h"
@@ -96,8 +97,13 @@ void run_on_threads(int jobs, const std::function<void()>& work, std::atomic<boo
   for (std::thread& t : pool) t.join();
 }
 
+/// The largest runs.csv read: a study's kMaxStudyRows rows of up to 4 kB of text each (a row of
+/// the paper's study is about 1.2 kB). The input files' 16 MiB limit held only some 13,000 rows:
+/// a 10,000-run study of three controllers failed at its last step.
+constexpr std::size_t kMaxRunsCsvBytes = static_cast<std::size_t>(kMaxStudyRows) * 4096;
+
 std::string read_or_fail(const fs::path& path, const std::string& what) {
-  std::optional<std::string> text = read_text_file(path);
+  std::optional<std::string> text = read_regular_file(path, what, kMaxRunsCsvBytes);
   if (!text) throw InputError(fmt::format("{}: cannot read the {}", path.string(), what));
   return *text;
 }

@@ -46,6 +46,17 @@ size_t line_count(const fs::path& path) {
   return static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 
+TEST(CliStudy, ARunsCsvLargerThanTheInputFilesLimitIsReadBack) {
+  // 5,000 runs of three controllers: about 18 MB of runs.csv, which the study reads back at its
+  // end (sorted, summarised). It was read with the input files' 16 MiB limit and refused.
+  TempDir dir;
+  const CliResult r =
+      run_cli(with(study_args(dir / "big", "5000", "0.002"), {"--jobs", "2"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GT(fs::file_size(dir / "big" / "runs.csv"), std::uintmax_t{16} << 20);
+  EXPECT_TRUE(fs::exists(dir / "big" / "summary.json"));
+}
+
 TEST(CliStudy, SameRunsWhateverTheJobsAndShards) {
   TempDir one, two, s1, s2, merged;
   ASSERT_EQ(run_cli(study_args(one.path(), "6", "0.5")).exit_code, 0);
