@@ -249,13 +249,16 @@ TEST(CliStudyHostile, AThreadThatCannotStartIsAClearErrorNotAnAbort) {
 
 TEST(CliStudyHostile, TheInterruptMessageOfAStudySaysResume) {
   TempDir dir;
-  // A study long enough to be interrupted while it runs.
+  // A study far too long to end by itself (minutes), interrupted once its first rows are
+  // written (polled, not a fixed sleep: a fixed 1.5 s let a quiet machine finish a shorter
+  // study first, and a loaded one might not have started).
+  const std::string csv = shell_quoted((dir / "s" / "runs.csv").string());
   const std::string cmd =
       shell_quoted(cli_program()) + " study " + shell_quoted(kStudy.string()) + " --out " +
-      shell_quoted((dir / "s").string()) +
-      " --runs 200 --set simulation.horizon=2 --no-plots 2>" + shell_quoted((dir / "err").string()) +
-      " >/dev/null & pid=$!; sleep 1.5; kill -INT $pid; wait $pid; echo $? >" +
-      shell_quoted((dir / "rc").string());
+      shell_quoted((dir / "s").string()) + " --runs 20000 --set simulation.horizon=2 --no-plots 2>" +
+      shell_quoted((dir / "err").string()) + " >/dev/null & pid=$!; for i in $(seq 1 1200); do " +
+      "[ -f " + csv + " ] && [ $(wc -l < " + csv + ") -gt 2 ] && break; sleep 0.05; done; " +
+      "kill -INT $pid; wait $pid; echo $? >" + shell_quoted((dir / "rc").string());
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   EXPECT_EQ(read_text(dir / "rc"), "130\n");
   const std::string err = read_text(dir / "err");
