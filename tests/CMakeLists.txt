@@ -11,7 +11,8 @@ function(uuvtrack_test name source)
   target_compile_options(${name} PRIVATE ${UUVTRACK_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     UUVTRACK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    UUVTRACK_CLI="$<TARGET_FILE:uuvtrack_cli>")
+    UUVTRACK_CLI="$<TARGET_FILE:uuvtrack_cli>"
+    UUVTRACK_SANITIZED=$<BOOL:${UUVTRACK_SANITIZE}>)  # 1 in the ASan + UBSan build
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -39,8 +40,7 @@ if(TARGET install_test)
     UUVTRACK_BUILD_CONFIG="$<CONFIG>"
     UUVTRACK_CMAKE_GENERATOR="${CMAKE_GENERATOR}"
     UUVTRACK_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
-    UUVTRACK_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
-    UUVTRACK_SANITIZED=$<BOOL:${UUVTRACK_SANITIZE}>)
+    UUVTRACK_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 endif()
 
 # The blocks' include rules (scripts/check-layout; README.md, section Layout).

@@ -593,8 +593,11 @@ StudySummary summarize_study(const RunsTable& table, const StudyInfo& info, int 
       if (by_controller.count(name)) present.push_back(name);
     // A metric applies to a controller when some row of it has a value (fdo_rms_error: only
     // with an observer).
+    // A lambda may not capture a structured binding before C++20's clang 16 (the fuzz build's
+    // clang 14 refuses it): it reads the rows through a reference.
+    const auto& rows_by_controller = by_controller;
     const auto applies = [&](const std::string& name, size_t m) {
-      for (const auto& [index, r] : by_controller.at(name))
+      for (const auto& [index, r] : rows_by_controller.at(name))
         if (!empty[r * metric_count + m]) return true;
       return false;
     };

@@ -236,6 +236,8 @@ TEST(CliStudyHostile, LimitsAreCheckedBeforeAnyRunNamingFlagValueAndLimit) {
 }
 
 TEST(CliStudyHostile, AThreadThatCannotStartIsAClearErrorNotAnAbort) {
+  if (UUVTRACK_SANITIZED)  // AddressSanitizer maps terabytes of shadow memory at start
+    GTEST_SKIP() << "ulimit -v stops a sanitized program before main";
   TempDir dir;
   // 400 MB of address space: a few dozen thread stacks, not 1000.
   const CliResult r = run_cli(
