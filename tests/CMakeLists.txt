@@ -1,10 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per test file; every <block>/*_test.cpp here is a GoogleTest under ctest
-# (cli/ holds the command line's).
-function(uuvtrack_test name source)
-  add_executable(${name} ${source})
+# One executable per block: every <block>/*_test.cpp here is a GoogleTest under ctest (cli/ holds
+# the command line's). Grouping the files of a block keeps the links (and the sanitized build's)
+# few: 16 executables for 72 files.
+function(uuvtrack_test name)
+  add_executable(${name} ${ARGN})
   # Tests may reach the implementation headers (src/<block>/) and the shared support (support/).
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE uuvtrack::uuvtrack GTest::gtest GTest::gtest_main fmt::fmt)
@@ -16,17 +17,33 @@ function(uuvtrack_test name source)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-foreach(source IN LISTS test_sources)
-  get_filename_component(name ${source} NAME_WE)
-  # The sanitizers replace operator new themselves: the counting allocator cannot run there.
-  if(UUVTRACK_SANITIZE AND (name STREQUAL "allocation_test" OR name STREQUAL "plant_no_heap_test"))
-    continue()
+# These replace the global operator new to count allocations, which would count every other
+# test's too: each stays an executable of its own. install_test installs the build (below).
+set(standalone_tests allocation_test plant_no_heap_test trajectory_allocation_test install_test)
+# The sanitizers replace operator new themselves: the counting allocators cannot run there.
+set(counting_tests allocation_test plant_no_heap_test trajectory_allocation_test)
+
+file(GLOB block_folders LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(block IN LISTS block_folders)
+  file(GLOB_RECURSE block_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${block}/*_test.cpp)
+  set(grouped "")
+  foreach(source IN LISTS block_sources)
+    get_filename_component(name ${source} NAME_WE)
+    if(name IN_LIST standalone_tests)
+      if(NOT (UUVTRACK_SANITIZE AND name IN_LIST counting_tests))
+        uuvtrack_test(${name} ${source})
+      endif()
+    else()
+      list(APPEND grouped ${source})
+    endif()
+  endforeach()
+  if(grouped)
+    uuvtrack_test(${block}_tests ${grouped})
   endif()
-  uuvtrack_test(${name} ${source})
 endforeach()
 # GCC 12 misreads malloc/free inside a replaced operator new/delete as a mismatch.
-foreach(counting allocation_test plant_no_heap_test)
+foreach(counting IN LISTS counting_tests)
   if(TARGET ${counting})
     target_compile_options(${counting} PRIVATE -Wno-mismatched-new-delete)
   endif()
