@@ -6,13 +6,10 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <exception>
 #include <filesystem>
 #include <mutex>
 #include <string>
-#include <system_error>
-#include <thread>
 #include <vector>
 
 #include "compare_command.h"
@@ -33,6 +30,7 @@
 #include "uuvtrack/simulation/simulation.h"
 #include "uuvtrack/control/controller_registry.h"
 #include "uuvtrack/core/names.h"
+#include "uuvtrack/core/parallel.h"
 #include "uuvtrack/core/version.h"
 #include "uuvtrack/study/study_file.h"
 
@@ -130,43 +128,30 @@ std::vector<RunResult> run_all(const Scenario& s, const std::vector<ControllerCo
   const SharedInputs shared = make_shared_inputs(s);
   std::vector<RunResult> results(controllers.size());
   std::vector<std::exception_ptr> errors(controllers.size());
-  std::atomic<size_t> next{0};
   std::mutex print_mutex;
-  const auto worker = [&] {
-    for (size_t i; (i = next.fetch_add(1)) < controllers.size();) {
-      const ControllerConfig& c = controllers[i];
-      const std::string label = fmt::format("[{}] {}", s.name, c.name);
-      try {
-        {
-          const std::lock_guard<std::mutex> lock(print_mutex);
-          progress.start(label);
-        }
-        results[i] = simulate(s, c, 0, shared);
-      } catch (...) {
-        errors[i] = std::current_exception();
-        continue;
+  parallel_for(controllers.size(), jobs, [&](size_t i) {
+    const ControllerConfig& c = controllers[i];
+    const std::string label = fmt::format("[{}] {}", s.name, c.name);
+    try {
+      {
+        const std::lock_guard<std::mutex> lock(print_mutex);
+        progress.start(label);
       }
-      const RunResult& r = results[i];
-      const bool diverged = r.status == RunStatus::Diverged;
-      const std::lock_guard<std::mutex> lock(print_mutex);
-      progress.done(label, diverged ? "DIVERGED" : "ok", r.wall_time_s);
-      if (diverged)
-        fmt::print(stderr,
-                   "{}: controller '{}' diverged at t = {:.3f} s: {}; what it computed is "
-                   "written\n",
-                   s.file, c.name, r.diverged_at_s, r.divergence_cause);
+      results[i] = simulate(s, c, 0, shared);
+    } catch (...) {
+      errors[i] = std::current_exception();  // the others still run; the first is thrown
+      return;
     }
-  };
-  std::vector<std::thread> pool;
-  const size_t threads = std::min(controllers.size(), static_cast<size_t>(std::max(1, jobs)));
-  try {
-    for (size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
-  } catch (const std::system_error&) {
-    // No more threads to be had: the ones started and this one share the runs (the results
-    // do not depend on how many).
-  }
-  worker();
-  for (std::thread& t : pool) t.join();
+    const RunResult& r = results[i];
+    const bool diverged = r.status == RunStatus::Diverged;
+    const std::lock_guard<std::mutex> lock(print_mutex);
+    progress.done(label, diverged ? "DIVERGED" : "ok", r.wall_time_s);
+    if (diverged)
+      fmt::print(stderr,
+                 "{}: controller '{}' diverged at t = {:.3f} s: {}; what it computed is "
+                 "written\n",
+                 s.file, c.name, r.diverged_at_s, r.divergence_cause);
+  });
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
   for (const RunResult& r : results) any_diverged = any_diverged || r.status == RunStatus::Diverged;

@@ -3,16 +3,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <thread>
 
 #include "uuvtrack/core/input_error.h"
+#include "uuvtrack/core/parallel.h"
 #include "uuvtrack/core/version.h"
 #include "uuvtrack/io/scenario_loader.h"
 
@@ -101,22 +100,6 @@ const char* kind_name(Variation::Kind k) {
 }
 
 ordered_json number_json(double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(); }
-
-/// Runs `tasks` (each writes its own slot) on `jobs` threads, each taking the next task.
-void parallel_for(size_t tasks, int jobs, const std::function<void(size_t)>& work) {
-  const size_t threads = std::min<size_t>(static_cast<size_t>(std::max(jobs, 1)), tasks);
-  if (threads <= 1) {
-    for (size_t i = 0; i < tasks; ++i) work(i);
-    return;
-  }
-  std::atomic<size_t> next{0};
-  std::vector<std::thread> pool;
-  for (size_t t = 0; t < threads; ++t)
-    pool.emplace_back([&] {
-      for (size_t i; (i = next.fetch_add(1)) < tasks;) work(i);
-    });
-  for (std::thread& th : pool) th.join();
-}
 
 // The headline metrics: IAE summed over the position and over the attitude DOFs present.
 constexpr const char* kHeadlineMetric = "IAE_sum";

@@ -20,12 +20,12 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <system_error>
-#include <thread>
 #include <tuple>
 #include <vector>
 
 #include "simulation/simulation_lanes.h"
 #include "uuvtrack/core/input_error.h"
+#include "uuvtrack/core/parallel.h"
 #include "uuvtrack/io/atomic_file.h"
 #include "uuvtrack/io/input_file.h"
 #include "uuvtrack/io/folder_lock.h"
@@ -77,24 +77,6 @@ bool file_in_folder(const fs::path& path) {
         "{}: {}: refusing to follow or replace it (a study's folder holds regular files only)",
         path.string(), fs::is_symlink(st) ? "a symbolic link" : "not a regular file"));
   return true;
-}
-
-/// Starts `jobs - 1` threads running `work`, then runs it on this thread too, and joins them.
-/// A thread that cannot be created is an error naming --jobs, never an abort: the threads
-/// started are stopped through `stop` and joined first.
-void run_on_threads(int jobs, const std::function<void()>& work, std::atomic<bool>* stop) {
-  std::vector<std::thread> pool;
-  try {
-    for (int j = 1; j < jobs; ++j) pool.emplace_back(work);
-  } catch (const std::system_error& e) {
-    if (stop) *stop = true;
-    for (std::thread& t : pool) t.join();
-    throw InputError(fmt::format(
-        "--jobs {}: cannot start thread {} ({}): the system allows no more; use fewer jobs",
-        jobs, pool.size() + 1, e.what()));
-  }
-  work();
-  for (std::thread& t : pool) t.join();
 }
 
 /// The largest runs.csv read: a study's kMaxStudyRows rows of up to 4 kB of text each (a row of
@@ -495,7 +477,7 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
         }
       }
     };
-    run_on_threads(jobs, worker, &stop);
+    run_workers(jobs, [&](int) { worker(); });
     if (error) std::rethrow_exception(error);
     if (options.cancel && options.cancel->load())
       throw StudyCancelled(
@@ -584,23 +566,19 @@ long keep_study_logs(const Study& study, const fs::path& dir, int k, int jobs,
   for (const std::string& controller : study.controllers)
     fs::create_directories(dir / "logs" / controller);
   std::mutex mutex;
-  std::atomic<size_t> next{0};
-  const auto worker = [&] {
-    for (size_t i; (i = next.fetch_add(1)) < kept.size();) {
-      const Kept& kp = kept[i];
-      const StudyRun run = study_run(study, kp.index);
-      YAML::Node tree;
-      {
-        std::lock_guard<std::mutex> lock(mutex);  // the base tree is shared
-        tree = study_run_tree(study, run);
-      }
-      const Scenario scenario = study_run_scenario(study, run, tree);
-      const RunResult r = run_controllers.simulate(scenario, kp.controller, kp.index, {});
-      write_file_atomic(dir / "logs" / kp.controller / fmt::format("run-{}.csv", kp.index),
-                        log_csv(scenario, r));
+  parallel_for(kept.size(), jobs, [&](size_t i) {
+    const Kept& kp = kept[i];
+    const StudyRun run = study_run(study, kp.index);
+    YAML::Node tree;
+    {
+      std::lock_guard<std::mutex> lock(mutex);  // the base tree is shared
+      tree = study_run_tree(study, run);
     }
-  };
-  run_on_threads(std::max(1, jobs), worker, nullptr);
+    const Scenario scenario = study_run_scenario(study, run, tree);
+    const RunResult r = run_controllers.simulate(scenario, kp.controller, kp.index, {});
+    write_file_atomic(dir / "logs" / kp.controller / fmt::format("run-{}.csv", kp.index),
+                      log_csv(scenario, r));
+  });
   for (const std::string& controller : study.controllers) {
     std::string list =
         "# score: ITAE summed over the DOFs; for a diverged run, the divergence time in s\n"

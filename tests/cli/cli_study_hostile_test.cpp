@@ -245,7 +245,7 @@ TEST(CliStudyHostile, AThreadThatCannotStartIsAClearErrorNotAnAbort) {
        "simulation.horizon=0.05", "--jobs", "1000", "--bootstrap", "200", "--no-plots"},
       "ulimit -v 400000; ");
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("--jobs 1000: cannot start thread"));
+  EXPECT_THAT(r.err, HasSubstr("--jobs 1000: cannot start thread "));
   EXPECT_THAT(r.err, Not(HasSubstr("terminate called")));
 }
 
