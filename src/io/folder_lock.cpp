@@ -10,6 +10,7 @@
 #include <cstring>
 #include <string>
 
+#include "uuvtrack/core/input_error.h"
 #include "uuvtrack/io/atomic_file.h"
 
 namespace uuvtrack {
@@ -58,6 +59,36 @@ FolderLock::FolderLock(const std::filesystem::path& dir) {
 
 FolderLock::~FolderLock() {
   if (fd_ >= 0) ::close(fd_);  // releases the lock
+}
+
+FolderReadLock::FolderReadLock(const std::filesystem::path& dir) {
+  const std::filesystem::path path = dir / kLockFile;
+  fd_ = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd_ < 0) {
+    if (errno == ENOENT) return;  // never written under a lock
+    throw InputError(fmt::format("cannot open the lock file {}: {}", path.string(),
+                                 errno == ELOOP ? "it is a symbolic link (never followed)"
+                                                : std::strerror(errno)));
+  }
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd_);
+    throw InputError(fmt::format("{}: the lock file is not a regular file", path.string()));
+  }
+  while (::flock(fd_, LOCK_SH | LOCK_NB) != 0) {
+    if (errno == EINTR) continue;
+    const int error = errno;
+    const std::string who = error == EWOULDBLOCK ? holder(fd_) : std::string();
+    ::close(fd_);
+    if (error == EWOULDBLOCK)
+      throw FolderBusy(fmt::format("{} is being written by {}: wait until it ends",
+                                   dir.string(), who));
+    throw InputError(fmt::format("cannot lock {}: {}", path.string(), std::strerror(error)));
+  }
+}
+
+FolderReadLock::~FolderReadLock() {
+  if (fd_ >= 0) ::close(fd_);
 }
 
 }  // namespace uuvtrack

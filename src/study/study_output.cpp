@@ -415,6 +415,15 @@ RunsTable parse_runs_csv(const std::string& text, const std::string& origin, boo
   return table;
 }
 
+void sort_runs_table(RunsTable& table) {
+  std::sort(table.rows.begin(), table.rows.end(),
+            [](const RunsTable::Row& a, const RunsTable::Row& b) {
+              return a.index != b.index ? a.index < b.index : a.controller < b.controller;
+            });
+  long line_number = 1;  // the header's
+  for (RunsTable::Row& r : table.rows) r.line_number = ++line_number;
+}
+
 std::string sorted_runs_csv(const RunsTable& table) {
   std::vector<const RunsTable::Row*> rows;
   for (const RunsTable::Row& r : table.rows) rows.push_back(&r);

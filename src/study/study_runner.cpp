@@ -284,6 +284,98 @@ class RunControllers {
   std::vector<ControllerConfig> configs_;
 };
 
+/// The best and worst k runs of each controller by summed ITAE, simulated again with their
+/// logs written to dir/logs/<controller>/ (see keep_study_logs).
+long keep_logs_of(const Study& study, const fs::path& dir, const RunsTable& table, int k, int jobs,
+                  const std::vector<ExtraController>& extra_controllers) {
+  const RunControllers run_controllers(study, extra_controllers);
+  const auto column = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(table.columns.begin(), table.columns.end(), name) -
+                               table.columns.begin());
+  };
+  const size_t status = column("status"), diverged_at = column("diverged_at_s");
+  std::vector<size_t> itae;
+  for (size_t c = 0; c < table.columns.size(); ++c)
+    if (table.columns[c].starts_with("ITAE_")) itae.push_back(c);
+
+  struct Kept {
+    std::string controller, rank;
+    long index;
+    bool diverged;
+    double score;
+  };
+  std::vector<Kept> kept;
+  for (const std::string& controller : study.controllers) {
+    // (diverged, key, index): key is -diverged_at for diverged runs, the ITAE sum otherwise;
+    // ascending order is best first.
+    std::vector<std::tuple<bool, double, long>> ranked;
+    for (const RunsTable::Row& r : table.rows) {
+      if (r.controller != controller) continue;
+      const bool div = r.fields[status] != "ok";
+      double key = 0;
+      if (div) {
+        key = -std::stod(r.fields[diverged_at]);
+      } else {
+        for (size_t c : itae) key += r.fields[c].empty() ? 0.0 : std::stod(r.fields[c]);
+      }
+      ranked.emplace_back(div, key, r.index);
+    }
+    std::sort(ranked.begin(), ranked.end());
+    const size_t n = ranked.size();
+    const size_t best = std::min<size_t>(static_cast<size_t>(k), n);
+    const size_t worst = std::min<size_t>(static_cast<size_t>(k), n - best);
+    for (size_t i = 0; i < best; ++i) {
+      const auto& [div, key, index] = ranked[i];
+      kept.push_back({controller, fmt::format("best-{}", i + 1), index, div, div ? -key : key});
+    }
+    for (size_t i = 0; i < worst; ++i) {
+      const auto& [div, key, index] = ranked[n - 1 - i];
+      kept.push_back({controller, fmt::format("worst-{}", i + 1), index, div, div ? -key : key});
+    }
+  }
+  // Logs of an earlier ranking (before a --resume) must not stay beside the new ones.
+  fs::remove_all(dir / "logs");
+  for (const std::string& controller : study.controllers)
+    fs::create_directories(dir / "logs" / controller);
+  std::mutex mutex;
+  parallel_for(kept.size(), jobs, [&](size_t i) {
+    const Kept& kp = kept[i];
+    const StudyRun run = study_run(study, kp.index);
+    YAML::Node tree;
+    {
+      std::lock_guard<std::mutex> lock(mutex);  // the base tree is shared
+      tree = study_run_tree(study, run);
+    }
+    const Scenario scenario = study_run_scenario(study, run, tree);
+    const RunResult r = run_controllers.simulate(scenario, kp.controller, kp.index, {});
+    write_file_atomic(dir / "logs" / kp.controller / fmt::format("run-{}.csv", kp.index),
+                      log_csv(scenario, r));
+  });
+  for (const std::string& controller : study.controllers) {
+    std::string list =
+        "# score: ITAE summed over the DOFs; for a diverged run, the divergence time in s\n"
+        "rank,index,status,score\n";
+    for (const Kept& kp : kept)
+      if (kp.controller == controller)
+        list += fmt::format("{},{},{},{}\n", kp.rank, kp.index, kp.diverged ? "diverged" : "ok",
+                            kp.score);
+    write_file_atomic(dir / "logs" / controller / "kept.csv", list);
+  }
+  return static_cast<long>(kept.size());
+}
+
+/// summary.md and summary.json of the study described by `json` (its study.json) with the rows
+/// of `table` (its runs.csv), checked against it.
+void write_summaries(const fs::path& dir, const std::string& json, const RunsTable& table,
+                     int resamples, int jobs) {
+  const StudyInfo info = study_info_from_json(json, (dir / "study.json").string());
+  check_study_rows(table, study_rows_from_json(json, (dir / "study.json").string()),
+                   (dir / "runs.csv").string());
+  const StudySummary summary = summarize_study(table, info, resamples, jobs);
+  write_file_atomic(dir / "summary.md", summary_markdown(summary));
+  write_file_atomic(dir / "summary.json", summary_json(summary));
+}
+
 }  // namespace
 
 void check_merge_options(int resamples, int jobs) {
@@ -326,6 +418,9 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
   StudyOutcome outcome;
   std::set<std::pair<long, std::string>> done;
   bool need_header = true;
+  // runs.csv's text as it stands in the file, kept in memory while the study runs: the sort,
+  // the summaries and the kept logs read it from here, not from the file again.
+  std::string csv_text;
   std::error_code ec;
   for (const char* name : {"study.json", "study.yaml", "timing.json", "summary.json",
                            "summary.md"})
@@ -357,6 +452,7 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
             fmt::format("--resume: {}: the header differs from this study's", csv.string()));
       check_study_rows(table, study, csv.string());
       for (const RunsTable::Row& r : table.rows) done.insert({r.index, r.controller});
+      csv_text = std::move(text);
     }
   }
   write_file_atomic(out / "study.json", description);
@@ -379,7 +475,10 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
   std::map<std::string, double> simulated_s;  // per controller, this session
   {
     Appender appender(csv);
-    if (need_header) appender.write(header);
+    if (need_header) {
+      appender.write(header);
+      csv_text = header;
+    }
     std::mutex tree_mutex, write_mutex;
     std::atomic<size_t> next{0};
     std::atomic<bool> stop{false};
@@ -462,6 +561,7 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
           std::lock_guard<std::mutex> lock(write_mutex);
           for (size_t b = 0; b < count; ++b) {
             appender.write(rows[b]);
+            csv_text += rows[b];
             ++outcome.indices_run;
             outcome.rows_written += static_cast<long>(times[b].size());
             outcome.rows_diverged += diverged[b];
@@ -487,13 +587,15 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
   }
 
   // The canonical, sorted runs.csv, then the summaries.
-  const RunsTable table = parse_runs_csv(read_or_fail(csv, "runs.csv"), csv.string());
+  RunsTable table = parse_runs_csv(csv_text, csv.string());
+  csv_text = std::string();
+  sort_runs_table(table);
   write_file_atomic(csv, sorted_runs_csv(table));
   outcome.rows_total = static_cast<long>(table.rows.size());
   const Clock::time_point summary_t0 = Clock::now();
-  write_study_summaries(out, options.resamples, options.jobs);
+  write_summaries(out, description, table, options.resamples, options.jobs);
   if (options.keep_logs > 0)
-    keep_study_logs(study, out, options.keep_logs, options.jobs, options.extra_controllers);
+    keep_logs_of(study, out, table, options.keep_logs, options.jobs, options.extra_controllers);
   outcome.wall_time_s = seconds_since(t0);
 
   nlohmann::ordered_json per_controller = nlohmann::ordered_json::object();
@@ -514,94 +616,17 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
 
 long keep_study_logs(const Study& study, const fs::path& dir, int k, int jobs,
                      const std::vector<ExtraController>& extra_controllers) {
-  const RunControllers run_controllers(study, extra_controllers);
   const RunsTable table =
       parse_runs_csv(read_or_fail(dir / "runs.csv", "runs.csv"), (dir / "runs.csv").string());
-  const auto column = [&](const std::string& name) {
-    return static_cast<size_t>(std::find(table.columns.begin(), table.columns.end(), name) -
-                               table.columns.begin());
-  };
-  const size_t status = column("status"), diverged_at = column("diverged_at_s");
-  std::vector<size_t> itae;
-  for (size_t c = 0; c < table.columns.size(); ++c)
-    if (table.columns[c].starts_with("ITAE_")) itae.push_back(c);
-
-  struct Kept {
-    std::string controller, rank;
-    long index;
-    bool diverged;
-    double score;
-  };
-  std::vector<Kept> kept;
-  for (const std::string& controller : study.controllers) {
-    // (diverged, key, index): key is -diverged_at for diverged runs, the ITAE sum otherwise;
-    // ascending order is best first.
-    std::vector<std::tuple<bool, double, long>> ranked;
-    for (const RunsTable::Row& r : table.rows) {
-      if (r.controller != controller) continue;
-      const bool div = r.fields[status] != "ok";
-      double key = 0;
-      if (div) {
-        key = -std::stod(r.fields[diverged_at]);
-      } else {
-        for (size_t c : itae) key += r.fields[c].empty() ? 0.0 : std::stod(r.fields[c]);
-      }
-      ranked.emplace_back(div, key, r.index);
-    }
-    std::sort(ranked.begin(), ranked.end());
-    const size_t n = ranked.size();
-    const size_t best = std::min<size_t>(static_cast<size_t>(k), n);
-    const size_t worst = std::min<size_t>(static_cast<size_t>(k), n - best);
-    for (size_t i = 0; i < best; ++i) {
-      const auto& [div, key, index] = ranked[i];
-      kept.push_back({controller, fmt::format("best-{}", i + 1), index, div, div ? -key : key});
-    }
-    for (size_t i = 0; i < worst; ++i) {
-      const auto& [div, key, index] = ranked[n - 1 - i];
-      kept.push_back({controller, fmt::format("worst-{}", i + 1), index, div, div ? -key : key});
-    }
-  }
-  // Logs of an earlier ranking (before a --resume) must not stay beside the new ones.
-  fs::remove_all(dir / "logs");
-  for (const std::string& controller : study.controllers)
-    fs::create_directories(dir / "logs" / controller);
-  std::mutex mutex;
-  parallel_for(kept.size(), jobs, [&](size_t i) {
-    const Kept& kp = kept[i];
-    const StudyRun run = study_run(study, kp.index);
-    YAML::Node tree;
-    {
-      std::lock_guard<std::mutex> lock(mutex);  // the base tree is shared
-      tree = study_run_tree(study, run);
-    }
-    const Scenario scenario = study_run_scenario(study, run, tree);
-    const RunResult r = run_controllers.simulate(scenario, kp.controller, kp.index, {});
-    write_file_atomic(dir / "logs" / kp.controller / fmt::format("run-{}.csv", kp.index),
-                      log_csv(scenario, r));
-  });
-  for (const std::string& controller : study.controllers) {
-    std::string list =
-        "# score: ITAE summed over the DOFs; for a diverged run, the divergence time in s\n"
-        "rank,index,status,score\n";
-    for (const Kept& kp : kept)
-      if (kp.controller == controller)
-        list += fmt::format("{},{},{},{}\n", kp.rank, kp.index, kp.diverged ? "diverged" : "ok",
-                            kp.score);
-    write_file_atomic(dir / "logs" / controller / "kept.csv", list);
-  }
-  return static_cast<long>(kept.size());
+  return keep_logs_of(study, dir, table, k, jobs, extra_controllers);
 }
 
+
 void write_study_summaries(const fs::path& dir, int resamples, int jobs) {
-  const std::string json = read_or_fail(dir / "study.json", "study.json");
-  const StudyInfo info = study_info_from_json(json, (dir / "study.json").string());
-  const RunsTable table =
-      parse_runs_csv(read_or_fail(dir / "runs.csv", "runs.csv"), (dir / "runs.csv").string());
-  check_study_rows(table, study_rows_from_json(json, (dir / "study.json").string()),
-                   (dir / "runs.csv").string());
-  const StudySummary summary = summarize_study(table, info, resamples, jobs);
-  write_file_atomic(dir / "summary.md", summary_markdown(summary));
-  write_file_atomic(dir / "summary.json", summary_json(summary));
+  write_summaries(dir, read_or_fail(dir / "study.json", "study.json"),
+                  parse_runs_csv(read_or_fail(dir / "runs.csv", "runs.csv"),
+                                 (dir / "runs.csv").string()),
+                  resamples, jobs);
 }
 
 long merge_study_dirs(const std::vector<fs::path>& dirs, const fs::path& out, int resamples,
@@ -612,6 +637,9 @@ long merge_study_dirs(const std::vector<fs::path>& dirs, const fs::path& out, in
   std::map<std::pair<long, std::string>, std::pair<std::string, fs::path>> rows;
   RunsTable merged;
   std::error_code ec;
+  // Each folder read stays locked until the merge ends: a study still writing it (a shard not
+  // done, a --resume) is refused, and none can start meanwhile.
+  std::vector<std::unique_ptr<FolderReadLock>> read_locks;
   for (const fs::path& dir : dirs) {
     if (fs::exists(out, ec) && fs::equivalent(dir, out, ec))
       throw InputError(fmt::format(
@@ -620,6 +648,7 @@ long merge_study_dirs(const std::vector<fs::path>& dirs, const fs::path& out, in
           out.string()));
     const fs::path json = dir / "study.json";
     const fs::path csv = dir / "runs.csv";
+    if (fs::is_directory(dir, ec)) read_locks.push_back(std::make_unique<FolderReadLock>(dir));
     if (!fs::exists(json, ec) || !fs::exists(csv, ec))
       throw InputError(
           fmt::format("merge: {}: not a study folder (expected study.json and "
@@ -666,8 +695,9 @@ long merge_study_dirs(const std::vector<fs::path>& dirs, const fs::path& out, in
   write_file_atomic(out / "study.json", description);
   if (const std::optional<std::string> yaml = read_text_file(dirs[0] / "study.yaml"))
     write_file_atomic(out / "study.yaml", *yaml);
+  sort_runs_table(merged);
   write_file_atomic(out / "runs.csv", sorted_runs_csv(merged));
-  write_study_summaries(out, resamples, jobs);
+  write_summaries(out, description, merged, resamples, jobs);
   return static_cast<long>(merged.rows.size());
 }
 

@@ -138,6 +138,28 @@ TEST(CliStudyHostile, ASecondWriterExitsFourNamingTheFirst) {
   EXPECT_EQ(after.exit_code, 0) << after.err;
 }
 
+TEST(CliStudyHostile, AFolderStillBeingWrittenIsNotMerged) {
+  TempDir dir;
+  make_study(dir / "shard");
+  // A study still writes the shard (it holds the folder's lock): merging it now would take a
+  // half-written runs.csv.
+  const int fd = ::open((dir / "shard" / ".uuvtrack-lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX), 0);
+  ASSERT_EQ(::pwrite(fd, "4343\n", 5, 0), 5);
+  const CliResult busy =
+      run_cli({"merge", (dir / "shard").string(), "--out", (dir / "m").string(), "--no-plots"});
+  EXPECT_EQ(busy.exit_code, 4);
+  EXPECT_THAT(busy.err, HasSubstr("shard is being written by process 4343"));
+  EXPECT_FALSE(fs::exists(dir / "m" / "runs.csv"));
+  ::close(fd);
+  // Once the writer is gone, the same merge goes through, and two merges may read one folder.
+  const CliResult done =
+      run_cli({"merge", (dir / "shard").string(), "--out", (dir / "m").string(), "--no-plots"});
+  EXPECT_EQ(done.exit_code, 0) << done.err;
+  EXPECT_EQ(read_text(dir / "m" / "runs.csv"), read_text(dir / "shard" / "runs.csv"));
+}
+
 TEST(CliStudyHostile, APlantedSymlinkIsNeverFollowed) {
   TempDir dir;
   // A folder marked as a study's, its runs.csv a dangling symlink to a file outside it.

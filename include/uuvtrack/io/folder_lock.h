@@ -32,4 +32,19 @@ class FolderLock {
   int fd_ = -1;
 };
 
+/// Holds a shared lock of `dir`, a folder read whole (merge's inputs), for as long as it lives:
+/// readers do not exclude each other, a writer (FolderLock) excludes them. Throws FolderBusy "DIR
+/// is being written by process N" when a writer holds it. A folder without a lock file was
+/// never written under a lock, and is read without one.
+class FolderReadLock {
+ public:
+  explicit FolderReadLock(const std::filesystem::path& dir);
+  ~FolderReadLock();
+  FolderReadLock(const FolderReadLock&) = delete;
+  FolderReadLock& operator=(const FolderReadLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 }  // namespace uuvtrack

@@ -59,6 +59,10 @@ struct RunsTable {
 RunsTable parse_runs_csv(const std::string& text, const std::string& origin,
                          bool drop_torn_last = false, size_t* valid_bytes = nullptr);
 
+/// Sorts the rows by (run index, controller name), numbering their lines as sorted_runs_csv
+/// writes them.
+void sort_runs_table(RunsTable& table);
+
 /// The table's text with its rows sorted by (run index, controller name): the canonical form,
 /// byte-identical whatever the jobs, shards or resumes that produced the rows.
 std::string sorted_runs_csv(const RunsTable& table);
