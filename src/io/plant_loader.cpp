@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "io/plant_yaml.h"
+#include "io/yaml_checks.h"
 #include "io/vehicle_loader.h"
 #include "uuvtrack/io/plant_loader.h"
 
@@ -312,13 +313,7 @@ namespace {
 using yaml_reading::Where;
 
 YAML::Node root_of(const std::string& text, const std::string& origin) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", origin, e.mark.line + 1,
-                                 e.mark.column + 1, e.msg));
-  }
+  const YAML::Node root = yaml_reading::parse_yaml_node(text, origin);
   if (!root.IsMap())
     throw InputError(fmt::format("{}: expected a YAML map of keys at the top level, got {}", origin,
                                  yaml_reading::shown(root)));

@@ -1,7 +1,6 @@
 #include "uuvtrack/io/scenario_loader.h"
 
 #include <fmt/format.h>
-#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -356,20 +355,6 @@ std::vector<ControllerConfig> controllers(const Where& w, const YAML::Node& node
   return out;
 }
 
-/// YAML (or JSON) text as a node of any kind; a syntax error is an InputError.
-YAML::Node parse_yaml_node(const std::string& text, const std::string& origin) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::DeepRecursion& e) {
-    throw InputError(nested_too_deeply(fmt::format("{}:{}", origin, e.mark.line + 1)));
-  } catch (const YAML::ParserException& e) {
-    throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", origin, e.mark.line + 1,
-                                 e.mark.column + 1, e.msg));
-  }
-  check_document(root, origin);  // duplicate keys, nesting, UTF-8 (yaml_checks.h)
-  return root;
-}
 
 YAML::Node parse_yaml(const std::string& text, const std::string& origin) {
   YAML::Node root = parse_yaml_node(text, origin);

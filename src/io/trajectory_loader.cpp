@@ -11,6 +11,7 @@
 #include "uuvtrack/reference/lemniscate_trajectory.h"
 #include "uuvtrack/io/pose_csv.h"
 #include "uuvtrack/reference/waypoint_trajectory.h"
+#include "io/yaml_checks.h"
 #include "io/yaml_reading.h"
 
 namespace uuvtrack {
@@ -257,13 +258,7 @@ std::shared_ptr<const Trajectory> load_trajectory_text(const std::string& text,
                                                        const std::string& origin,
                                                        const std::filesystem::path& base_dir,
                                                        const FileReader& reader) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", origin, e.mark.line + 1,
-                                 e.mark.column + 1, e.msg));
-  }
+  const YAML::Node root = yaml_reading::parse_yaml_node(text, origin);
   return load_trajectory(Where{origin, "reference"}, root, base_dir, reader);
 }
 

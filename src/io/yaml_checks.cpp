@@ -1,6 +1,7 @@
 #include "io/yaml_checks.h"
 
 #include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
 
 #include <map>
 
@@ -113,6 +114,20 @@ class DocumentChecker {
 
 void check_document(const YAML::Node& root, const std::string& origin, bool lines) {
   DocumentChecker(origin, lines).check(root, "", 0);
+}
+
+YAML::Node parse_yaml_node(const std::string& text, const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError(nested_too_deeply(fmt::format("{}:{}", origin, e.mark.line + 1)));
+  } catch (const YAML::ParserException& e) {
+    throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", origin, e.mark.line + 1,
+                                 e.mark.column + 1, e.msg));
+  }
+  check_document(root, origin);  // duplicate keys, nesting, UTF-8 (yaml_checks.h)
+  return root;
 }
 
 }  // namespace uuvtrack::yaml_reading

@@ -23,6 +23,11 @@ bool is_valid_utf8(const std::string& text);
 /// a key or value that is not valid UTF-8.
 void check_document(const YAML::Node& root, const std::string& origin, bool lines = true);
 
+/// YAML (or JSON) text as a node of any kind, checked by check_document: the one parse of
+/// every file uuvtrack reads (scenarios, vehicles, studies). A syntax error is an InputError
+/// "<origin>:<line>:<column>: YAML syntax error: ...".
+YAML::Node parse_yaml_node(const std::string& text, const std::string& origin);
+
 /// The message for a document nested beyond what the parser takes (yaml-cpp's own limit).
 std::string nested_too_deeply(const std::string& where);
 

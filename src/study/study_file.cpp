@@ -10,6 +10,7 @@
 #include "uuvtrack/io/key_path.h"
 #include "uuvtrack/core/random_streams.h"
 #include "uuvtrack/io/scenario_tree.h"
+#include "io/yaml_checks.h"
 #include "io/yaml_reading.h"
 
 namespace uuvtrack {
@@ -197,13 +198,8 @@ bool Study::varies_plant() const {
 Study load_study_text(const std::string& text, const std::string& origin,
                       const std::filesystem::path& base_dir, const StudyOverrides& overrides,
                       const FileReader& reader) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", origin, e.mark.line + 1,
-                                 e.mark.column + 1, e.msg));
-  }
+  // The scenario file's own parse: duplicate keys, nesting, UTF-8, the same messages.
+  const YAML::Node root = parse_yaml_node(text, origin);
   const Where w{origin, ""};
   if (!root.IsMap())
     throw InputError(

@@ -43,6 +43,15 @@ TEST(PlantLoader, BlueRov2HeavyFileMatchesThePublishedLayout) {
   }
 }
 
+TEST(PlantLoader, AThrusterFileIsParsedAsAScenarioFileIs) {
+  try {
+    load_thrusters_text("m: 1\nm: 2\n", "v.yaml");
+    ADD_FAILURE() << "a key given twice was accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(std::string(e.what()), ::testing::HasSubstr("v.yaml:2: key 'm' appears twice"));
+  }
+}
+
 TEST(PlantLoader, ThrusterOptionalKeys) {
   const std::vector<Thruster> t = load_thrusters_text(R"(
 thrusters:

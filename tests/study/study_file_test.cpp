@@ -204,6 +204,22 @@ TEST(StudyFile, BadInputNamesFileLineAndKey) {
             std::string::npos);
 }
 
+TEST(StudyFile, IsParsedAsAScenarioFileIs) {
+  // A key twice was taken silently (the last won): a study of 3 runs where 2 were written.
+  const std::string twice = error_of("runs: 2\nruns: 3\n");
+  EXPECT_NE(twice.find("test.yaml:3: key 'runs' appears twice in one map (lines 2 and 3)"),
+            std::string::npos)
+      << twice;
+  const std::string latin1 = error_of("name: caf\xe9\n");
+  EXPECT_NE(latin1.find("test.yaml:2: value under 'name' is not valid UTF-8"), std::string::npos)
+      << latin1;
+  std::string deep = "vary: ";
+  for (int i = 0; i < 40; ++i) deep += "[";
+  for (int i = 0; i < 40; ++i) deep += "]";
+  const std::string nested = error_of(deep + "\n");
+  EXPECT_NE(nested.find("nested too deeply"), std::string::npos) << nested;
+}
+
 TEST(StudyFile, LinspaceEndsExactly) {
   const Study s = study("vary:\n  - {key: simulation.horizon, linspace: [0.1, 0.7, 4]}\n");
   ASSERT_EQ(s.grid_points(), 4);
