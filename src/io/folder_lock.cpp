@@ -26,31 +26,43 @@ std::string holder(int fd) {
   return pid.empty() ? std::string("another process") : "process " + pid;
 }
 
-}  // namespace
-
-FolderLock::FolderLock(const std::filesystem::path& dir) {
+/// Opens DIR's lock file with `flags` (never through a symlink; it must be a regular file) and
+/// takes the flock `operation` (LOCK_EX or LOCK_SH) without waiting. Returns the descriptor, or
+/// -1 when the file is missing and `flags` do not create it. Failures throw Error, a writer's
+/// lost race FolderBusy naming the holder.
+template <class Error>
+int lock_file(const std::filesystem::path& dir, int flags, int operation,
+              const std::string& busy_hint) {
   const std::filesystem::path path = dir / kLockFile;
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
-  if (fd_ < 0)
-    throw OutputError(fmt::format("cannot open the lock file {}: {}", path.string(),
-                                  errno == ELOOP ? "it is a symbolic link (never followed)"
-                                                 : std::strerror(errno)));
-  struct stat st {};
-  if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd_);
-    throw OutputError(fmt::format("{}: the lock file is not a regular file", path.string()));
+  const int fd = ::open(path.c_str(), flags | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    if (errno == ENOENT && !(flags & O_CREAT)) return -1;
+    throw Error(fmt::format("cannot open the lock file {}: {}", path.string(),
+                            errno == ELOOP ? "it is a symbolic link (never followed)"
+                                           : std::strerror(errno)));
   }
-  while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw Error(fmt::format("{}: the lock file is not a regular file", path.string()));
+  }
+  while (::flock(fd, operation | LOCK_NB) != 0) {
     if (errno == EINTR) continue;
     const int error = errno;
-    const std::string who = error == EWOULDBLOCK ? holder(fd_) : std::string();
-    ::close(fd_);
+    const std::string who = error == EWOULDBLOCK ? holder(fd) : std::string();
+    ::close(fd);
     if (error == EWOULDBLOCK)
-      throw FolderBusy(fmt::format(
-          "{} is being written by {}: wait until it ends, or choose another folder",
-          dir.string(), who));
-    throw OutputError(fmt::format("cannot lock {}: {}", path.string(), std::strerror(error)));
+      throw FolderBusy(fmt::format("{} is being written by {}{}", dir.string(), who, busy_hint));
+    throw Error(fmt::format("cannot lock {}: {}", path.string(), std::strerror(error)));
   }
+  return fd;
+}
+
+}  // namespace
+
+FolderLock::FolderLock(const std::filesystem::path& dir)
+    : fd_(lock_file<OutputError>(dir, O_RDWR | O_CREAT, LOCK_EX,
+                                 ": wait until it ends, or choose another folder")) {
   const std::string pid = fmt::format("{}\n", ::getpid());
   // Should this fail, the lock is held all the same; only its holder's name is missing.
   [[maybe_unused]] const bool named =
@@ -61,31 +73,9 @@ FolderLock::~FolderLock() {
   if (fd_ >= 0) ::close(fd_);  // releases the lock
 }
 
-FolderReadLock::FolderReadLock(const std::filesystem::path& dir) {
-  const std::filesystem::path path = dir / kLockFile;
-  fd_ = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
-  if (fd_ < 0) {
-    if (errno == ENOENT) return;  // never written under a lock
-    throw InputError(fmt::format("cannot open the lock file {}: {}", path.string(),
-                                 errno == ELOOP ? "it is a symbolic link (never followed)"
-                                                : std::strerror(errno)));
-  }
-  struct stat st {};
-  if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd_);
-    throw InputError(fmt::format("{}: the lock file is not a regular file", path.string()));
-  }
-  while (::flock(fd_, LOCK_SH | LOCK_NB) != 0) {
-    if (errno == EINTR) continue;
-    const int error = errno;
-    const std::string who = error == EWOULDBLOCK ? holder(fd_) : std::string();
-    ::close(fd_);
-    if (error == EWOULDBLOCK)
-      throw FolderBusy(fmt::format("{} is being written by {}: wait until it ends",
-                                   dir.string(), who));
-    throw InputError(fmt::format("cannot lock {}: {}", path.string(), std::strerror(error)));
-  }
-}
+// A folder without a lock file was never written under a lock: it is read without one (-1).
+FolderReadLock::FolderReadLock(const std::filesystem::path& dir)
+    : fd_(lock_file<InputError>(dir, O_RDONLY, LOCK_SH, ": wait until it ends")) {}
 
 FolderReadLock::~FolderReadLock() {
   if (fd_ >= 0) ::close(fd_);
