@@ -4,35 +4,80 @@
 
 #include <muParser.h>
 #include <algorithm>
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <memory>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 namespace uuvtrack {
 
-/// muParser compiles the expression to bytecode once; Eval() reuses it. The variable t lives
-/// inside the object, so an Expression must not be evaluated from two threads at once.
+/// A muParser expression in t. muParser compiles the text to bytecode once and Eval() reuses it,
+/// but a parser keeps its variable t and its evaluation stack inside itself: one parser cannot
+/// serve two threads at once. So the Expression holds only its text (immutable once made, safe
+/// to share), and each thread evaluates through a parser of its own, compiled on the thread's
+/// first use and kept in a small per-thread cache. Every parser of one text gives the same bits.
 class Expression {
  public:
-  explicit Expression(const std::string& text, bool allow_t) {
-    try {
-      parser_.DefineConst("pi", std::numbers::pi);
-      parser_.DefineConst("e", std::numbers::e);
-      if (allow_t) parser_.DefineVar("t", &t_);
-      parser_.SetExpr(text);
-      parser_.Eval();  // forces the parse so errors surface at load time
-    } catch (const mu::Parser::exception_type& e) {
-      throw std::invalid_argument(e.GetMsg());
-    }
+  Expression(std::string text, bool allow_t) : text_(std::move(text)), allow_t_(allow_t) {
+    Compiled check(text_, allow_t_);  // parses now: errors surface at load time
+    (void)check.eval(0.0);
   }
-  double operator()(double t) const {
-    t_ = t;
-    return parser_.Eval();
-  }
+  double operator()(double t) const { return compiled_on_this_thread().eval(t); }
 
  private:
-  mutable double t_ = 0;
-  mu::Parser parser_;
+  struct Compiled {
+    Compiled(const std::string& text, bool allow_t) {
+      try {
+        parser.DefineConst("pi", std::numbers::pi);
+        parser.DefineConst("e", std::numbers::e);
+        if (allow_t) parser.DefineVar("t", &t);
+        parser.SetExpr(text);
+        parser.Eval();  // forces the parse
+      } catch (const mu::Parser::exception_type& e) {
+        throw std::invalid_argument(e.GetMsg());
+      }
+    }
+    Compiled(const Compiled&) = delete;  // the parser points at this object's t
+    Compiled& operator=(const Compiled&) = delete;
+    double eval(double time) {
+      t = time;
+      return parser.Eval();
+    }
+    double t = 0;
+    mu::Parser parser;
+  };
+
+  Compiled& compiled_on_this_thread() const {
+    // The expressions a thread evaluates lately (a run has a few): found by this object's id,
+    // the oldest replaced when full. The id is never reused, unlike an address.
+    struct Slot {
+      std::uint64_t id = 0;
+      std::unique_ptr<Compiled> compiled;
+    };
+    constexpr std::size_t kSlots = 64;  // more than a scenario has (six DOFs, a few terms each)
+    thread_local std::array<Slot, kSlots> cache;
+    thread_local std::size_t oldest = 0;
+    for (Slot& slot : cache)
+      if (slot.id == id_) return *slot.compiled;
+    Slot& slot = cache[oldest];
+    oldest = (oldest + 1) % kSlots;
+    slot.compiled = std::make_unique<Compiled>(text_, allow_t_);
+    slot.id = id_;
+    return *slot.compiled;
+  }
+
+  static std::uint64_t next_id() {
+    static std::atomic<std::uint64_t> last{0};
+    return ++last;
+  }
+
+  const std::string text_;
+  const bool allow_t_;
+  const std::uint64_t id_ = next_id();
 };
 
 double SignalTerm::operator()(double t) const {

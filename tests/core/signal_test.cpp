@@ -7,6 +7,7 @@
 #include <array>
 #include <cstring>
 #include <numbers>
+#include <thread>
 #include <vector>
 
 #include "uuvtrack/paper/builtin.h"
@@ -36,6 +37,38 @@ TEST(Signal, ExpressionsAgreeWithTheVocabulary) {
   EXPECT_THROW(expression_term("0.3*cos(0.2*pi*t"), std::invalid_argument);
   EXPECT_DOUBLE_EQ(evaluate_constant("-pi/3"), -pi / 3);
   EXPECT_THROW(evaluate_constant("2*t"), std::invalid_argument);  // no t in a constant
+}
+
+TEST(Signal, OneExpressionEvaluatesFromManyThreadsAtOnce) {
+  // A scenario is shared by the runs of `run --jobs`; each evaluates its expressions at its own
+  // times. One parser for all (as before) let a thread's t be overwritten by another's between
+  // setting it and evaluating: wrong values, at random.
+  const Signal s({expression_term("0.5*sin(0.7*t) + t^2/100 - cos(3*t)")});
+  constexpr int kThreads = 8, kTimes = 20000;
+  std::vector<double> alone(kTimes);
+  for (int i = 0; i < kTimes; ++i) alone[static_cast<size_t>(i)] = s(0.001 * i);
+  std::vector<int> wrong(kThreads, 0);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < kThreads; ++k)
+    threads.emplace_back([&, k] {
+      for (int i = 0; i < kTimes; ++i) {
+        const int j = (i * (k + 1) + k * 997) % kTimes;  // each thread its own order of times
+        const double v = s(0.001 * j);
+        if (std::memcmp(&v, &alone[static_cast<size_t>(j)], sizeof v) != 0)
+          ++wrong[static_cast<size_t>(k)];
+      }
+    });
+  for (std::thread& t : threads) t.join();
+  EXPECT_EQ(wrong, std::vector<int>(kThreads, 0));
+}
+
+TEST(Signal, ManyExpressionsOnOneThreadKeepTheirOwnValues) {
+  // More expressions than a thread keeps compiled at once: each still gives its own value.
+  std::vector<Signal> signals;
+  for (int i = 0; i < 100; ++i)
+    signals.emplace_back(std::vector<SignalTerm>{expression_term(std::to_string(i) + " + t")});
+  for (int round = 0; round < 3; ++round)
+    for (int i = 0; i < 100; ++i) EXPECT_EQ(signals[static_cast<size_t>(i)](0.5), i + 0.5);
 }
 
 TEST(Signal, VectorSignalSumsTermsPerDof) {

@@ -15,7 +15,7 @@
 
 namespace uuvtrack {
 
-class Expression;  // a compiled muParser expression in the variable t
+class Expression;  // a muParser expression in the variable t; immutable, safe to share between threads
 
 /// One term of a signal.
 struct SignalTerm {
