@@ -49,6 +49,12 @@ def gains(dofs) -> dict:
 # How badly each controller tracks (error ripple amplitude) and how fast errors decay (1/s).
 RIPPLE = {"fdo-ntsmc": 0.002, "ntsmc": 0.05, "bsmc": 0.02}
 DECAY = {"fdo-ntsmc": 1.2, "ntsmc": 0.4, "bsmc": 0.8}
+# As metrics.json's metric_units gives them (src/simulation/metrics.cpp, per_dof_metrics).
+METRIC_UNITS = {"IAE": ["m s", "rad s"], "ITAE": ["m s²", "rad s²"], "ISE": ["m² s", "rad² s"],
+                "RMS_error": ["m", "rad"], "max_abs_error_after_settling": ["m", "rad"],
+                "control_effort": ["N s", "N m s"], "tau_total_variation": ["N", "N m"],
+                "max_abs_tau": ["N", "N m"], "fraction_at_limit": ["1", "1"],
+                "fdo_rms_error": ["m/s²", "rad/s²"]}
 METRICS = ["IAE", "ITAE", "ISE", "RMS_error", "max_abs_error_after_settling",
            "control_effort", "tau_total_variation", "max_abs_tau", "fraction_at_limit"]
 
@@ -182,7 +188,7 @@ def write_run_folder(folder: Path, name: str = "condition2", *, step: bool = Tru
         }
     metrics = {"uuvtrack_version": "0.1.0", "git_commit": "abc1234",
                "created_utc": "2026-12-14T01:02:03Z", "scenario": scenario,
-               "dofs": dofs, "controllers": entries}
+               "dofs": dofs, "controllers": entries, "metric_units": METRIC_UNITS}
     (folder / "metrics.json").write_text(json.dumps(metrics, indent=2) + "\n")
     (folder / "metrics.md").write_text(f"# {name}\n\n(synthetic)\n")
     (folder / "scenario.yaml").write_text(f"name: {name}\n")

@@ -133,8 +133,11 @@ def test_every_metric_of_every_controller_is_listed(run_folders):
         metrics = output_folder.load_metrics(folder)
         parsed = Tags((folder / report.REPORT_FILE).read_text())
         rows = "".join(parsed.text)
-        for key in report.METRIC_UNITS:
+        units = report.metric_units(metrics)
+        assert "IAE" in units and "fraction_at_limit" in units, units
+        for key, (translational, rotational) in units.items():
             assert rows.count(key) >= len(metrics["controllers"]), key
+            assert translational in rows and rotational in rows, (key, translational, rotational)
 
 
 def test_scenario_is_shown(run_folders):

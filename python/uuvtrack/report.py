@@ -38,19 +38,6 @@ CATALOG_FILE = "figures.json"  # written by uuvtrack.plots
 
 DOF_LABELS = {"x": "x", "y": "y", "z": "z", "phi": "φ", "theta": "θ", "psi": "ψ"}
 ANGLES = ("phi", "theta", "psi")
-# Units of each per-DOF metric: (translational DOF x y z, rotational DOF theta psi).
-METRIC_UNITS = {
-    "IAE": ("m s", "rad s"),
-    "ITAE": ("m s²", "rad s²"),
-    "ISE": ("m² s", "rad² s"),
-    "RMS_error": ("m", "rad"),
-    "max_abs_error_after_settling": ("m", "rad"),
-    "control_effort": ("N s", "N m s"),
-    "tau_total_variation": ("N", "N m"),
-    "max_abs_tau": ("N", "N m"),
-    "fraction_at_limit": ("1", "1"),
-    "fdo_rms_error": ("m/s²", "rad/s²"),
-}
 RUN_KEYS = {"status", "diverged_at_s", "divergence_cause", "csv", "wall_time_s"}
 SCENARIO_FIELDS = [  # (key, label, unit)
     ("name", "name", ""), ("description", "description", ""), ("file", "scenario file", ""),
@@ -292,10 +279,17 @@ def plant_html(metrics: dict) -> str:
     return "\n".join(parts)
 
 
-def metric_keys(controllers: dict, dofs: list) -> list:
+def metric_units(metrics: dict) -> dict:
+    """Each per-DOF metric's (translational, rotational) unit, as metrics.json gives them (the
+    C++ side describes the metrics once); empty for a folder written before 0.3."""
+    return {key: tuple(units) for key, units in metrics.get("metric_units", {}).items()}
+
+
+def metric_keys(metrics: dict, dofs: list) -> list:
     """The per-DOF metrics to show: the documented ones in their order, then any other
     key holding one value per DOF."""
-    keys = list(METRIC_UNITS)
+    controllers = metrics["controllers"]
+    keys = list(metric_units(metrics))
     for entry in controllers.values():
         for key, value in entry.items():
             if (key not in keys and key not in RUN_KEYS and isinstance(value, list)
@@ -304,9 +298,9 @@ def metric_keys(controllers: dict, dofs: list) -> list:
     return keys
 
 
-def _metric_unit(key: str) -> str:
+def _metric_unit(units_by_metric: dict, key: str) -> str:
     """``m s / rad s``: the unit of a metric for translational / rotational DOF."""
-    units = METRIC_UNITS.get(key)
+    units = units_by_metric.get(key)
     return "" if units is None else units[0] if units[0] == units[1] else " / ".join(units)
 
 
@@ -328,8 +322,9 @@ def metrics_html(metrics: dict) -> str:
     """Status of every controller, then every per-DOF metric of every controller."""
     dofs = output_folder.dof_names(metrics)
     controllers = metrics["controllers"]
+    units = metric_units(metrics)
     extra = [key for key in dict.fromkeys(k for e in controllers.values() for k in e)
-             if key not in RUN_KEYS and key not in METRIC_UNITS and all(_is_scalar(e.get(key)) for e in controllers.values())]
+             if key not in RUN_KEYS and key not in units and all(_is_scalar(e.get(key)) for e in controllers.values())]
     status_rows = [[name, entry.get("status", "?"), entry.get("diverged_at_s"),
                     entry.get("divergence_cause"), entry.get("wall_time_s"), entry.get("csv")]
                    + [entry.get(key) for key in extra]
@@ -342,10 +337,10 @@ def metrics_html(metrics: dict) -> str:
                    ["diverged" if e.get("status") == "diverged" else ""
                     for e in controllers.values()])]
     rows, classes = [], []
-    for key in metric_keys(controllers, dofs):
+    for key in metric_keys(metrics, dofs):
         for name, entry in controllers.items():
             values = entry.get(key)
-            rows.append([key, _metric_unit(key), name]
+            rows.append([key, _metric_unit(units, key), name]
                         + (list(values) if isinstance(values, list) else [values] * len(dofs)))
             classes.append("diverged" if entry.get("status") == "diverged" else "")
     parts.append(table(["metric", "unit", "controller"] + _dof_header(dofs), rows, classes))

@@ -234,21 +234,6 @@ std::string utc_now() {
   return buf;
 }
 
-/// The metrics of a result, by their JSON names, in the documented order.
-std::vector<std::pair<std::string, const Vec6*>> metric_fields(const Metrics& m) {
-  return {{"IAE", &m.IAE},
-          {"ITAE", &m.ITAE},
-          {"ISE", &m.ISE},
-          {"RMS_error", &m.RMS_error},
-          {"max_abs_error_after_settling",
-           m.reached_settling_time ? &m.max_abs_error_after_settling : nullptr},
-          {"control_effort", &m.control_effort},
-          {"tau_total_variation", &m.tau_total_variation},
-          {"max_abs_tau", &m.max_abs_tau},
-          {"fraction_at_limit", &m.fraction_at_limit},
-          {"fdo_rms_error", m.fdo_rms_error ? &*m.fdo_rms_error : nullptr}};
-}
-
 /// Appends x in its shortest round-trip form ("nan" for NaN).
 void append_number(std::string& out, double x) {
   char buf[32];
@@ -377,8 +362,8 @@ std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>&
         r.status == RunStatus::Diverged ? ordered_json(r.divergence_cause) : ordered_json(nullptr);
     c["csv"] = r.controller + ".csv";
     c["metrics_duration_s"] = r.metrics.duration_s;
-    for (const auto& [name, v] : metric_fields(r.metrics))
-      c[name] = v ? to_json(*v, r.dofs) : ordered_json(nullptr);
+    for (const PerDofMetric& m : per_dof_metrics(r.metrics))
+      c[m.name] = m.values ? to_json(*m.values, r.dofs) : ordered_json(nullptr);
     c["IAE_position_norm"] = r.metrics.IAE_position_norm;
     c["IAE_attitude_norm"] = r.metrics.IAE_attitude_norm;
     if (!scenario.vehicle.thrusters.empty()) {
@@ -397,6 +382,11 @@ std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>&
     controllers[r.controller] = c;
   }
   root["controllers"] = controllers;
+  // Each per-DOF metric's unit on a translational and on a rotational DOF (for the report).
+  ordered_json units = ordered_json::object();
+  for (const PerDofMetric& m : per_dof_metrics(Metrics{}))
+    units[m.name] = {m.translation_unit, m.rotation_unit};
+  root["metric_units"] = units;
   // replace: a path given on the command line need not be UTF-8; the JSON must still be written.
   return root.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
 }
@@ -430,19 +420,19 @@ std::string metrics_markdown(const Scenario& scenario, const std::vector<RunResu
     out += "\n";
   }
   if (results.empty()) return out;
-  // metric_fields lists the same metrics in the same order for every result.
+  // per_dof_metrics lists the same metrics in the same order for every result.
   const DofSet dofs = scenario.dofs();
-  std::vector<std::vector<std::pair<std::string, const Vec6*>>> fields;
-  for (const RunResult& r : results) fields.push_back(metric_fields(r.metrics));
+  std::vector<std::vector<PerDofMetric>> fields;
+  for (const RunResult& r : results) fields.push_back(per_dof_metrics(r.metrics));
   std::string head = "| controller |", rule = "|---|";
   for (int i : dofs) {
     head += fmt::format(" {} |", kPoseNames[static_cast<size_t>(i)]);
     rule += "---|";
   }
   for (size_t m = 0; m < fields.front().size(); ++m) {
-    out += fmt::format("\n## {}\n\n{}\n{}\n", fields.front()[m].first, head, rule);
+    out += fmt::format("\n## {}\n\n{}\n{}\n", fields.front()[m].name, head, rule);
     for (size_t i = 0; i < results.size(); ++i) {
-      const Vec6* v = fields[i][m].second;
+      const Vec6* v = fields[i][m].values;
       out += "| " + results[i].controller + " |";
       for (int d : dofs) out += v ? fmt::format(" {} |", significant((*v)[d])) : " - |";
       out += "\n";

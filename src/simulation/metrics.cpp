@@ -4,6 +4,22 @@
 
 namespace uuvtrack {
 
+std::vector<PerDofMetric> per_dof_metrics(const Metrics& m) {
+  return {
+      {"IAE", "m s", "rad s", &m.IAE},
+      {"ITAE", "m s²", "rad s²", &m.ITAE},
+      {"ISE", "m² s", "rad² s", &m.ISE},
+      {"RMS_error", "m", "rad", &m.RMS_error},
+      {"max_abs_error_after_settling", "m", "rad",
+       m.reached_settling_time ? &m.max_abs_error_after_settling : nullptr},
+      {"control_effort", "N s", "N m s", &m.control_effort},
+      {"tau_total_variation", "N", "N m", &m.tau_total_variation},
+      {"max_abs_tau", "N", "N m", &m.max_abs_tau},
+      {"fraction_at_limit", "1", "1", &m.fraction_at_limit},
+      {"fdo_rms_error", "m/s²", "rad/s²", m.fdo_rms_error ? &*m.fdo_rms_error : nullptr},
+  };
+}
+
 MetricsAccumulator::MetricsAccumulator(double settling_time_s, const std::optional<Vec6>& tau_max,
                                        bool has_fdo)
     : settling_time_s_(settling_time_s), tau_max_(tau_max), has_fdo_(has_fdo) {}

@@ -309,23 +309,11 @@ std::string headline_tables(const GridPointSummary& gp) {
 }  // namespace
 
 std::vector<MetricValue> metric_table(const RunResult& result) {
-  const Metrics& m = result.metrics;
-  const std::vector<std::pair<const char*, const Vec6*>> fields{
-      {"IAE", &m.IAE},
-      {"ITAE", &m.ITAE},
-      {"ISE", &m.ISE},
-      {"RMS_error", &m.RMS_error},
-      {"max_abs_error_after_settling",
-       m.reached_settling_time ? &m.max_abs_error_after_settling : nullptr},
-      {"control_effort", &m.control_effort},
-      {"tau_total_variation", &m.tau_total_variation},
-      {"max_abs_tau", &m.max_abs_tau},
-      {"fraction_at_limit", &m.fraction_at_limit},
-      {"fdo_rms_error", m.fdo_rms_error ? &*m.fdo_rms_error : nullptr}};
   std::vector<MetricValue> table;
-  for (const auto& [name, v] : fields)
+  for (const PerDofMetric& m : per_dof_metrics(result.metrics))
     for (int i : result.dofs)
-      table.push_back({name, std::string(kPoseNames[static_cast<size_t>(i)]), v ? (*v)[i] : kNan});
+      table.push_back(
+          {m.name, std::string(kPoseNames[static_cast<size_t>(i)]), m.values ? (*m.values)[i] : kNan});
   return table;
 }
 

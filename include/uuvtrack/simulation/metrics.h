@@ -4,6 +4,7 @@
 /// instant (tau is held, so its integrals are exact).
 
 #include <optional>
+#include <vector>
 
 #include "uuvtrack/core/types.h"
 
@@ -27,6 +28,20 @@ struct Metrics {
   double IAE_attitude_norm = 0;
   double duration_s = 0;                    ///< time the metrics cover (shorter if diverged)
 };
+
+/// One per-DOF metric, described once for every place that shows it (metrics.json and its
+/// `metric_units`, metrics.md, runs.csv, Python, the report): its name there, its unit on a
+/// translational and on a rotational DOF, and its values (nullptr where the run does not define
+/// it: settling not reached, no observer).
+struct PerDofMetric {
+  const char* name;
+  const char* translation_unit;  ///< on x, y, z (UTF-8)
+  const char* rotation_unit;     ///< on phi, theta, psi
+  const Vec6* values;
+};
+
+/// The per-DOF metrics of `m` in their documented order (docs/output-format.md).
+std::vector<PerDofMetric> per_dof_metrics(const Metrics& m);
 
 class MetricsAccumulator {
  public:
