@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -54,9 +55,23 @@ std::vector<ControllerConfig> selected_controllers(
   return out;
 }
 
+/// An (n, width) float64 array whose row i is row(log[i], p) filling `width` numbers at p.
+template <typename Fill>
+py::array_t<double> log_block(const std::vector<LogRow>& log, py::ssize_t width, Fill fill) {
+  const py::ssize_t n = static_cast<py::ssize_t>(log.size());
+  py::array_t<double> a({n, width});
+  double* p = a.mutable_data();
+  for (py::ssize_t i = 0; i < n; ++i) fill(log[static_cast<size_t>(i)], p + i * width);
+  return a;
+}
+
 /// The log of a run as numpy arrays: t (n,) and (n, N) for every vector column, N the run's
-/// DOF set's size (columns in the order of its DOFs).
-py::dict log_arrays(const RunResult& r) {
+/// DOF set's size (columns in the order of its DOFs); and the real plant's groups its CSV has
+/// (log_columns): f (n, thrusters) and residual (n, N) with thrusters, v_c (n, 3) with a
+/// current, eta_m and nu_m (n, N) with sensors that are not ideal.
+py::dict log_arrays(const PyRun& run) {
+  const RunResult& r = run.result;
+  const LogColumns columns = log_columns(*run.scenario, r);
   const py::ssize_t n = static_cast<py::ssize_t>(r.log.size());
   const DofSet dofs = r.dofs;
   const int width = dofs.size();
@@ -65,6 +80,11 @@ py::dict log_arrays(const RunResult& r) {
   for (py::ssize_t i = 0; i < n; ++i) tp[i] = r.log[static_cast<size_t>(i)].t;
   py::dict out;
   out["t"] = t;
+  const auto dof_block = [&](Vec6 LogRow::*member) {
+    return log_block(r.log, width, [&](const LogRow& row, double* p) {
+      for (int k = 0; k < width; ++k) p[k] = (row.*member)[dofs[k]];
+    });
+  };
   const std::vector<std::pair<const char*, Vec6 LogRow::*>> fields{
       {"eta", &LogRow::eta},     {"eta_d", &LogRow::eta_d},
       {"nu", &LogRow::nu},       {"nu_d", &LogRow::nu_d},
@@ -72,15 +92,41 @@ py::dict log_arrays(const RunResult& r) {
       {"tau", &LogRow::tau},     {"tau_cmd", &LogRow::tau_cmd},
       {"delta", &LogRow::delta}, {"z1", &LogRow::z1},
       {"s", &LogRow::s}};
-  for (const auto& [name, member] : fields) {
-    py::array_t<double> a({n, static_cast<py::ssize_t>(width)});
-    double* p = a.mutable_data();
-    for (py::ssize_t i = 0; i < n; ++i) {
-      const Vec6& v = r.log[static_cast<size_t>(i)].*member;
-      for (int k = 0; k < width; ++k) p[i * width + k] = v[dofs[k]];
-    }
-    out[name] = a;
+  for (const auto& [name, member] : fields) out[name] = dof_block(member);
+  if (columns.thrusters) {
+    const auto thrusters = static_cast<py::ssize_t>(run.scenario->vehicle.thrusters.size());
+    out["f"] = log_block(r.log, thrusters, [&](const LogRow& row, double* p) {
+      for (py::ssize_t k = 0; k < thrusters; ++k) p[k] = k < row.f.size() ? row.f[k] : NAN;
+    });
+    out["residual"] = dof_block(&LogRow::residual);
   }
+  if (columns.current)
+    out["v_c"] = log_block(r.log, 3, [](const LogRow& row, double* p) {
+      for (int k = 0; k < 3; ++k) p[k] = row.v_c[k];
+    });
+  if (columns.pose_measured) out["eta_m"] = dof_block(&LogRow::eta_m);
+  if (columns.velocity_measured) out["nu_m"] = dof_block(&LogRow::nu_m);
+  return out;
+}
+
+/// The run's CSV as a table: (column names, (n, columns) float64 array), the CSV's values.
+py::tuple log_table(const PyRun& run) {
+  const LogColumns columns = log_columns(*run.scenario, run.result);
+  const auto width = static_cast<py::ssize_t>(columns.names.size());
+  std::vector<double> values;
+  py::array_t<double> table = log_block(run.result.log, width, [&](const LogRow& row, double* p) {
+    log_row_values(row, columns, values);
+    std::copy(values.begin(), values.end(), p);
+  });
+  return py::make_tuple(columns.names, table);
+}
+
+/// The thrusters' names, as the CSV's f_* columns name them (their number when unnamed).
+py::list thruster_names(const PyRun& run) {
+  py::list out;
+  const auto& thrusters = run.scenario->vehicle.thrusters;
+  for (size_t i = 0; i < thrusters.size(); ++i)
+    out.append(thrusters[i].name.empty() ? std::to_string(i + 1) : thrusters[i].name);
   return out;
 }
 
@@ -373,9 +419,15 @@ void bind_run_data(py::module_& m) {
           [](const PyRun& r) { return dof_name_list(r.result.dofs, kVelocityNames); },
           "The body-velocity names of its DOF set (the columns of nu and nu_d).")
       .def(
-          "log", [](const PyRun& r) { return log_arrays(r.result); },
+          "log", &log_arrays,
           "The logged samples as numpy arrays: t (n,) and eta, eta_d, nu, nu_d, eta_e, omega_e, "
-          "tau, tau_cmd, delta, z1, s (n, N), N the DOF set's size (columns as in dofs).");
+          "tau, tau_cmd, delta, z1, s (n, N), N the DOF set's size (columns as in dofs); with a "
+          "real plant also f (n, thrusters), residual (n, N), v_c (n, 3), eta_m, nu_m (n, N), "
+          "as its CSV has them.")
+      .def("table", &log_table,
+           "(names, values): the run's CSV columns and an (n, columns) float64 array of them.")
+      .def_property_readonly("thruster_names", &thruster_names,
+                             "The thrusters' names (the columns of f), [] without thrusters.");
 }
 
 }  // namespace

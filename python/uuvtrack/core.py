@@ -14,6 +14,8 @@ from pathlib import Path
 import numpy as np
 
 from uuvtrack import _load_extension
+from uuvtrack.atomic import write_bytes
+from uuvtrack.dependencies import optional_import
 
 _ext = _load_extension()
 
@@ -55,6 +57,17 @@ LOG_ARRAYS = {
     "delta": "true disturbance (inertial acceleration), m/s^2 and rad/s^2, (n, N)",
     "z1": "the FDO's estimate of delta (nan without an FDO), (n, N)",
     "s": "sliding variable (NTSMC) or backstepping z2 (BSMC), (n, N)",
+}
+
+#: The real plant's time series, as its CSV has them (None when the scenario has no such part):
+#: name -> what it is. Their CSV columns are f_NAME (thruster_names), res_DOF, vc_n vc_e vc_d,
+#: DOF_m and VEL_m (docs/output-format.md).
+PLANT_ARRAYS = {
+    "f": "thruster forces over the next plant step, N, (n, thrusters) (columns: thruster_names)",
+    "residual": "the allocation's residual tau_req - B f_cmd, N and N m, (n, N) (thrusters only)",
+    "v_c": "the current's velocity, NED, m/s, (n, 3) (columns: n, e, d)",
+    "eta_m": "measured pose, what the controller saw, m and rad, (n, N) (a pose sensor)",
+    "nu_m": "measured body velocity, m/s and rad/s, (n, N) (a velocity sensor)",
 }
 
 
@@ -138,6 +151,14 @@ def _log_property(name, doc):
     return property(get, doc=f"{doc} (numpy float64; one row per logged sample).")
 
 
+def _plant_property(name, doc):
+    def get(self):
+        return self._arrays().get(name)
+    get.__name__ = name
+    return property(get, doc=f"{doc} (numpy float64; one row per logged sample; None when the "
+                             "scenario has no such part).")
+
+
 class RunResult:
     """One controller's run of a scenario.
 
@@ -151,6 +172,11 @@ class RunResult:
     ``metrics``: this controller's entry of metrics.json as a dict (IAE, ITAE, ISE, RMS_error,
     ..., fdo_rms_error, status, wall_time_s), the CLI's keys and values exactly; metrics are
     computed at the full plant rate, not from the logged samples.
+
+    With a real plant, as its CSV has them (else None): ``f`` (n, thrusters) thruster forces
+    (columns ``thruster_names``), ``residual`` (n, N), ``v_c`` (n, 3) the current, ``eta_m`` and
+    ``nu_m`` (n, N) the measured pose and velocity (PLANT_ARRAYS). ``columns``: the CSV's
+    column names; ``arrays()``, ``to_pandas()`` and ``to_mat(path)`` give all of them.
 
     ``status`` ("ok" or "diverged"), ``diverged_at_s`` and ``divergence_cause`` (None when
     ok), ``wall_time_s``, ``scenario`` (the Scenario it ran), ``dofs`` and ``velocity_dofs``.
@@ -167,6 +193,7 @@ class RunResult:
         self.wall_time_s = data.wall_time_s
         self.dofs = list(data.dofs)
         self.velocity_dofs = list(data.velocity_dofs)
+        self.thruster_names = list(data.thruster_names)
         self.metrics = metrics
 
     def _arrays(self):
@@ -180,8 +207,42 @@ class RunResult:
         return self.status == "ok"
 
     def arrays(self):
-        """All time series as a dict name -> numpy array (the same arrays as the attributes)."""
+        """All time series as a dict name -> numpy array (the same arrays as the attributes):
+        t, the LOG_ARRAYS blocks and those of PLANT_ARRAYS the run's CSV has. Together they hold
+        every column of the CSV (``columns`` names them)."""
         return dict(self._arrays())
+
+    @property
+    def columns(self):
+        """The names of the run's CSV columns, in order (t, x, y, ..., f_NAME, vc_n, x_m, ...)."""
+        return list(self._data.table()[0])
+
+    def to_pandas(self):
+        """The run's CSV as a pandas DataFrame: one row per logged sample, its columns named as
+        the CSV's (``columns``), float64; the same values as ``pandas.read_csv(NAME.csv,
+        comment="#")`` of its folder. ImportError naming python3-pandas when pandas is
+        missing."""
+        pandas = optional_import("pandas", "RunResult.to_pandas()")
+        names, values = self._data.table()
+        return pandas.DataFrame(values, columns=list(names))
+
+    def to_mat(self, path):
+        """Writes a MATLAB .mat file (scipy.io.savemat, format 5) holding every array of
+        ``arrays()`` under its name (t as a column), and ``dofs``, ``velocity_dofs``,
+        ``thruster_names``, ``columns`` (cell arrays of text), ``controller``, ``status``.
+        Written whole (a temporary file, then renamed). Returns the path as a Path.
+        ImportError naming python3-scipy when scipy is missing."""
+        savemat = optional_import("scipy.io", "RunResult.to_mat()").savemat
+        data = {name: (a.reshape(-1, 1) if a.ndim == 1 else a) for name, a in self._arrays().items()}
+        for name in ("dofs", "velocity_dofs", "thruster_names", "columns"):
+            data[name] = np.array(getattr(self, name), dtype=object)
+        data["controller"] = self.controller
+        data["status"] = self.status
+        path = Path(path)
+        buffer = io.BytesIO()
+        savemat(buffer, data, do_compression=True)
+        write_bytes(path, buffer.getvalue())
+        return path
 
     def raise_if_diverged(self):
         """Raises DivergedError if this run diverged; returns self otherwise."""
@@ -205,6 +266,8 @@ class RunResult:
 
 for _name, _doc in LOG_ARRAYS.items():
     setattr(RunResult, _name, _log_property(_name, _doc))
+for _name, _doc in PLANT_ARRAYS.items():
+    setattr(RunResult, _name, _plant_property(_name, _doc))
 del _name, _doc
 
 

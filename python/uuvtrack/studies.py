@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from uuvtrack import _load_extension
+from uuvtrack.dependencies import optional_import
 
 _ext = _load_extension()
 
@@ -60,9 +61,9 @@ class StudyResult:
         self.table = read_runs_csv(self.folder / "runs.csv")
 
     def to_pandas(self):
-        """The table as a pandas DataFrame (ImportError when pandas is not installed)."""
-        import pandas  # optional dependency
-
+        """The table as a pandas DataFrame (ImportError naming python3-pandas when pandas is
+        missing)."""
+        pandas = optional_import("pandas", "StudyResult.to_pandas()")
         return pandas.DataFrame.from_records(self.table)
 
     def to_folder(self, path) -> Path:

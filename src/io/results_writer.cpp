@@ -256,48 +256,79 @@ void append_number(std::string& out, double x) {
   out.append(buf, ec == std::errc() ? end : buf);
 }
 
-/// Which of the real plant's optional column groups a scenario's CSVs have.
-struct PlantColumns {
-  bool thrusters, current, pose_measured, velocity_measured;
-  explicit PlantColumns(const Scenario& s)
-      : thrusters(!s.vehicle.thrusters.empty()),
-        current(!s.environment.current.is_zero()),
-        pose_measured(!s.sensors.pose.is_identity()),
-        velocity_measured(!s.sensors.velocity.is_identity()) {}
-};
-
-void append_row(std::string& out, const LogRow& r, DofSet dofs, const PlantColumns& plant) {
-  append_number(out, r.t);
-  for (const Vec6* v : {&r.eta, &r.eta_d, &r.nu, &r.nu_d, &r.eta_e, &r.omega_e, &r.tau, &r.tau_cmd,
-                        &r.delta, &r.z1, &r.s})
-    for (int i : dofs) {
-      out += ',';
-      append_number(out, (*v)[i]);
-    }
-  const auto add = [&](const Vec6& v) {
-    for (int i : dofs) {
-      out += ',';
-      append_number(out, v[i]);
-    }
-  };
-  if (plant.thrusters) {
-    for (Eigen::Index i = 0; i < r.f.size(); ++i) {
-      out += ',';
-      append_number(out, r.f[i]);
-    }
-    add(r.residual);
+void append_row(std::string& out, const std::vector<double>& values) {
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) out += ',';
+    append_number(out, values[i]);
   }
-  if (plant.current)
-    for (int i = 0; i < 3; ++i) {
-      out += ',';
-      append_number(out, r.v_c[i]);
-    }
-  if (plant.pose_measured) add(r.eta_m);
-  if (plant.velocity_measured) add(r.nu_m);
   out += '\n';
 }
 
 }  // namespace
+
+LogColumns log_columns(const Scenario& scenario, const RunResult& result) {
+  LogColumns c;
+  c.dofs = result.dofs;
+  c.thrusters = !scenario.vehicle.thrusters.empty();
+  c.current = !scenario.environment.current.is_zero();
+  c.pose_measured = !scenario.sensors.pose.is_identity();
+  c.velocity_measured = !scenario.sensors.velocity.is_identity();
+  c.names.push_back("t");
+  const std::array<std::string, 11> groups{"",     "_d",       "",       "_d",  "e_", "we_",
+                                           "tau_", "tau_cmd_", "delta_", "z1_", "s_"};
+  for (size_t g = 0; g < groups.size(); ++g)
+    for (int i : result.dofs) {
+      const std::string pose(kPoseNames[static_cast<size_t>(i)]);
+      const std::string vel(kVelocityNames[static_cast<size_t>(i)]);
+      if (g == 0 || g == 1)
+        c.names.push_back(pose + groups[g]);
+      else if (g == 2 || g == 3)
+        c.names.push_back(vel + groups[g]);
+      else
+        c.names.push_back(groups[g] + pose);
+    }
+  // Built piece by piece: GCC 12 warns falsely (-Wrestrict) on chained string sums here.
+  const auto column = [&c](std::string_view prefix, std::string_view name,
+                           std::string_view suffix) {
+    std::string n(prefix);
+    n += name;
+    n += suffix;
+    c.names.push_back(std::move(n));
+  };
+  if (c.thrusters) {
+    for (size_t i = 0; i < scenario.vehicle.thrusters.size(); ++i) {
+      const std::string& name = scenario.vehicle.thrusters[i].name;
+      column("f_", name.empty() ? std::to_string(i + 1) : name, "");
+    }
+    for (int i : result.dofs) column("res_", kPoseNames[static_cast<size_t>(i)], "");
+  }
+  if (c.current)
+    for (const char* name : {"vc_n", "vc_e", "vc_d"}) c.names.emplace_back(name);
+  if (c.pose_measured)
+    for (int i : result.dofs) column("", kPoseNames[static_cast<size_t>(i)], "_m");
+  if (c.velocity_measured)
+    for (int i : result.dofs) column("", kVelocityNames[static_cast<size_t>(i)], "_m");
+  return c;
+}
+
+void log_row_values(const LogRow& r, const LogColumns& columns, std::vector<double>& out) {
+  out.clear();
+  out.push_back(r.t);
+  const auto add = [&](const Vec6& v) {
+    for (int i : columns.dofs) out.push_back(v[i]);
+  };
+  for (const Vec6* v : {&r.eta, &r.eta_d, &r.nu, &r.nu_d, &r.eta_e, &r.omega_e, &r.tau, &r.tau_cmd,
+                        &r.delta, &r.z1, &r.s})
+    add(*v);
+  if (columns.thrusters) {
+    for (Eigen::Index i = 0; i < r.f.size(); ++i) out.push_back(r.f[i]);
+    add(r.residual);
+  }
+  if (columns.current)
+    for (int i = 0; i < 3; ++i) out.push_back(r.v_c[i]);
+  if (columns.pose_measured) add(r.eta_m);
+  if (columns.velocity_measured) add(r.nu_m);
+}
 
 std::string log_csv(const Scenario& scenario, const RunResult& result) {
   std::string out;
@@ -313,49 +344,23 @@ std::string log_csv(const Scenario& scenario, const RunResult& result) {
       "as the velocity (inertial frame); tau_* and tau_cmd_* N (x y z), N m (phi theta psi); "
       "delta_* and z1_* m/s^2, rad/s^2; s_* m, rad (NTSMC) or m/s, rad/s (BSMC). See "
       "docs/output-format.md\n";
-  const PlantColumns plant(scenario);
-  if (plant.thrusters || plant.current || plant.pose_measured || plant.velocity_measured)
+  const LogColumns columns = log_columns(scenario, result);
+  if (columns.thrusters || columns.current || columns.pose_measured || columns.velocity_measured)
     out +=
         "# real plant: e_* and we_* are the true state's errors; f_* thruster forces N; res_* "
         "the allocation's residual tau_req - B f_cmd, N (x y z), N m (phi theta psi); vc_n vc_e "
         "vc_d the current's NED velocity m/s; *_m what the controller measured (pose, velocity)\n";
-  std::string header = "t";
-  const std::array<std::string, 11> groups{"",     "_d",       "",       "_d",  "e_", "we_",
-                                           "tau_", "tau_cmd_", "delta_", "z1_", "s_"};
-  for (size_t g = 0; g < groups.size(); ++g)
-    for (int i : result.dofs) {
-      const std::string pose(kPoseNames[static_cast<size_t>(i)]);
-      const std::string vel(kVelocityNames[static_cast<size_t>(i)]);
-      if (g == 0 || g == 1)
-        header += "," + pose + groups[g];
-      else if (g == 2 || g == 3)
-        header += "," + vel + groups[g];
-      else
-        header += "," + groups[g] + pose;
-    }
-  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on chained string sums here.
-  const auto column = [&header](std::string_view prefix, std::string_view name,
-                                std::string_view suffix) {
-    header += ',';
-    header += prefix;
-    header += name;
-    header += suffix;
-  };
-  if (plant.thrusters) {
-    for (size_t i = 0; i < scenario.vehicle.thrusters.size(); ++i) {
-      const std::string& name = scenario.vehicle.thrusters[i].name;
-      column("f_", name.empty() ? std::to_string(i + 1) : name, "");
-    }
-    for (int i : result.dofs) column("res_", kPoseNames[static_cast<size_t>(i)], "");
+  for (size_t i = 0; i < columns.names.size(); ++i) {
+    if (i > 0) out += ',';
+    out += columns.names[i];
   }
-  if (plant.current) header += ",vc_n,vc_e,vc_d";
-  if (plant.pose_measured)
-    for (int i : result.dofs) column("", kPoseNames[static_cast<size_t>(i)], "_m");
-  if (plant.velocity_measured)
-    for (int i : result.dofs) column("", kVelocityNames[static_cast<size_t>(i)], "_m");
-  out += header + '\n';
+  out += '\n';
   out.reserve(out.size() + result.log.size() * 56 * 12);
-  for (const LogRow& r : result.log) append_row(out, r, result.dofs, plant);
+  std::vector<double> values;
+  for (const LogRow& r : result.log) {
+    log_row_values(r, columns, values);
+    append_row(out, values);
+  }
   return out;
 }
 

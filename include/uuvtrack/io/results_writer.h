@@ -13,6 +13,20 @@ namespace uuvtrack {
 /// The CSV time series of one run: '# ' comment lines (provenance, units), a header, rows.
 std::string log_csv(const Scenario& scenario, const RunResult& result);
 
+/// The columns of a run's CSV, in order: t, the eleven (N-wide) groups eta ... s, then the real
+/// plant's optional groups, present as the scenario has them: thruster forces f_NAME and the
+/// allocation's residual res_DOF (thrusters), vc_n vc_e vc_d (a current), DOF_m (measured pose:
+/// a pose sensor that is not ideal), VEL_m (measured velocity).
+struct LogColumns {
+  std::vector<std::string> names;
+  DofSet dofs = DofSet::all();
+  bool thrusters = false, current = false, pose_measured = false, velocity_measured = false;
+};
+LogColumns log_columns(const Scenario& scenario, const RunResult& result);
+
+/// One logged sample's values in the order of `columns.names` (into `out`, cleared first).
+void log_row_values(const LogRow& row, const LogColumns& columns, std::vector<double>& out);
+
 /// metrics.json: the scenario as run and every metric of every controller.
 std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>& results);
 
