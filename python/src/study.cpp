@@ -1,8 +1,10 @@
 // The study block in Python: run_study and tune, the engines of uuvtrack.study()
 // (python/uuvtrack/studies.py) and uuvtrack.tune() (python/uuvtrack/tuning.py). The GIL is
-// released while they run. A study runs on its own thread and the calling thread checks for
-// signals every 50 ms, so Ctrl-C stops it (the runs in progress are written, the folder can be
-// resumed) and raises KeyboardInterrupt; tuning checks for signals between simulations.
+// released while they run. A study's C++ controllers run on `jobs` workers; the calling thread
+// runs its Python controllers (one run after another) and checks for signals and reports
+// progress before each of their runs and every 50 ms while it waits, so Ctrl-C stops it (the
+// runs in progress are written, the folder can be resumed) and raises KeyboardInterrupt; tuning
+// checks for signals between simulations.
 
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -25,6 +27,7 @@
 #include "uuvtrack/core/input_error.h"
 #include "uuvtrack/core/names.h"
 #include "uuvtrack/study/study_file.h"
+#include "uuvtrack/study/study_output.h"
 #include "uuvtrack/study/study_runner.h"
 #include "uuvtrack/study/tuner.h"
 
@@ -99,13 +102,20 @@ py::dict tune_scenario(const PyScenario& s, const std::string& name, const std::
 }  // namespace
 
 void bind_study(py::module_& m) {
+  // The CLI's limits, so that uuvtrack.study() and tune() check their arguments alike
+  // (python/uuvtrack/arguments.py).
+  m.attr("STUDY_LIMITS") = py::dict(
+      "jobs"_a = kMaxJobs, "bootstrap_min"_a = kMinimumResamples,
+      "bootstrap_max"_a = kMaxBootstrapResamples, "keep_logs_max"_a = kMaxKeptLogs,
+      "runs_max"_a = static_cast<long>(kMaxStudyRows), "tune_budget_max"_a = 1000000);
   m.def(
       "run_study",
       [](const std::string& text, const std::string& origin, const std::filesystem::path& base_dir,
          const std::filesystem::path& out, long runs, std::optional<std::uint64_t> seed, int jobs,
          const std::vector<std::string>& controllers, const std::vector<std::string>& sets,
          int resamples, bool resume, int keep_logs,
-         const std::vector<std::pair<std::string, py::object>>& custom) {
+         const std::vector<std::pair<std::string, py::object>>& custom,
+         const py::object& progress) {
         StudyOverrides overrides;
         overrides.runs = runs;
         overrides.has_seed = seed.has_value();
@@ -113,18 +123,15 @@ void bind_study(py::module_& m) {
         overrides.controllers = controllers;
         overrides.assignments = sets;
         StudyOptions options;
-        options.jobs = std::max(1, jobs);
+        options.jobs = jobs;
         options.resamples = resamples;
         options.resume = resume;
         options.keep_logs = keep_logs;
-        // Python controllers: one object serves run after run (reset() before each), so they
-        // run on one thread; each call takes the GIL.
+        // Python controllers: one object serves run after run (reset() before each); they run
+        // on this thread, one run after another, while `jobs` workers run the C++ controllers.
         for (const auto& [name, object] : custom) {
           require_identifier(name, "controller name");
           require_python_controller(name, object);
-          if (jobs > 1)
-            throw py::value_error("jobs=" + std::to_string(jobs) +
-                                  ": a study with Python controllers runs on one thread (jobs=1)");
           options.extra_controllers.push_back(
               {name, [object, name](const ControllerConfig& c) -> std::unique_ptr<Controller> {
                  py::gil_scoped_acquire gil;
@@ -132,43 +139,57 @@ void bind_study(py::module_& m) {
                      object, name, std::make_shared<VehicleModel>(c.model));
                }});
         }
-        std::atomic<bool> cancel{false}, done{false};
-        options.cancel = &cancel;
-        StudyOutcome outcome;
-        std::exception_ptr error;
-        bool interrupted = false;
-        {
-          py::gil_scoped_release release;
-          std::thread worker([&] {
-            try {
-              Study study = load_study_text(text, origin, base_dir, overrides);
-              for (const ExtraController& x : options.extra_controllers) {
-                if (std::find(study.controllers.begin(), study.controllers.end(), x.name) !=
-                    study.controllers.end())
-                  throw InputError("controllers['" + x.name +
-                                   "']: the study has a controller of that name already: choose "
-                                   "another name");
-                study.controllers.push_back(x.name);
-              }
-              outcome = run_study(study, out, options);
-            } catch (...) {
-              error = std::current_exception();
-            }
-            done = true;
-          });
-          while (!done) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
-            if (interrupted) continue;
-            py::gil_scoped_acquire acquire;
-            if (PyErr_CheckSignals() != 0) {  // KeyboardInterrupt (or a handler's error) is set
-              interrupted = true;
-              cancel = true;
-            }
+        // Progress: recorded by the workers, reported by this thread (progress(done, total,
+        // elapsed_s)) when it polls, as it checks for Ctrl-C. A Python error (KeyboardInterrupt,
+        // or the callback's own) cancels the study and is raised once the runs in progress
+        // are written.
+        std::mutex progress_mutex;
+        StudyProgress latest;
+        long reported = 0;  // run indices reported (none before the first is done)
+        bool python_error = false;
+        const auto report = [&] {  // with the GIL
+          StudyProgress p;
+          {
+            const std::lock_guard<std::mutex> lock(progress_mutex);
+            p = latest;
           }
-          worker.join();
+          if (progress.is_none() || p.done == reported) return;
+          reported = p.done;
+          progress(p.done, p.total, p.elapsed_s);
+        };
+        options.progress = [&](const StudyProgress& p) {
+          const std::lock_guard<std::mutex> lock(progress_mutex);
+          latest = p;
+        };
+        options.poll = [&] {
+          py::gil_scoped_acquire gil;
+          if (python_error) return true;
+          try {
+            report();
+          } catch (py::error_already_set& e) {
+            e.restore();
+            return python_error = true;
+          }
+          return python_error = PyErr_CheckSignals() != 0;
+        };
+        StudyOutcome outcome;
+        try {
+          py::gil_scoped_release release;
+          Study study = load_study_text(text, origin, base_dir, overrides);
+          for (const ExtraController& x : options.extra_controllers) {
+            if (std::find(study.controllers.begin(), study.controllers.end(), x.name) !=
+                study.controllers.end())
+              throw InputError("controllers['" + x.name +
+                               "']: the study has a controller of that name already: choose "
+                               "another name");
+            study.controllers.push_back(x.name);
+          }
+          outcome = run_study(study, out, options);
+        } catch (const StudyCancelled&) {
+          if (python_error) throw py::error_already_set();
+          throw;
         }
-        if (interrupted) throw py::error_already_set();
-        if (error) std::rethrow_exception(error);
+        report();
         return py::dict(
             "indices_run"_a = outcome.indices_run, "rows_written"_a = outcome.rows_written,
             "rows_skipped"_a = outcome.rows_skipped, "rows_diverged"_a = outcome.rows_diverged,
@@ -178,9 +199,11 @@ void bind_study(py::module_& m) {
       "jobs"_a = 1, "controllers"_a = std::vector<std::string>{},
       "sets"_a = std::vector<std::string>{}, "resamples"_a = 1000, "resume"_a = false,
       "keep_logs"_a = 0, "custom"_a = std::vector<std::pair<std::string, py::object>>{},
+      "progress"_a = py::none(),
       "Runs the study of YAML/JSON `text` (`origin` names it in messages; its scenario path is "
       "relative to `base_dir`) into the folder `out`, as `uuvtrack study` does; returns the "
-      "counts. Bad input: InputError. Ctrl-C: KeyboardInterrupt after the runs in progress.");
+      "counts. Bad input: InputError. Ctrl-C: KeyboardInterrupt after the runs in progress. "
+      "progress: None or a callable progress(done, total, elapsed_s), called on this thread.");
   m.def("tune", &tune_scenario, "scenario"_a, "controller"_a, "objective"_a = "ITAE",
         "weights"_a = py::none(), "effort"_a = 0.0, "chattering"_a = 0.0, "budget"_a = 100,
         "seed"_a = 1, "per_dof"_a = false,

@@ -6,6 +6,8 @@ are written like the built-in ones, and a bad controller is a clear error."""
 import json
 from pathlib import Path
 
+import threading
+
 import numpy as np
 import pytest
 
@@ -120,7 +122,18 @@ def test_a_python_controller_in_a_study_gives_the_built_in_rows():
                                    err_msg=column)
     assert wrapped.calls["reset"] == 3
     assert "mine" in result.summary["grid_points"][0]["controllers"]
-    with pytest.raises(ValueError, match="jobs=2: a study with Python controllers runs on one"):
-        uuvtrack.study(study, jobs=2, controllers={"mine": wrapped})
+    # jobs=2: the C++ controllers on two workers, the Python one on this thread; the same rows.
+    threads = set()
+
+    class OnWhichThread(Wrapped):
+        def compute(self, error):
+            threads.add(threading.get_ident())
+            return super().compute(error)
+
+    on_threads = OnWhichThread(uuvtrack.load_scenario(condition1).controller("bsmc"))
+    two = uuvtrack.study(study, set=["simulation.horizon=1"], bootstrap=200, jobs=2,
+                         controllers={"bsmc": None, "mine": on_threads})
+    assert threads == {threading.get_ident()}
+    assert repr(two.table.tolist()) == repr(table.tolist())  # (nan == nan as text)
     with pytest.raises(ValueError, match="has a controller of that name already"):
         uuvtrack.study(study, controllers={"bsmc": wrapped})

@@ -55,7 +55,7 @@ def test_tune_refuses_non_finite_penalty_weights():
     scenario = ROOT / "scenarios" / "paper" / "condition1.yaml"
     # The bindings refuse negative weights themselves (ValueError); inf passed them and gave a
     # divergence score where nothing diverged.
-    with pytest.raises(uuvtrack.InputError, match="penalty chattering=inf"):
+    with pytest.raises(uuvtrack.InputError, match="chattering=inf"):
         uuvtrack.tune(scenario, "bsmc", chattering=float("inf"), budget=2)
     with pytest.raises((uuvtrack.InputError, ValueError)):
         uuvtrack.tune(scenario, "bsmc", effort=float("nan"), budget=2)

@@ -51,7 +51,7 @@ def test_tune_refuses_bad_arguments(short_condition1):
         uuvtrack.tune(short_condition1, "pid", budget=4)
     with pytest.raises(ValueError, match="weights: expected 5 numbers"):
         uuvtrack.tune(short_condition1, "bsmc", weights=[1, 1], budget=4)
-    with pytest.raises(ValueError, match="budget: expected at least 2"):
+    with pytest.raises(ValueError, match=r"tune\(budget=1\): expected a number of simulations from 2"):
         uuvtrack.tune(short_condition1, "bsmc", budget=1)
     with pytest.raises(ValueError, match="ITAEX|objective|metric"):
         uuvtrack.tune(short_condition1, "bsmc", objective="ITAEX", budget=4)

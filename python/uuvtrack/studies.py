@@ -16,13 +16,15 @@ import csv
 import json
 import os
 import shutil
+import sys
 import tempfile
+import time
 from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
 
-from uuvtrack import _load_extension
+from uuvtrack import _load_extension, arguments
 from uuvtrack.dependencies import optional_import
 
 _ext = _load_extension()
@@ -154,32 +156,77 @@ def _study_text(study_or_dict):
                     f"{type(study_or_dict).__name__}")
 
 
+def _terminal_progress():
+    """The CLI's progress line on stderr when it is a terminal (else None): runs done, rate,
+    ETA, at most five times a second."""
+    if not (hasattr(sys.stderr, "isatty") and sys.stderr.isatty()):
+        return None
+    last = [0.0]
+
+    def show(done, total, elapsed_s):
+        now = time.monotonic()
+        if done < total and now - last[0] < 0.2:
+            return
+        last[0] = now
+        rate = done / elapsed_s if elapsed_s > 0 else 0.0
+        eta = (total - done) / rate if rate > 0 else 0.0
+        percent = 100.0 * done / total if total else 100.0
+        end = "\n" if done == total else ""
+        sys.stderr.write(f"\r\x1b[Kstudy: {done}/{total} runs ({percent:.0f} %), {rate:.1f} runs/s, "
+                         f"ETA {eta:.0f} s{end}")
+        sys.stderr.flush()
+    return show
+
+
 def study(study_or_dict, runs=None, seed=None, jobs=1, controllers=None, set=None, out=None,
-          bootstrap=1000, resume=False, keep_logs=0) -> StudyResult:
+          bootstrap=1000, resume=False, keep_logs=0, progress=None) -> StudyResult:
     """Run a study (a file path, YAML text or a dict; its ``scenario:`` path is relative to the
     file, or to the working folder for text and dicts) and return a StudyResult.
 
     ``runs``, ``seed``, ``controllers`` (a list of names) and ``set`` (a list of
     "KEY=VALUE") override the study as on the command line; ``jobs`` threads share the runs
     (the results do not depend on it). ``out``: the output folder (default a temporary one,
-    removed with the result; ``to_folder()`` copies it). Bad input raises InputError.
+    removed with the result; ``to_folder()`` copies it). ``bootstrap`` resamples and
+    ``keep_logs`` as the CLI's --bootstrap and --keep-logs.
+
+    Every argument is checked as its CLI flag is, with the same limits (runs >= 1, jobs 1 to
+    1024, bootstrap 200 to 10^6, keep_logs 0 to 1000, seed >= 0; a list where the CLI repeats a
+    flag: a str alone is refused, not read letter by letter); numpy integers are accepted. Bad
+    input raises InputError naming the argument, the value and what was expected.
+
+    ``progress``: None shows the CLI's progress line on stderr when it is a terminal; False
+    shows nothing; a callable is called as ``progress(done, total, elapsed_s)`` (run indices
+    done and to do in this call, seconds since the start) on the calling thread as runs
+    finish, and once at the end. An exception it raises stops the study as Ctrl-C does.
 
     ``controllers`` may also be a dict ``{name: None or controller}``: None entries select the
     study's controllers (no None entry: all of them), and an object with ``compute(error) ->
     tau`` (see ``uuvtrack.run``) is a Python controller run in every run after them, with the
-    base scenario's vehicle as its model; it is reset() before each run. A study with Python
-    controllers runs on one thread (``jobs=1``)."""
+    base scenario's vehicle as its model; it is reset() before each run. The C++ controllers
+    run on ``jobs`` worker threads and the Python ones on the calling thread, one run after
+    another; the rows are those of any ``jobs``."""
+    if progress is None:
+        progress = _terminal_progress()
+    elif progress is False:
+        progress = None
+    elif not callable(progress):
+        raise _ext.InputError(f"study(progress={progress!r}): expected None, False or a callable "
+                              "progress(done, total, elapsed_s)")
     custom = []
     if isinstance(controllers, Mapping):
         custom = [(name, c) for name, c in controllers.items() if c is not None]
         controllers = [name for name, c in controllers.items() if c is None]
+    checked = arguments.study_arguments(runs, seed, jobs, controllers, set, bootstrap, resume,
+                                        keep_logs)
     text, origin, base_dir = _study_text(study_or_dict)
     temporary = None
     if out is None:
         temporary = tempfile.TemporaryDirectory(prefix="uuvtrack-study-")
         out = Path(temporary.name) / "study"
-    counts = _ext.run_study(text, origin, Path(base_dir), Path(out), runs=runs or 0, seed=seed,
-                            jobs=jobs, controllers=list(controllers or []),
-                            sets=list(set or []), resamples=bootstrap, resume=resume,
-                            keep_logs=keep_logs, custom=custom)
+    counts = _ext.run_study(text, origin, Path(base_dir), Path(out), runs=checked["runs"] or 0,
+                            seed=checked["seed"], jobs=checked["jobs"],
+                            controllers=[str(c) for c in checked["controllers"] or []],
+                            sets=[str(a) for a in checked["sets"]],
+                            resamples=checked["bootstrap"], resume=checked["resume"],
+                            keep_logs=checked["keep_logs"], custom=custom, progress=progress)
     return StudyResult(out, counts, temporary)

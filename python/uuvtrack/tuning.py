@@ -3,7 +3,7 @@ then LN_BOBYQA within each gain's registered bounds; docs/controllers.md, "Tunin
 
 from pathlib import Path
 
-from uuvtrack import _load_extension
+from uuvtrack import _load_extension, arguments
 from uuvtrack.core import _staged, load_scenario
 
 _ext = _load_extension()
@@ -56,12 +56,15 @@ def tune(scenario, controller, objective="ITAE", weights=None, effort=0.0, chatt
     penalised evaluation, not an error. Integer gains (NTSMC's p and q) are fixed.
 
     The GIL is released while it runs; Ctrl-C stops it between simulations
-    (KeyboardInterrupt). Bad arguments raise ValueError (InputError for an unknown controller
-    or objective, with the CLI's message).
+    (KeyboardInterrupt). Every argument is checked as its CLI flag is (budget 2 to 10^6,
+    finite weights and penalties >= 0, seed >= 0, a list of weights, not a str); bad ones raise
+    InputError (a ValueError) naming the argument, the value and what was expected.
     """
+    if not isinstance(controller, str):
+        raise _ext.InputError(f"tune(controller={controller!r}): expected the name of one of the "
+                              "scenario's controllers (a str)")
+    checked = arguments.tune_arguments(objective, weights, effort, chattering, budget, seed,
+                                       per_dof)
     s = load_scenario(scenario)
-    result = _ext.tune(s, controller, objective=objective,
-                       weights=None if weights is None else [float(w) for w in weights],
-                       effort=float(effort), chattering=float(chattering), budget=int(budget),
-                       seed=int(seed), per_dof=bool(per_dof))
+    result = _ext.tune(s, controller, **checked)
     return Tuned(result)

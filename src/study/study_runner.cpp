@@ -79,13 +79,15 @@ bool file_in_folder(const fs::path& path) {
   return true;
 }
 
-/// Starts `jobs - 1` threads running `work`, then runs it on this thread too, and joins them.
-/// A thread that cannot be created is an error naming --jobs, never an abort: the threads
-/// started are stopped through `stop` and joined first.
-void run_on_threads(int jobs, const std::function<void()>& work, std::atomic<bool>* stop) {
+/// Starts `jobs - 1` threads running `work`, then runs it on this thread too, and joins them;
+/// with `here`, starts `jobs` threads of `work` and runs `here` on this thread. A thread that
+/// cannot be created is an error naming --jobs, never an abort: the threads started are
+/// stopped through `stop` and joined first.
+void run_on_threads(int jobs, const std::function<void()>& work, std::atomic<bool>* stop,
+                    const std::function<void()>& here = nullptr) {
   std::vector<std::thread> pool;
   try {
-    for (int j = 1; j < jobs; ++j) pool.emplace_back(work);
+    for (int j = here ? 0 : 1; j < jobs; ++j) pool.emplace_back(work);
   } catch (const std::system_error& e) {
     if (stop) *stop = true;
     for (std::thread& t : pool) t.join();
@@ -93,7 +95,7 @@ void run_on_threads(int jobs, const std::function<void()>& work, std::atomic<boo
         "--jobs {}: cannot start thread {} ({}): the system allows no more; use fewer jobs",
         jobs, pool.size() + 1, e.what()));
   }
-  work();
+  here ? here() : work();
   for (std::thread& t : pool) t.join();
 }
 
@@ -399,12 +401,21 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
     Appender appender(csv);
     if (need_header) appender.write(header);
     std::mutex tree_mutex, write_mutex;
-    std::atomic<size_t> next{0};
-    std::atomic<bool> stop{false};
+    std::atomic<bool> stop{false}, polled_cancel{false};
     std::exception_ptr error;
     const int jobs = std::max(1, options.jobs);
     const size_t take = indices_per_take(todo.size(), jobs);
-    const auto worker = [&] {
+    // With options.poll, the study's own controllers run on `jobs` workers and the extra ones
+    // on this thread (which polls between their runs and, once done, while it waits); without
+    // it, every worker runs every controller. An index is done when all its parts are.
+    const bool split = static_cast<bool>(options.poll);
+    const bool has_extra = !options.extra_controllers.empty();
+    std::vector<int> parts_left(todo.size(), split && has_extra ? 2 : 1);
+    const auto cancelled = [&] {
+      return polled_cancel.load() || (options.cancel && options.cancel->load());
+    };
+    enum class Part { All, Builtin, Extra };
+    const auto worker = [&](Part part, std::atomic<size_t>& next, size_t per_take) {
       YAML::Node tree;  // this worker's own run tree, made from the shared base tree
       SharedInputsCache shared;
       // yaml-cpp keeps every node a tree ever held until the tree goes: a fresh copy now and
@@ -412,12 +423,16 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
       constexpr int kRunsPerTree = 256;
       int tree_runs = 0;
       while (!stop) {
-        if (options.cancel && options.cancel->load()) return;
+        if (cancelled()) return;
+        if (part == Part::Extra && options.poll && options.poll()) {
+          polled_cancel = true;
+          return;
+        }
         // `take` indices at a time: each controller's runs on them are stepped together,
         // their plants in vector lanes (simulation_lanes.h), with the bits of each run alone.
-        const size_t k0 = next.fetch_add(take);
+        const size_t k0 = next.fetch_add(per_take);
         if (k0 >= todo.size()) return;
-        const size_t count = std::min(todo.size() - k0, take);
+        const size_t count = std::min(todo.size() - k0, per_take);
         try {
           std::vector<StudyRun> runs;
           std::vector<Scenario> scenarios;
@@ -440,7 +455,9 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
           std::vector<std::vector<std::pair<std::string, double>>> times(count);
           std::vector<long> diverged(count, 0);
           for (const std::string& name : study.controllers) {
-            if (run_controllers.is_extra(name)) {
+            const bool extra = run_controllers.is_extra(name);
+            if ((part == Part::Builtin && extra) || (part == Part::Extra && !extra)) continue;
+            if (extra) {
               // A controller given to the study may be one object serving run after run (a
               // Python one is, reset at each run's start): its runs one after another, never
               // interleaved in lanes.
@@ -480,10 +497,11 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
           std::lock_guard<std::mutex> lock(write_mutex);
           for (size_t b = 0; b < count; ++b) {
             appender.write(rows[b]);
-            ++outcome.indices_run;
             outcome.rows_written += static_cast<long>(times[b].size());
             outcome.rows_diverged += diverged[b];
             for (const auto& [name, t] : times[b]) simulated_s[name] += t;
+            if (--parts_left[k0 + b] > 0) continue;
+            ++outcome.indices_run;
             if (options.progress)
               options.progress(
                   {outcome.indices_run, static_cast<long>(todo.size()), seconds_since(t0)});
@@ -495,9 +513,25 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
         }
       }
     };
-    run_on_threads(jobs, worker, &stop);
+    std::atomic<size_t> next{0}, next_extra{0};
+    if (!split) {
+      run_on_threads(jobs, [&] { worker(Part::All, next, take); }, &stop);
+    } else {
+      std::atomic<int> running{jobs};
+      const auto builtin = [&] {
+        worker(Part::Builtin, next, take);
+        --running;
+      };
+      run_on_threads(jobs, builtin, &stop, [&] {
+        if (has_extra) worker(Part::Extra, next_extra, 1);
+        while (running > 0) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(50));
+          if (!polled_cancel && options.poll()) polled_cancel = true;
+        }
+      });
+    }
     if (error) std::rethrow_exception(error);
-    if (options.cancel && options.cancel->load())
+    if (cancelled())
       throw StudyCancelled(
           fmt::format("study cancelled: {} of {} run indices done; continue with "
                       "--resume in {}",
@@ -585,22 +619,27 @@ long keep_study_logs(const Study& study, const fs::path& dir, int k, int jobs,
     fs::create_directories(dir / "logs" / controller);
   std::mutex mutex;
   std::atomic<size_t> next{0};
-  const auto worker = [&] {
-    for (size_t i; (i = next.fetch_add(1)) < kept.size();) {
-      const Kept& kp = kept[i];
-      const StudyRun run = study_run(study, kp.index);
-      YAML::Node tree;
-      {
-        std::lock_guard<std::mutex> lock(mutex);  // the base tree is shared
-        tree = study_run_tree(study, run);
-      }
-      const Scenario scenario = study_run_scenario(study, run, tree);
-      const RunResult r = run_controllers.simulate(scenario, kp.controller, kp.index, {});
-      write_file_atomic(dir / "logs" / kp.controller / fmt::format("run-{}.csv", kp.index),
-                        log_csv(scenario, r));
+  // A controller given to the study may be one object (a Python one): its runs on this thread,
+  // one after another, after the others' on the workers.
+  const auto keep = [&](const Kept& kp) {
+    const StudyRun run = study_run(study, kp.index);
+    YAML::Node tree;
+    {
+      std::lock_guard<std::mutex> lock(mutex);  // the base tree is shared
+      tree = study_run_tree(study, run);
     }
+    const Scenario scenario = study_run_scenario(study, run, tree);
+    const RunResult r = run_controllers.simulate(scenario, kp.controller, kp.index, {});
+    write_file_atomic(dir / "logs" / kp.controller / fmt::format("run-{}.csv", kp.index),
+                      log_csv(scenario, r));
+  };
+  const auto worker = [&] {
+    for (size_t i; (i = next.fetch_add(1)) < kept.size();)
+      if (!run_controllers.is_extra(kept[i].controller)) keep(kept[i]);
   };
   run_on_threads(std::max(1, jobs), worker, nullptr);
+  for (const Kept& kp : kept)
+    if (run_controllers.is_extra(kp.controller)) keep(kp);
   for (const std::string& controller : study.controllers) {
     std::string list =
         "# score: ITAE summed over the DOFs; for a diverged run, the divergence time in s\n"

@@ -53,6 +53,12 @@ struct StudyOptions {
   const std::atomic<bool>* cancel = nullptr;
   /// Controllers not in the scenario, run after its controllers in each run.
   std::vector<ExtraController> extra_controllers;
+  /// When set, the thread that calls run_study runs no controller of the scenario: `jobs`
+  /// workers do, while it runs the extra controllers (one run after another, in index order)
+  /// and calls `poll` before each of their runs and every 50 ms while it waits for the
+  /// workers. `poll` returning true cancels the study as `cancel` does. (Python's study():
+  /// its controllers run on the calling thread, which also checks for Ctrl-C.)
+  std::function<bool()> poll;
 };
 
 /// Limits checked before any run (check_study_options): threads, and bootstrap resamples (each
