@@ -10,6 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
+from uuvtrack import atomic
+
 METRICS_FILE = "metrics.json"
 TABLES_FILE = "tables.csv"
 CONDITION_FOLDER = re.compile(r"condition(\d+)$")
@@ -50,6 +52,8 @@ def condition_folders(folder: Path) -> list:
     found = []
     for sub in Path(folder).iterdir():
         match = CONDITION_FOLDER.match(sub.name)
+        if match and sub.is_symlink():
+            atomic.check_folder(sub)  # a planted link: its figures would be written elsewhere
         if match and (sub / METRICS_FILE).is_file():
             found.append((int(match.group(1)), sub))
     return [sub for _, sub in sorted(found)]
@@ -79,7 +83,7 @@ def load_metrics(folder: Path) -> dict:
     """The parsed metrics.json of a run folder."""
     path = Path(folder) / METRICS_FILE
     try:
-        with open(path, encoding="utf-8") as f:
+        with atomic.open_in_folder(path, encoding="utf-8") as f:
             metrics = json.load(f)
     except json.JSONDecodeError as exc:
         raise OutputFolderError(f"{path}: not valid JSON: {exc}") from None
@@ -107,7 +111,7 @@ def read_csv(path: Path) -> dict:
 
     ``inf`` values (a diverged run) are read as ``nan`` so that plots leave a gap.
     """
-    with open(path, encoding="utf-8") as f:
+    with atomic.open_in_folder(path, encoding="utf-8") as f:
         line = f.readline()
         while line.startswith("#"):
             line = f.readline()

@@ -16,6 +16,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
+from uuvtrack import atomic
 from uuvtrack.html_parts import Html, cell, esc, format_number
 from uuvtrack.output_folder import OutputFolderError
 
@@ -70,7 +71,7 @@ def _number(text: str) -> float:
 def read_tables(path: Path) -> dict:
     """{(table, condition): {(metric, controller): {dof: Value}}}, all in file order."""
     tables = {}
-    with open(path, newline="", encoding="utf-8") as f:
+    with atomic.open_in_folder(path, newline="", encoding="utf-8") as f:
         reader = csv.DictReader(f)
         missing = [c for c in COLUMNS if c not in (reader.fieldnames or [])]
         if missing:

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from uuvtrack import paper_figures, plots, style
+from uuvtrack import atomic, paper_figures, plots, style
 
 CURRENT_COLOR = "#2b5d8a"
 POSE_UNITS = {"x": "m", "y": "m", "z": "m", "phi": "rad", "theta": "rad", "psi": "rad"}
@@ -192,7 +192,7 @@ def spec(name: str):
 
 def csv_header(path) -> list:
     """The column names of a uuvtrack CSV (after its ``#`` lines), without reading its rows."""
-    with open(path, encoding="utf-8") as f:
+    with atomic.open_in_folder(path, encoding="utf-8") as f:
         line = f.readline()
         while line.startswith("#"):
             line = f.readline()

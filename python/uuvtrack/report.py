@@ -359,7 +359,7 @@ def figures_html(folder: Path, link_prefix: str = "") -> str:
     if not catalog_path.is_file():
         return ("<p class=\"muted\">No figures yet: run <code>python3 -m uuvtrack.render "
                 f"{esc(folder)}</code>.</p>")
-    catalog = json.loads(catalog_path.read_text(encoding="utf-8"))
+    catalog = json.loads(atomic.read_text(catalog_path))
     parts = []
     for entry in catalog.get("figures", []):
         files = entry.get("files", {})
@@ -381,7 +381,7 @@ def figures_html(folder: Path, link_prefix: str = "") -> str:
             if fmt in files and (Path(folder) / files[fmt]).is_file():
                 caption += f' <a href="{esc(link_prefix + files[fmt])}">{fmt.upper()}</a>'
         if "png" in files and png.is_file():
-            image = (f'<img src="{png_data_uri(png.read_bytes())}" '
+            image = (f'<img src="{png_data_uri(atomic.read_bytes(png))}" '
                      f'alt="{esc(entry.get("title", ""))}">')
         else:
             image = f"<p class=\"muted\">missing: {esc(files.get('png', entry.get('name')))}</p>"

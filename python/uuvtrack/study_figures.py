@@ -56,8 +56,8 @@ class StudyRuns:
         if not is_study_folder(folder):
             raise ValueError(f"{folder}: not a study folder (expected study.json and runs.csv)")
         self.folder = folder
-        self.study = json.loads((folder / "study.json").read_text())
-        with open(folder / "runs.csv", newline="") as f:
+        self.study = json.loads(atomic.read_text(folder / "study.json"))
+        with atomic.open_in_folder(folder / "runs.csv", newline="") as f:
             rows = list(csv.reader(f))
         if not rows:
             raise ValueError(f"{folder / 'runs.csv'}: empty")
@@ -224,8 +224,8 @@ def _summary_tables(summary: dict) -> str:
 def write_report(folder: Path, pngs: dict) -> Path:
     """report.html of a study folder, embedding the PNGs ``{name: bytes}``."""
     folder = Path(folder)
-    study = json.loads((folder / "study.json").read_text())
-    summary = json.loads((folder / "summary.json").read_text())
+    study = json.loads(atomic.read_text(folder / "study.json"))
+    summary = json.loads(atomic.read_text(folder / "summary.json"))
     body = [f"<h1>Study: {esc(Path(study['study_file']).name)}</h1>",
             f"<p class=\"lead\">{esc(study['scenario_file'])}; {study['run_count']} runs "
             f"({study['grid_points']} grid point(s) x {study['runs']} draws), seed "
@@ -250,7 +250,7 @@ def render(folder: Path, formats=plots.DEFAULT_FORMATS) -> list:
     formats = tuple(dict.fromkeys(("png",) + tuple(formats)))
     figures = make_figures(folder)
     written = plots.save_figures(figures, folder, formats)
-    pngs = {name: (folder / f"{name}.png").read_bytes() for name in figures}
+    pngs = {name: atomic.read_bytes(folder / f"{name}.png") for name in figures}
     written.append(write_report(folder, pngs))
     return written
 
