@@ -90,8 +90,8 @@ std::vector<std::string> FigureOptions::render_arguments() const {
   return args;
 }
 
-void add_figure_options(CLI::App& app, FigureOptions& options) {
-  app.add_option("--formats", options.formats,
+void add_formats_option(CLI::App& app, std::string& formats) {
+  app.add_option("--formats", formats,
                  "Figure formats, comma-separated: png, svg, pdf (default png,svg; PNG is always "
                  "drawn, for the report)")
       ->check([](const std::string& text) -> std::string {
@@ -105,6 +105,10 @@ void add_figure_options(CLI::App& app, FigureOptions& options) {
         }
         return text.empty() ? "expected png, svg or pdf" : "";
       });
+}
+
+void add_figure_options(CLI::App& app, FigureOptions& options) {
+  add_formats_option(app, options.formats);
   app.add_option("--labels", options.labels,
                  "NAME=LABEL: the legend label of controller NAME, e.g. "
                  "fdo-ntsmc='FDO-NTSMC (ours)' (repeatable; default: the type's display name)")

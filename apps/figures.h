@@ -18,6 +18,10 @@ struct FigureOptions {
   std::vector<std::string> render_arguments() const;
 };
 
+/// Adds --formats (png, svg, pdf, comma-separated) to a subcommand (study, merge: their figures
+/// have no legend labels to change).
+void add_formats_option(CLI::App& app, std::string& formats);
+
 /// Adds --formats and --labels to a subcommand.
 void add_figure_options(CLI::App& app, FigureOptions& options);
 

@@ -51,6 +51,7 @@ struct StudyCommands {
   int merge_resamples = 1000;
   int merge_jobs = 1;
   bool merge_no_plots = false;
+  FigureOptions figures, merge_figures;  ///< --formats (no --labels)
 };
 
 namespace {
@@ -195,7 +196,7 @@ int command_study_mpi(const StudyCommands& c, const Study& study, StudyOptions o
   write_file_atomic(c.out / "timing.json", timing.dump(2) + "\n");
   fmt::print("{} rows from {} ranks in {} in {:.1f} s\n", rows, mpi.size(),
              (c.out / "runs.csv").string(), wall);
-  if (!c.no_plots) render_figures(c.out, c.out);
+  if (!c.no_plots) render_figures(c.out, c.out, c.figures);
   return print_summary_headline(c.out, true);
 }
 #endif
@@ -242,16 +243,22 @@ int command_study(const StudyCommands& c) {
       shards > 1 ? fmt::format(" (shard {}/{} of {} runs)", shard, shards, study.run_count()) : "",
       c.out.string());
   std::fflush(stdout);
-  // The study's folder is written in place: a signal leaves the rows written so far.
-  set_interrupt_note(fmt::format(
-      "{} keeps the rows written so far (a new study's folder too): run the same command with "
-      "--resume to continue it",
-      c.out.string()));
+  // The study's folder is written in place: a signal leaves the rows written so far. An
+  // earlier, complete study in it is replaced whole: the new one is built beside it.
+  if (study_replaces_folder(c.out, c.resume))
+    set_interrupt_note(fmt::format(
+        "{} is left as it was (the earlier study): the new one was being written beside it",
+        c.out.string()));
+  else
+    set_interrupt_note(fmt::format(
+        "{} keeps the rows written so far (a new study's folder too): run the same command with "
+        "--resume to continue it",
+        c.out.string()));
   const StudyOutcome o = run_study(study, c.out, options);
   fmt::print("{} rows written ({} diverged), {} already there; {} rows in {} in {:.1f} s\n",
              o.rows_written, o.rows_diverged, o.rows_skipped, o.rows_total,
              (c.out / "runs.csv").string(), o.wall_time_s);
-  if (!c.no_plots) render_figures(c.out, c.out);
+  if (!c.no_plots) render_figures(c.out, c.out, c.figures);
   return print_summary_headline(c.out, true);
 }
 
@@ -263,7 +270,7 @@ int command_merge(const StudyCommands& c) {
   const long rows = merge_study_dirs(c.merge_dirs, c.merge_out, c.merge_resamples, c.merge_jobs);
   fmt::print("{} rows from {} folders -> {}\n", rows, c.merge_dirs.size(),
              (c.merge_out / "runs.csv").string());
-  if (!c.merge_no_plots) render_figures(c.merge_out, c.merge_out);
+  if (!c.merge_no_plots) render_figures(c.merge_out, c.merge_out, c.merge_figures);
   return print_summary_headline(c.merge_out, false);
 }
 
@@ -299,6 +306,7 @@ std::shared_ptr<StudyCommands> add_study_commands(CLI::App& app) {
                 "Keep the time series of each controller's K best and K worst runs (by ITAE "
                 "summed over the DOFs) in DIR/logs/");
   s->add_flag("--no-plots", c->no_plots, "Do not draw figures or report.html");
+  add_formats_option(*s, c->figures.formats);
   add_set_option(s, c->assignments);
   s->add_option("--bootstrap", c->resamples,
                 "Bootstrap resamples of the summary's CIs (at least 200)")
@@ -312,6 +320,7 @@ std::shared_ptr<StudyCommands> add_study_commands(CLI::App& app) {
       ->capture_default_str();
   c->merge->add_option("--jobs", c->merge_jobs, "Threads for the summary");
   c->merge->add_flag("--no-plots", c->merge_no_plots, "Do not draw figures or report.html");
+  add_formats_option(*c->merge, c->merge_figures.formats);
   return c;
 }
 

@@ -132,8 +132,8 @@ void remove_stale_staging(const fs::path& target) {
   }
 }
 
-StagedFolder::StagedFolder(const fs::path& out, const std::string& label)
-    : target_(check_output_folder(out, label)), label_(label) {
+StagedFolder::StagedFolder(const fs::path& out, const std::string& label, OutputKind kind)
+    : target_(check_output_folder(out, label, kind)), label_(label), kind_(kind) {
   std::error_code ec;
   fs::create_directories(target_.parent_path(), ec);
   if (ec)
@@ -145,7 +145,8 @@ StagedFolder::StagedFolder(const fs::path& out, const std::string& label)
     throw OutputError(fmt::format("{} {}: cannot create the folder {}: {}", label, out.string(),
                                   staging_.string(), std::strerror(errno)));
   try {
-    write_file_atomic(staging_ / kOutputMarker, kMarkerText);
+    write_file_atomic(staging_ / kOutputMarker,
+                      kind == OutputKind::Study ? kStudyMarkerText : kMarkerText);
   } catch (...) {
     discard();
     throw;
@@ -165,7 +166,7 @@ void StagedFolder::commit() {
   if (done_)
     throw OutputError(fmt::format("{}: already committed or discarded", staging_.string()));
   // The folder may have changed since the constructor's check: check again.
-  check_output_folder(target_, label_);
+  check_output_folder(target_, label_, kind_);
   std::error_code ec;
   if (!fs::exists(target_, ec)) {
     if (std::rename(staging_.c_str(), target_.c_str()) != 0)

@@ -351,11 +351,28 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
                            "summary.md"})
     file_in_folder(out / name);
   if (file_in_folder(csv)) {
-    if (!options.resume)
+    if (!options.resume && !file_in_folder(out / "summary.json"))
       throw InputError(fmt::format(
-          "--out {}: holds a study's runs.csv already: add --resume to continue it, or choose "
-          "another folder",
+          "--out {}: holds an unfinished study (runs.csv but no summary.json): add --resume to "
+          "continue it, or choose another folder",
           out.string()));
+    if (!options.resume) {
+      // An earlier, complete study: replaced as a whole, as `run` replaces its folder. The new
+      // one is written beside it and swapped in when complete; until then (and when it fails or
+      // is cancelled) --out holds the earlier study, locked against other writers.
+      StagedFolder staged(out, "--out", OutputKind::Study);
+      StudyOutcome o;
+      try {
+        o = run_study(study, staged.path(), options);
+      } catch (const StudyCancelled&) {
+        throw StudyCancelled(fmt::format(
+            "study cancelled: {} is left as it was (the earlier study; the new one, written "
+            "beside it, is removed)",
+            out.string()));
+      }
+      staged.commit();
+      return o;
+    }
     const std::optional<std::string> old = read_text_file(out / "study.json");
     if (!same_study(old, description))
       throw InputError(fmt::format(
@@ -562,6 +579,13 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
       {"runs_per_s", outcome.indices_run / std::max(outcome.wall_time_s, 1e-9)}};
   write_file_atomic(out / "timing.json", timing.dump(2) + "\n");
   return outcome;
+}
+
+bool study_replaces_folder(const fs::path& out, bool resume) {
+  std::error_code ec;
+  return !resume &&
+         fs::is_regular_file(fs::symlink_status(out / "runs.csv", ec)) &&
+         fs::is_regular_file(fs::symlink_status(out / "summary.json", ec));
 }
 
 long keep_study_logs(const Study& study, const fs::path& dir, int k, int jobs,

@@ -42,8 +42,11 @@ void remove_stale_staging(const std::filesystem::path& target);
 /// staging folder cannot be created.
 class StagedFolder {
  public:
+  /// With OutputKind::Study, `out` must be a study's folder (or new, or empty) and the staging
+  /// folder is marked as a study's (a study re-run into its earlier folder, run_study).
   explicit StagedFolder(const std::filesystem::path& out,
-                        const std::string& label = "output folder");
+                        const std::string& label = "output folder",
+                        OutputKind kind = OutputKind::Replaced);
   ~StagedFolder();
   StagedFolder(const StagedFolder&) = delete;
   StagedFolder& operator=(const StagedFolder&) = delete;
@@ -64,6 +67,7 @@ class StagedFolder {
   std::filesystem::path target_;
   std::filesystem::path staging_;
   std::string label_;
+  OutputKind kind_ = OutputKind::Replaced;
   bool done_ = false;
 };
 

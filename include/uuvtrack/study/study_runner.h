@@ -97,14 +97,21 @@ struct StudyOutcome {
 };
 
 /// Runs the study into `out` (created if missing; refused when it is another kind of folder:
-/// a run's, a user's). Refuses a folder that already has a runs.csv unless `resume`, a resume
-/// whose study.json differs, and rows read back that are not this study's (check_study_rows).
+/// a run's, a user's). A folder that holds an earlier, complete study (runs.csv and
+/// summary.json) is replaced as a whole unless `resume` (study_replaces_folder); one that holds
+/// an unfinished study (no summary.json) is refused unless `resume`. Refuses a resume whose
+/// study.json differs, and rows read back that are not this study's (check_study_rows).
 /// Holds the folder's lock (folder_lock.h) while it writes: FolderBusy when another process
 /// writes it. Never follows a symlink in the folder. A run whose scenario does
 /// not load stops the study with an InputError naming the run (rows written so far stay, and
 /// --resume continues).
 StudyOutcome run_study(const Study& study, const std::filesystem::path& out,
                        const StudyOptions& options);
+
+/// Whether run_study would replace `out` as a whole: not `resume`, and `out` holds a complete
+/// study (regular runs.csv and summary.json). The new study is then built beside it (staged)
+/// and swapped in when complete; a failure or a signal leaves `out` as it was.
+bool study_replaces_folder(const std::filesystem::path& out, bool resume);
 
 /// The union of the shards' runs.csv in `dirs` (same study.json, same header; each row checked
 /// against the study as check_study_rows does; a row present in several must be identical)
