@@ -418,12 +418,11 @@ void bind_run_data(py::module_& m) {
           "velocity_dofs",
           [](const PyRun& r) { return dof_name_list(r.result.dofs, kVelocityNames); },
           "The body-velocity names of its DOF set (the columns of nu and nu_d).")
-      .def(
-          "log", &log_arrays,
-          "The logged samples as numpy arrays: t (n,) and eta, eta_d, nu, nu_d, eta_e, omega_e, "
-          "tau, tau_cmd, delta, z1, s (n, N), N the DOF set's size (columns as in dofs); with a "
-          "real plant also f (n, thrusters), residual (n, N), v_c (n, 3), eta_m, nu_m (n, N), "
-          "as its CSV has them.")
+      .def("log", &log_arrays,
+           "The logged samples as numpy arrays: t (n,) and eta, eta_d, nu, nu_d, eta_e, omega_e, "
+           "tau, tau_cmd, delta, z1, s (n, N), N the DOF set's size (columns as in dofs); with a "
+           "real plant also f (n, thrusters), residual (n, N), v_c (n, 3), eta_m, nu_m (n, N), "
+           "as its CSV has them.")
       .def("table", &log_table,
            "(names, values): the run's CSV columns and an (n, columns) float64 array of them.")
       .def_property_readonly("thruster_names", &thruster_names,

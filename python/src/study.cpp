@@ -104,10 +104,10 @@ py::dict tune_scenario(const PyScenario& s, const std::string& name, const std::
 void bind_study(py::module_& m) {
   // The CLI's limits, so that uuvtrack.study() and tune() check their arguments alike
   // (python/uuvtrack/arguments.py).
-  m.attr("STUDY_LIMITS") = py::dict(
-      "jobs"_a = kMaxJobs, "bootstrap_min"_a = kMinimumResamples,
-      "bootstrap_max"_a = kMaxBootstrapResamples, "keep_logs_max"_a = kMaxKeptLogs,
-      "runs_max"_a = static_cast<long>(kMaxStudyRows), "tune_budget_max"_a = 1000000);
+  m.attr("STUDY_LIMITS") =
+      py::dict("jobs"_a = kMaxJobs, "bootstrap_min"_a = kMinimumResamples,
+               "bootstrap_max"_a = kMaxBootstrapResamples, "keep_logs_max"_a = kMaxKeptLogs,
+               "runs_max"_a = static_cast<long>(kMaxStudyRows), "tune_budget_max"_a = 1000000);
   m.def(
       "run_study",
       [](const std::string& text, const std::string& origin, const std::filesystem::path& base_dir,

@@ -18,8 +18,8 @@ namespace {
 const fs::path kStudy = kSourceDir / "studies/paper-robustness.yaml";
 
 std::vector<std::string> study_args(const fs::path& out, const std::string& runs) {
-  return {"study",     kStudy.string(), "--out",       out.string(), "--runs", runs,
-          "--set",     "simulation.horizon=0.05",     "--bootstrap", "200",  "--no-plots"};
+  return {"study", kStudy.string(),           "--out",       out.string(), "--runs",    runs,
+          "--set", "simulation.horizon=0.05", "--bootstrap", "200",        "--no-plots"};
 }
 
 /// The names in `dir` that start with '.' and contain "staging" or "old": what a staged
@@ -46,8 +46,11 @@ TEST(CliStudyReplace, ACompleteStudyIsReplacedAsAWhole) {
   EXPECT_TRUE(fs::exists(out / "summary.json"));
   EXPECT_TRUE(staging_left(dir.path()).empty());
   // --resume still continues (here: nothing left to run).
-  const CliResult resumed = run_cli(
-      [&] { auto a = study_args(out, "4"); a.push_back("--resume"); return a; }());
+  const CliResult resumed = run_cli([&] {
+    auto a = study_args(out, "4");
+    a.push_back("--resume");
+    return a;
+  }());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_THAT(resumed.out, HasSubstr("12 already there"));
 }
@@ -60,7 +63,8 @@ TEST(CliStudyReplace, AnInterruptedReplacementLeavesTheEarlierStudy) {
   const std::string before_summary = read_text(out / "summary.json");
   // A re-run far too long to end by itself, interrupted once the new study's first rows are
   // written beside the old one.
-  const std::string staged_csv = shell_quoted(dir.path().string()) + "/.s.uuvtrack-staging-*/runs.csv";
+  const std::string staged_csv =
+      shell_quoted(dir.path().string()) + "/.s.uuvtrack-staging-*/runs.csv";
   const std::string cmd =
       shell_quoted(cli_program()) + " study " + shell_quoted(kStudy.string()) + " --out " +
       shell_quoted(out.string()) + " --runs 20000 --set simulation.horizon=2 --no-plots 2>" +
