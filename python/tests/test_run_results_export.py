@@ -68,7 +68,7 @@ def test_to_pandas_is_the_csv(real_plant):
     pandas = pytest.importorskip("pandas")
     result, folder = real_plant
     frame = result.to_pandas()
-    expected = pandas.read_csv(folder / "fdo-ntsmc.csv", comment="#")
+    expected = pandas.read_csv(folder / "fdo-ntsmc.csv", comment="#", float_precision="round_trip")
     assert list(frame.columns) == list(expected.columns)
     np.testing.assert_array_equal(frame.to_numpy(), expected.to_numpy())
 

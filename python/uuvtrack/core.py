@@ -220,8 +220,8 @@ class RunResult:
     def to_pandas(self):
         """The run's CSV as a pandas DataFrame: one row per logged sample, its columns named as
         the CSV's (``columns``), float64; the same values as ``pandas.read_csv(NAME.csv,
-        comment="#")`` of its folder. ImportError naming python3-pandas when pandas is
-        missing."""
+        comment="#", float_precision="round_trip")`` of its folder. ImportError naming
+        python3-pandas when pandas is missing."""
         pandas = optional_import("pandas", "RunResult.to_pandas()")
         names, values = self._data.table()
         return pandas.DataFrame(values, columns=list(names))
