@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <system_error>
+#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -338,8 +339,7 @@ long keep_logs_of(const Study& study, const fs::path& dir, const RunsTable& tabl
   for (const std::string& controller : study.controllers)
     fs::create_directories(dir / "logs" / controller);
   std::mutex mutex;
-  parallel_for(kept.size(), jobs, [&](size_t i) {
-    const Kept& kp = kept[i];
+  const auto keep = [&](const Kept& kp) {
     const StudyRun run = study_run(study, kp.index);
     YAML::Node tree;
     {
@@ -350,7 +350,14 @@ long keep_logs_of(const Study& study, const fs::path& dir, const RunsTable& tabl
     const RunResult r = run_controllers.simulate(scenario, kp.controller, kp.index, {});
     write_file_atomic(dir / "logs" / kp.controller / fmt::format("run-{}.csv", kp.index),
                       log_csv(scenario, r));
+  };
+  // A controller given to the study may be one object (a Python one): its runs on this thread,
+  // one after another, after the others' on the workers.
+  parallel_for(kept.size(), jobs, [&](size_t i) {
+    if (!run_controllers.is_extra(kept[i].controller)) keep(kept[i]);
   });
+  for (const Kept& kp : kept)
+    if (run_controllers.is_extra(kp.controller)) keep(kp);
   for (const std::string& controller : study.controllers) {
     std::string list =
         "# score: ITAE summed over the DOFs; for a diverged run, the divergence time in s\n"
@@ -426,11 +433,28 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
                            "summary.md"})
     file_in_folder(out / name);
   if (file_in_folder(csv)) {
-    if (!options.resume)
+    if (!options.resume && !file_in_folder(out / "summary.json"))
       throw InputError(fmt::format(
-          "--out {}: holds a study's runs.csv already: add --resume to continue it, or choose "
-          "another folder",
+          "--out {}: holds an unfinished study (runs.csv but no summary.json): add --resume to "
+          "continue it, or choose another folder",
           out.string()));
+    if (!options.resume) {
+      // An earlier, complete study: replaced as a whole, as `run` replaces its folder. The new
+      // one is written beside it and swapped in when complete; until then (and when it fails or
+      // is cancelled) --out holds the earlier study, locked against other writers.
+      StagedFolder staged(out, "--out", OutputKind::Study);
+      StudyOutcome o;
+      try {
+        o = run_study(study, staged.path(), options);
+      } catch (const StudyCancelled&) {
+        throw StudyCancelled(fmt::format(
+            "study cancelled: {} is left as it was (the earlier study; the new one, written "
+            "beside it, is removed)",
+            out.string()));
+      }
+      staged.commit();
+      return o;
+    }
     const std::optional<std::string> old = read_text_file(out / "study.json");
     if (!same_study(old, description))
       throw InputError(fmt::format(
@@ -480,12 +504,21 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
       csv_text = header;
     }
     std::mutex tree_mutex, write_mutex;
-    std::atomic<size_t> next{0};
-    std::atomic<bool> stop{false};
+    std::atomic<bool> stop{false}, polled_cancel{false};
     std::exception_ptr error;
     const int jobs = std::max(1, options.jobs);
     const size_t take = indices_per_take(todo.size(), jobs);
-    const auto worker = [&] {
+    // With options.poll, the study's own controllers run on `jobs` workers and the extra ones
+    // on this thread (which polls between their runs and, once done, while it waits); without
+    // it, every worker runs every controller. An index is done when all its parts are.
+    const bool split = static_cast<bool>(options.poll);
+    const bool has_extra = !options.extra_controllers.empty();
+    std::vector<int> parts_left(todo.size(), split && has_extra ? 2 : 1);
+    const auto cancelled = [&] {
+      return polled_cancel.load() || (options.cancel && options.cancel->load());
+    };
+    enum class Part { All, Builtin, Extra };
+    const auto worker = [&](Part part, std::atomic<size_t>& next, size_t per_take) {
       YAML::Node tree;  // this worker's own run tree, made from the shared base tree
       SharedInputsCache shared;
       // yaml-cpp keeps every node a tree ever held until the tree goes: a fresh copy now and
@@ -493,12 +526,16 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
       constexpr int kRunsPerTree = 256;
       int tree_runs = 0;
       while (!stop) {
-        if (options.cancel && options.cancel->load()) return;
+        if (cancelled()) return;
+        if (part == Part::Extra && options.poll && options.poll()) {
+          polled_cancel = true;
+          return;
+        }
         // `take` indices at a time: each controller's runs on them are stepped together,
         // their plants in vector lanes (simulation_lanes.h), with the bits of each run alone.
-        const size_t k0 = next.fetch_add(take);
+        const size_t k0 = next.fetch_add(per_take);
         if (k0 >= todo.size()) return;
-        const size_t count = std::min(todo.size() - k0, take);
+        const size_t count = std::min(todo.size() - k0, per_take);
         try {
           std::vector<StudyRun> runs;
           std::vector<Scenario> scenarios;
@@ -521,7 +558,9 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
           std::vector<std::vector<std::pair<std::string, double>>> times(count);
           std::vector<long> diverged(count, 0);
           for (const std::string& name : study.controllers) {
-            if (run_controllers.is_extra(name)) {
+            const bool extra = run_controllers.is_extra(name);
+            if ((part == Part::Builtin && extra) || (part == Part::Extra && !extra)) continue;
+            if (extra) {
               // A controller given to the study may be one object serving run after run (a
               // Python one is, reset at each run's start): its runs one after another, never
               // interleaved in lanes.
@@ -562,10 +601,11 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
           for (size_t b = 0; b < count; ++b) {
             appender.write(rows[b]);
             csv_text += rows[b];
-            ++outcome.indices_run;
             outcome.rows_written += static_cast<long>(times[b].size());
             outcome.rows_diverged += diverged[b];
             for (const auto& [name, t] : times[b]) simulated_s[name] += t;
+            if (--parts_left[k0 + b] > 0) continue;
+            ++outcome.indices_run;
             if (options.progress)
               options.progress(
                   {outcome.indices_run, static_cast<long>(todo.size()), seconds_since(t0)});
@@ -577,9 +617,27 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
         }
       }
     };
-    run_workers(jobs, [&](int) { worker(); });
+    std::atomic<size_t> next{0}, next_extra{0};
+    if (!split) {
+      run_workers(jobs, [&](int) { worker(Part::All, next, take); });
+    } else {
+      // Worker 0 is this thread: the extra controllers, then polling while the others run.
+      std::atomic<int> running{jobs};
+      run_workers(jobs + 1, [&](int w) {
+        if (w > 0) {
+          worker(Part::Builtin, next, take);
+          --running;
+          return;
+        }
+        if (has_extra) worker(Part::Extra, next_extra, 1);
+        while (running > 0) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(50));
+          if (!polled_cancel && options.poll()) polled_cancel = true;
+        }
+      });
+    }
     if (error) std::rethrow_exception(error);
-    if (options.cancel && options.cancel->load())
+    if (cancelled())
       throw StudyCancelled(
           fmt::format("study cancelled: {} of {} run indices done; continue with "
                       "--resume in {}",
@@ -612,6 +670,13 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
       {"runs_per_s", outcome.indices_run / std::max(outcome.wall_time_s, 1e-9)}};
   write_file_atomic(out / "timing.json", timing.dump(2) + "\n");
   return outcome;
+}
+
+bool study_replaces_folder(const fs::path& out, bool resume) {
+  std::error_code ec;
+  return !resume &&
+         fs::is_regular_file(fs::symlink_status(out / "runs.csv", ec)) &&
+         fs::is_regular_file(fs::symlink_status(out / "summary.json", ec));
 }
 
 long keep_study_logs(const Study& study, const fs::path& dir, int k, int jobs,
