@@ -14,6 +14,8 @@
 #include "uuvtrack/io/scenario_tree.h"
 #include "uuvtrack/paper/builtin.h"
 #include "study_command.h"
+#include "uuvtrack/study/study_runner.h"
+#include "uuvtrack/study/study_tuning.h"
 
 namespace uuvtrack::cli {
 
@@ -52,6 +54,42 @@ void TuneFlags::add_to(CLI::App& app) {
   app.add_option("--seed", seed, "Random seed of the global search (default 1)");
   app.add_flag("--per-dof", per_dof, "One parameter per gain and DOF (default: one per gain)");
   app.add_option("--horizon", horizon, "Replace the scenario's horizon (s), e.g. for quick tuning");
+  app.add_option("--bounds", bounds,
+                 "Tuning bounds in place of the registry's: SECTION.KEY=LO:HI[,...], e.g. "
+                 "bsmc.c2=0.1:200");
+  app.add_option("--jobs", jobs, "Threads simulating a study's draws at once (default 1)")
+      ->check(CLI::Range(1, kMaxJobs));
+  app.add_option("--study", study,
+                 "Tune on a study's draws instead and score the gains on held-out draws "
+                 "(docs/controllers.md, \"Tuning out of sample\")");
+  train_option = app.add_option("--train", train,
+                                "With --study: tune on the study's runs 0 .. N-1 (default 10)");
+  test_option = app.add_option(
+      "--test", test, "With --study: score on the held-out runs N .. N+M-1 (default 20)");
+  aggregate_option = app.add_option(
+      "--aggregate", aggregate,
+      "With --study: the training draws' objectives make one as their mean (default), p90 or "
+      "max");
+}
+
+void TuneFlags::check_study_flags() const {
+  if (!study.empty()) return;
+  for (const CLI::Option* o : {train_option, test_option, aggregate_option})
+    if (o && o->count() > 0)
+      throw InputError(fmt::format(
+          "{} {}: only with --study STUDY.yaml (a scenario is one draw: nothing is held out)",
+          o->get_name(), o->as<std::string>()));
+}
+
+Study TuneFlags::load_study() const {
+  StudyOverrides overrides;
+  if (!horizon.empty()) overrides.assignments.push_back("simulation.horizon=" + horizon);
+  try {
+    return load_study_file(study, overrides);
+  } catch (const InputError& e) {
+    if (horizon.empty()) throw;
+    throw InputError(fmt::format("--horizon {}: {}", horizon, e.what()));
+  }
 }
 
 TuneOptions TuneFlags::options(DofSet dofs) const {
@@ -82,9 +120,34 @@ TuneOptions TuneFlags::options(DofSet dofs) const {
       const double w = parse_number("--penalty", part.substr(eq + 1), "a weight >= 0");
       (key == "effort" ? o.objective.effort_weight : o.objective.chattering_weight) = w;
     }
+  if (!bounds.empty())
+    for (const std::string& part : split(bounds, ',')) {
+      const size_t eq = part.find('='), dot = part.find('.'), colon = part.find(':', eq);
+      if (eq == std::string::npos || dot == std::string::npos || dot > eq ||
+          colon == std::string::npos)
+        throw InputError(fmt::format("--bounds '{}': expected SECTION.KEY=LO:HI", part));
+      TuneBound b;
+      b.section = part.substr(0, dot);
+      b.key = part.substr(dot + 1, eq - dot - 1);
+      b.text = part;
+      const auto number = [&](const std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(v))
+          throw InputError(fmt::format("--bounds '{}': '{}': expected a finite number", part, text));
+        return v;
+      };
+      b.lower = number(part.substr(eq + 1, colon - eq - 1));
+      b.upper = number(part.substr(colon + 1));
+      if (!(b.lower < b.upper))
+        throw InputError(fmt::format("--bounds '{}': expected LO < HI", part));
+      o.bounds.push_back(b);
+    }
+  o.aggregate = parse_aggregate(aggregate);
   o.budget = budget;
   o.seed = seed;
   o.per_dof = per_dof;
+  o.jobs = jobs;
   return o;
 }
 
@@ -115,7 +178,86 @@ RunResult write_tune_outputs(const std::filesystem::path& dir, const Scenario& s
   return best_run;
 }
 
+void print_bound_hits(const TuneResult& r) {
+  for (const BoundHit& h : bound_hits(r))
+    fmt::print(stderr, "uuvtrack {}: warning: {}\n", r.controller, bound_hit_text(h));
+}
+
+int TuneCommand::run_study() const {
+  if (!scenario.empty())
+    throw InputError(fmt::format(
+        "--study {}: give either a scenario file ({}) or --study, not both", flags.study.string(),
+        scenario.string()));
+  if (flags.match_paper != 0)
+    throw InputError(fmt::format(
+        "--match-paper {}: calibrates on one scenario, not with --study", flags.match_paper));
+  const Study study = flags.load_study();
+  check_held_out_split(study, flags.train, flags.test);
+  const TuneOptions options = flags.options(study.dofs);
+  const Scenario base = study_run_scenario(study, study_run(study, 0));
+  const ControllerConfig* config = base.find_controller(controller);
+  if (!config) {
+    std::string known;
+    for (const std::string& k : study.controllers) known += (known.empty() ? "" : ", ") + k;
+    throw InputError(fmt::format(
+        "--controller '{}': no such controller in {}: expected one of: {}", controller,
+        study.file, known));
+  }
+  check_bounds_match(options.bounds, {config->type});
+  StagedFolder staging(out, "--out");
+  set_staging(staging.path());
+  fmt::print("{}: tuning '{}' on runs 0-{} ({} evaluations of {} simulations), scoring on runs "
+             "{}-{}...\n",
+             study.file, controller, flags.train - 1, options.budget, flags.train, flags.train,
+             flags.train + flags.test - 1);
+  std::fflush(stdout);
+  const HeldOutTuning h = tune_held_out(study, controller, options, flags.train, flags.test);
+  write_file_atomic(staging.path() / kOutputMarker,
+                    "A uuvtrack tune folder (docs/controllers.md).\n");
+  write_file_atomic(staging.path() / "tuned.yaml", tuned_gains_yaml(h.result, study.dofs));
+  write_file_atomic(staging.path() / "history.csv", tune_history_csv(h.result));
+  write_file_atomic(staging.path() / "held-out.csv", held_out_csv(h));
+  write_file_atomic(staging.path() / "report.md", held_out_report_markdown(study, h));
+  {
+    const CommitLock lock;
+    staging.commit();
+  }
+  const TuneResult& r = h.result;
+  fmt::print("  objective: {} (lower is better); {:.1f} s\n", held_out_objective_label(options),
+             h.seconds);
+  fmt::print("  training draws (in sample), runs 0-{}: default {:.6g} -> tuned {:.6g} ({})\n",
+             flags.train - 1, r.start_objective, r.best_objective,
+             percent_change(r.start_objective, r.best_objective));
+  fmt::print(
+      "  held-out draws, runs {}-{}:  default {:.6g} -> tuned {:.6g} ({}); diverged {} -> {} of "
+      "{}\n",
+      flags.train, flags.train + flags.test - 1, h.test_default.aggregate,
+      h.test_tuned.aggregate, percent_change(h.test_default.aggregate, h.test_tuned.aggregate),
+      h.test_default.diverged_count(), h.test_tuned.diverged_count(), flags.test);
+  fmt::print("  -> {}/tuned.yaml, history.csv, held-out.csv, report.md\n", out.string());
+  print_bound_hits(r);
+  if (r.best_diverged || h.test_default.diverged_count() > 0 ||
+      h.test_tuned.diverged_count() > 0) {
+    fmt::print(stderr,
+               "uuvtrack tune: runs diverged: {} of the best evaluation's {} training draws, {} "
+               "(default gains) and {} (tuned) of the {} held-out draws\n",
+               [&] {
+                 for (const TuneEvaluation& e : r.history)
+                   if (e.objective == r.best_objective) return e.diverged_draws;
+                 return 0;
+               }(),
+               flags.train, h.test_default.diverged_count(), h.test_tuned.diverged_count(),
+               flags.test);
+    return 3;  // as a run that diverges
+  }
+  return 0;
+}
+
 int TuneCommand::run() const {
+  flags.check_study_flags();
+  if (!flags.study.empty()) return run_study();
+  if (scenario.empty())
+    throw InputError("tune: expected a scenario file or --study STUDY.yaml");
   const Scenario s = flags.load(scenario);
   TuneOptions options = flags.options(s.dofs());
   if (!s.find_controller(controller)) {
@@ -125,6 +267,7 @@ int TuneCommand::run() const {
     throw InputError(fmt::format("--controller '{}': no such controller in {}: expected one of: {}",
                                  controller, s.file, known));
   }
+  check_bounds_match(options.bounds, {s.find_controller(controller)->type});
   if (flags.match_paper != 0) {
     const TuneObjective target =
         paper_table_objective(flags.match_paper, s.find_controller(controller)->type);
@@ -154,6 +297,7 @@ int TuneCommand::run() const {
              objective_label(options.objective, start_diverged), r.start_objective,
              objective_label(options.objective, r.best_diverged), r.best_objective);
   fmt::print("  -> {}/tuned.yaml, history.csv, report.md\n", out.string());
+  print_bound_hits(r);
   if (r.best_diverged) {
     fmt::print(stderr,
                "uuvtrack tune: the best evaluation diverged ({} of {} did): no gains were found "
@@ -170,7 +314,7 @@ std::unique_ptr<TuneCommand> add_tune_command(CLI::App& app) {
       "tune",
       "Tune one controller's gains (NLopt: GN_ISRES, then LN_BOBYQA) for a tracking objective; "
       "write tuned.yaml, history.csv, report.md");
-  c->app->add_option("scenario", c->scenario, "Scenario YAML file")->required();
+  c->app->add_option("scenario", c->scenario, "Scenario YAML file (or --study STUDY.yaml)");
   c->app->add_option("--controller", c->controller, "The controller to tune (its name)")
       ->required();
   c->app->add_option("--out", c->out, "Output folder (created if missing)")->required();

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "uuvtrack/simulation/scenario.h"
+#include "uuvtrack/study/study_file.h"
 #include "uuvtrack/study/tuner.h"
 
 namespace uuvtrack::cli {
@@ -23,8 +24,21 @@ struct TuneFlags {
   bool per_dof = false;
   std::string horizon;  ///< non-empty: replaces the scenario's horizon, s (checked as it is)
   int match_paper = 0;  ///< 1-3: calibrate to the paper's Table N (tune only)
+  std::string bounds;   ///< "SECTION.KEY=LO:HI,..."; empty: the registry's
+  int jobs = 1;         ///< threads simulating the draws of an evaluation
+  // Out of sample (--study): tuned on the first `train` draws, scored on the next `test`.
+  std::filesystem::path study;
+  long train = 10, test = 20;
+  std::string aggregate = "mean";
+  CLI::Option* train_option = nullptr;
+  CLI::Option* test_option = nullptr;
+  CLI::Option* aggregate_option = nullptr;
 
   void add_to(CLI::App& app);
+  /// InputError when --train, --test or --aggregate is given without --study.
+  void check_study_flags() const;
+  /// The study file with --horizon applied as `--set simulation.horizon=T`.
+  Study load_study() const;
   /// The options for a scenario with this DOF set; InputError naming the flag otherwise.
   TuneOptions options(DofSet dofs) const;
   /// The scenario file, or the paper's condition N (1-3) when `file` is empty, loaded with the
@@ -41,7 +55,12 @@ struct TuneCommand {
   TuneFlags flags;
 
   int run() const;
+  /// `tune --study`: tuned on the training draws, scored on the held-out ones.
+  int run_study() const;
 };
+
+/// Prints each gain that ended at a bound, on stderr ("warning: ... widen `bounds`?").
+void print_bound_hits(const TuneResult& result);
 
 /// Adds the subcommand to `app`. The command object holds the parsed options (keep it alive).
 std::unique_ptr<TuneCommand> add_tune_command(CLI::App& app);

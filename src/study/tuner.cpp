@@ -3,11 +3,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <mutex>
 #include <nlopt.hpp>
 #include <stdexcept>
+#include <thread>
 
 #include "uuvtrack/control/controller_registry.h"
 #include "uuvtrack/core/input_error.h"
@@ -35,6 +39,47 @@ TuneObjective::Metric parse_metric(const std::string& text) {
   if (upper == "ITAE") return TuneObjective::Metric::kITAE;
   if (upper == "ISE") return TuneObjective::Metric::kISE;
   throw InputError(fmt::format("--objective '{}': expected one of: IAE, ITAE, ISE", text));
+}
+
+const char* aggregate_name(TuneAggregate aggregate) {
+  switch (aggregate) {
+    case TuneAggregate::kMean:
+      return "mean";
+    case TuneAggregate::kP90:
+      return "p90";
+    case TuneAggregate::kMax:
+      return "max";
+  }
+  return "";
+}
+
+TuneAggregate parse_aggregate(const std::string& text) {
+  if (text == "mean") return TuneAggregate::kMean;
+  if (text == "p90") return TuneAggregate::kP90;
+  if (text == "max") return TuneAggregate::kMax;
+  throw InputError(fmt::format("--aggregate '{}': expected one of: mean, p90, max", text));
+}
+
+double aggregate_of(std::vector<double> values, TuneAggregate aggregate) {
+  if (values.empty()) throw std::invalid_argument("aggregate_of: no values");
+  std::sort(values.begin(), values.end());
+  switch (aggregate) {
+    case TuneAggregate::kMean: {
+      double sum = 0;
+      for (double v : values) sum += v;
+      return sum / static_cast<double>(values.size());
+    }
+    case TuneAggregate::kP90: {
+      const double rank = 0.9 * static_cast<double>(values.size() - 1);
+      const size_t below = static_cast<size_t>(std::floor(rank));
+      const size_t above = std::min(below + 1, values.size() - 1);
+      const double share = rank - static_cast<double>(below);
+      return values[below] + share * (values[above] - values[below]);
+    }
+    case TuneAggregate::kMax:
+      return values.back();
+  }
+  return 0;
 }
 
 double objective_of(const RunResult& run, const TuneObjective& o, double horizon_s) {
@@ -136,6 +181,54 @@ ControllerConfig with_parameters(const ControllerConfig& config,
   return c;
 }
 
+
+void apply_bounds(std::vector<TuneParameter>& parameters, const std::vector<TuneBound>& bounds,
+                  const std::string& type) {
+  const ControllerType* t = find_controller_type(type);
+  for (const TuneBound& b : bounds) {
+    const GainSpec* spec = nullptr;
+    for (const GainSectionSpec& section : t->sections)
+      for (const GainSpec& g : section.gains)
+        if (section.name == b.section && g.key == b.key) spec = &g;
+    if (!spec) continue;  // another type's gain (compare tunes several)
+    if (spec->is_integer())
+      throw InputError(fmt::format("--bounds '{}': {}.{} is an integer gain, fixed when tuning",
+                                   b.text, b.section, b.key));
+    if (!(std::isfinite(b.lower) && std::isfinite(b.upper) && b.lower < b.upper &&
+          spec->allows(b.lower) && spec->allows(b.upper)))
+      throw InputError(fmt::format(
+          "--bounds '{}': expected finite LO < HI, each {} (the rule of {}.{})", b.text,
+          spec->expected_text(), b.section, b.key));
+    for (TuneParameter& p : parameters) {
+      if (p.section != b.section || p.key != b.key) continue;
+      p.lower = b.lower;
+      p.upper = b.upper;
+      p.log_scale = b.lower > 0;
+      p.start = std::clamp(p.start, p.lower, p.upper);
+    }
+  }
+}
+
+void check_bounds_match(const std::vector<TuneBound>& bounds,
+                        const std::vector<std::string>& types) {
+  std::vector<std::string> known;  // SECTION.KEY of every gain to tune, once each
+  for (const std::string& type : types)
+    for (const GainSectionSpec& section : find_controller_type(type)->sections)
+      for (const GainSpec& g : section.gains) {
+        const std::string name = section.name + "." + g.key;
+        if (!g.is_integer() && std::find(known.begin(), known.end(), name) == known.end())
+          known.push_back(name);
+      }
+  for (const TuneBound& b : bounds)
+    if (std::find(known.begin(), known.end(), b.section + "." + b.key) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw InputError(fmt::format(
+          "--bounds '{}': {}.{} is no gain to tune here: expected one of: {}", b.text, b.section,
+          b.key, list));
+    }
+}
+
 namespace {
 
 /// The unit cube [0, 1]^n <-> the gains: log scale for positive bounds, linear otherwise.
@@ -149,14 +242,99 @@ double to_unit(const TuneParameter& p, double g) {
                      : (g - p.lower) / (p.upper - p.lower);
 }
 
+/// Calls work(0 .. tasks - 1) on up to `jobs` threads; the first exception thrown is rethrown
+/// once every thread has stopped.
+void for_each_task(size_t tasks, int jobs, const std::function<void(size_t)>& work) {
+  const size_t threads = std::min<size_t>(static_cast<size_t>(std::max(jobs, 1)), tasks);
+  if (threads <= 1) {
+    for (size_t i = 0; i < tasks; ++i) work(i);
+    return;
+  }
+  std::atomic<size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  std::vector<std::thread> pool;
+  for (size_t t = 0; t < threads; ++t)
+    pool.emplace_back([&] {
+      try {
+        for (size_t i = next.fetch_add(1); i < tasks; i = next.fetch_add(1)) work(i);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = tasks;  // the others stop at their next task
+      }
+    });
+  for (std::thread& th : pool) th.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+/// A draw as the search runs it: metrics only, its inputs shared across evaluations.
+struct PreparedDraw {
+  Scenario scenario;
+  std::uint64_t run_index = 0;
+  SharedInputs shared;
+  const ControllerConfig* config = nullptr;  // in `scenario`
+};
+
+/// Sharing costs about 200 bytes per plant step and draw (shared_inputs.h); above this total
+/// the draws compute their inputs themselves (slower, the same bits).
+constexpr double kMaxSharedBytes = 1024.0 * 1024 * 1024;
+
+std::vector<PreparedDraw> prepare(const std::vector<TuneDraw>& draws,
+                                  const std::string& controller) {
+  std::vector<PreparedDraw> out(draws.size());
+  double steps = 0;
+  for (const TuneDraw& d : draws)
+    steps += d.scenario.simulation.horizon_s / d.scenario.simulation.plant_step_s;
+  const bool share = 200.0 * steps <= kMaxSharedBytes;
+  for (size_t k = 0; k < draws.size(); ++k) {
+    out[k].scenario = draws[k].scenario;
+    out[k].scenario.simulation.log_decimation = std::numeric_limits<int>::max();
+    out[k].run_index = draws[k].run_index;
+    if (share) out[k].shared = make_shared_inputs(out[k].scenario);
+  }
+  for (PreparedDraw& d : out) {
+    d.config = d.scenario.find_controller(controller);
+    if (!d.config) {
+      std::string known;
+      for (const ControllerConfig& c : d.scenario.controllers)
+        known += fmt::format("{}{}", known.empty() ? "" : ", ", c.name);
+      throw InputError(fmt::format(
+          "--controller '{}': no such controller in {}: expected one of: {}", controller,
+          d.scenario.file, known));
+    }
+  }
+  return out;
+}
+
+/// Every draw's objective for the parameters' `values` (empty: each draw's own config).
+DrawScores score(const std::vector<PreparedDraw>& draws,
+                 const std::vector<TuneParameter>& parameters, const std::vector<double>& values,
+                 const TuneOptions& options) {
+  DrawScores s;
+  s.objectives.resize(draws.size());
+  s.diverged.resize(draws.size());
+  s.runs.resize(draws.size());
+  for_each_task(draws.size(), options.jobs, [&](size_t k) {
+    const PreparedDraw& d = draws[k];
+    const ControllerConfig c =
+        values.empty() ? *d.config
+                       : with_parameters(*d.config, parameters, values, d.scenario.dofs());
+    s.runs[k] = simulate(d.scenario, c, d.run_index, d.shared);
+    s.objectives[k] = objective_of(s.runs[k], options.objective, d.scenario.simulation.horizon_s);
+  });
+  for (size_t k = 0; k < draws.size(); ++k)
+    s.diverged[k] = s.runs[k].status == RunStatus::Diverged ||
+                    !(s.objectives[k] < 2.0 * kDivergedPenalty);
+  s.aggregate = aggregate_of(s.objectives, options.aggregate);
+  return s;
+}
+
 struct Search {
-  const Scenario* scenario = nullptr;  // metrics only: the objective needs no log
-  SharedInputs shared;                 // its reference and disturbance, once for all
-  std::function<bool()> cancelled;
+  const std::vector<PreparedDraw>* draws = nullptr;
+  const TuneOptions* options = nullptr;
   bool stopped = false;
-  const ControllerConfig* start = nullptr;
   const std::vector<TuneParameter>* parameters = nullptr;
-  TuneObjective objective;
   int budget = 0;
   std::string stage;
   std::vector<TuneEvaluation>* history = nullptr;
@@ -166,14 +344,14 @@ struct Search {
   double evaluate(const std::vector<double>& u) {
     std::vector<double> values(u.size());
     for (size_t k = 0; k < u.size(); ++k) values[k] = to_gain((*parameters)[k], u[k]);
-    const ControllerConfig c = with_parameters(*start, *parameters, values, scenario->dofs());
-    const RunResult run = simulate(*scenario, c, 0, shared);
+    const DrawScores s = score(*draws, *parameters, values, *options);
     TuneEvaluation e;
     e.index = static_cast<int>(history->size());
     e.stage = stage;
     e.values = values;
-    e.objective = objective_of(run, objective, scenario->simulation.horizon_s);
-    e.diverged = run.status == RunStatus::Diverged;
+    e.objective = s.aggregate;
+    e.diverged_draws = s.diverged_count();
+    e.diverged = e.diverged_draws > 0;
     history->push_back(e);
     if (e.objective < best) {
       best = e.objective;
@@ -187,7 +365,7 @@ double nlopt_objective(unsigned n, const double* x, double* grad, void* data) {
   (void)grad;  // derivative-free methods only
   auto* search = static_cast<Search*>(data);
   if (static_cast<int>(search->history->size()) >= search->budget) throw nlopt::forced_stop();
-  if (search->cancelled && search->cancelled()) {
+  if (search->options->cancelled && search->options->cancelled()) {
     search->stopped = true;
     throw nlopt::forced_stop();
   }
@@ -217,18 +395,7 @@ void run_stage(nlopt::algorithm algorithm, Search& search, std::vector<double> x
   }
 }
 
-}  // namespace
-
-TuneResult tune(const Scenario& scenario, const std::string& controller,
-                const TuneOptions& options) {
-  const ControllerConfig* config = scenario.find_controller(controller);
-  if (!config) {
-    std::string known;
-    for (const ControllerConfig& c : scenario.controllers)
-      known += fmt::format("{}{}", known.empty() ? "" : ", ", c.name);
-    throw InputError(fmt::format("--controller '{}': no such controller in {}: expected one of: {}",
-                                 controller, scenario.file, known));
-  }
+void check_options(const Scenario& scenario, const TuneOptions& options) {
   if (options.budget < 2)
     throw std::invalid_argument("the tuning budget must be at least 2 simulations");
   const TuneObjective& o = options.objective;
@@ -240,14 +407,49 @@ TuneResult tune(const Scenario& scenario, const std::string& controller,
     if (!(std::isfinite(o.weights[i]) && o.weights[i] >= 0))
       throw InputError(fmt::format("weight of {} {}: expected a finite number >= 0",
                                    kPoseNames[static_cast<size_t>(i)], o.weights[i]));
+}
+
+}  // namespace
+
+int DrawScores::diverged_count() const {
+  return static_cast<int>(std::count(diverged.begin(), diverged.end(), true));
+}
+
+DrawScores score_draws(const std::vector<TuneDraw>& draws, const std::string& controller,
+                       const std::vector<TuneParameter>& parameters,
+                       const std::vector<double>& values, const TuneOptions& options) {
+  if (draws.empty()) throw std::invalid_argument("score_draws: no draws");
+  return score(prepare(draws, controller), parameters, values, options);
+}
+
+TuneResult tune(const Scenario& scenario, const std::string& controller,
+                const TuneOptions& options) {
+  return tune_draws({TuneDraw{scenario, 0}}, controller, options);
+}
+
+TuneResult tune_draws(const std::vector<TuneDraw>& draw_list, const std::string& controller,
+                      const TuneOptions& options) {
+  if (draw_list.empty()) throw std::invalid_argument("tune_draws: no draws");
+  const Scenario& first = draw_list.front().scenario;
+  const ControllerConfig* config = first.find_controller(controller);
+  if (!config) {
+    std::string known;
+    for (const ControllerConfig& c : first.controllers)
+      known += fmt::format("{}{}", known.empty() ? "" : ", ", c.name);
+    throw InputError(fmt::format("--controller '{}': no such controller in {}: expected one of: {}",
+                                 controller, first.file, known));
+  }
+  check_options(first, options);
   TuneResult r;
   r.controller = controller;
   r.options = options;
   r.start = *config;
-  r.parameters = tune_parameters(*config, scenario.dofs(), options.per_dof);
+  r.draws = draw_list.size();
+  r.parameters = tune_parameters(*config, first.dofs(), options.per_dof);
   if (r.parameters.empty())
     throw InputError(
         fmt::format("--controller '{}': type {} has no gain to tune", controller, config->type));
+  apply_bounds(r.parameters, options.bounds, config->type);
   const ControllerType* type = find_controller_type(config->type);
   for (const GainSectionSpec& section : type->sections)
     for (const GainSpec& spec : section.gains)
@@ -258,21 +460,17 @@ TuneResult tune(const Scenario& scenario, const std::string& controller,
   r.global_method = "GN_ISRES";
   r.local_method = n >= 2 ? "LN_BOBYQA" : "LN_SBPLX";
 
-  Scenario metrics_only = scenario;
-  metrics_only.simulation.log_decimation = std::numeric_limits<int>::max();
+  const std::vector<PreparedDraw> draws = prepare(draw_list, controller);
   Search search;
-  search.scenario = &metrics_only;
-  search.shared = make_shared_inputs(metrics_only);
-  search.cancelled = options.cancelled;
-  search.start = config;
+  search.draws = &draws;
+  search.options = &options;
   search.parameters = &r.parameters;
-  search.objective = options.objective;
   search.budget = options.budget;
   search.history = &r.history;
-  // Evaluation 0: the scenario's own gains, as written (not their projection on the search
+  // Evaluation 0: each draw's own gains, as written (not their projection on the search
   // space), so that "best <= start" compares with what the user had.
-  const RunResult start_run = simulate(metrics_only, *config, 0, search.shared);
-  r.start_objective = objective_of(start_run, options.objective, scenario.simulation.horizon_s);
+  const DrawScores start = score(draws, r.parameters, {}, options);
+  r.start_objective = start.aggregate;
   std::vector<double> u0(n);
   for (size_t k = 0; k < n; ++k) u0[k] = to_unit(r.parameters[k], r.parameters[k].start);
   {
@@ -281,7 +479,8 @@ TuneResult tune(const Scenario& scenario, const std::string& controller,
     e.stage = "start";
     for (const TuneParameter& p : r.parameters) e.values.push_back(p.start);
     e.objective = r.start_objective;
-    e.diverged = start_run.status == RunStatus::Diverged;
+    e.diverged_draws = start.diverged_count();
+    e.diverged = e.diverged_draws > 0;
     r.history.push_back(e);
   }
   search.best = std::numeric_limits<double>::infinity();
@@ -300,13 +499,15 @@ TuneResult tune(const Scenario& scenario, const std::string& controller,
                                     controller, r.history.size(), options.budget));
 
   if (search.best < r.start_objective) {
-    std::vector<double> values(n);
-    for (size_t k = 0; k < n; ++k) values[k] = to_gain(r.parameters[k], search.best_u[k]);
-    r.best = with_parameters(*config, r.parameters, values, scenario.dofs());
+    r.best_values.resize(n);
+    for (size_t k = 0; k < n; ++k) r.best_values[k] = to_gain(r.parameters[k], search.best_u[k]);
+    r.best = with_parameters(*config, r.parameters, r.best_values, first.dofs());
     r.best_objective = search.best;
+    r.improved = true;
   } else {
     r.best = *config;  // nothing better found: keep the scenario's gains
     r.best_objective = r.start_objective;
+    r.best_values = r.history.front().values;
   }
   // The best evaluation (the first of the lowest objective) diverged, or its metrics were not
   // finite (objective_of scores those 2 x the penalty).
@@ -317,11 +518,35 @@ TuneResult tune(const Scenario& scenario, const std::string& controller,
   return r;
 }
 
+std::vector<BoundHit> bound_hits(const TuneResult& r) {
+  std::vector<BoundHit> out;
+  if (!r.improved) return out;  // the start's gains, not the search's
+  for (size_t k = 0; k < r.parameters.size(); ++k) {
+    const TuneParameter& p = r.parameters[k];
+    const double u = to_unit(p, r.best_values[k]);
+    if (u <= 0.01) out.push_back({p.name(), false, r.best_values[k], p.lower});
+    if (u >= 0.99) out.push_back({p.name(), true, r.best_values[k], p.upper});
+  }
+  return out;
+}
+
+std::string bound_hit_text(const BoundHit& h) {
+  const std::string gain = h.parameter.substr(0, h.parameter.find('['));
+  return fmt::format("{} = {:.6g} is at its {} bound {:.6g}: widen `bounds`? (--bounds {}=LO:HI)",
+                     h.parameter, h.value, h.upper ? "upper" : "lower", h.bound, gain);
+}
+
 std::string objective_label(const TuneObjective& o, bool diverged) {
   if (diverged) return "divergence penalty";
   if (o.match_targets) return "distance to the paper's table";
-  const std::string metric = metric_name(o.metric);
-  return o.effort_weight > 0 || o.chattering_weight > 0 ? metric + " + penalty" : metric;
+  std::string label = metric_name(o.metric);
+  bool weighted = false;
+  for (int i = 0; i < kMaxDofs; ++i)
+    weighted = weighted || (o.weights[i] != 0 && o.weights[i] != 1);
+  if (weighted) label = "weighted " + label;
+  if (o.effort_weight > 0) label += fmt::format(" + {:g} x effort", o.effort_weight);
+  if (o.chattering_weight > 0) label += fmt::format(" + {:g} x chattering", o.chattering_weight);
+  return label;
 }
 
 namespace {
@@ -355,10 +580,37 @@ std::string config_yaml(const ControllerConfig& c, DofSet dofs, const std::strin
 
 }  // namespace
 
+std::string gains_table_markdown(const TuneResult& r, DofSet dofs) {
+  const std::vector<BoundHit> hits = bound_hits(r);
+  std::string out =
+      "| gain | unit | lower | upper | start | tuned | at a bound |\n|---|---|---|---|---|---|---|\n";
+  for (const TuneParameter& p : r.parameters) {
+    const Vec6& v = r.best.gains.at(p.section, p.key);
+    std::string flag = "-";
+    for (const BoundHit& h : hits)
+      if (h.parameter == p.name()) flag = h.upper ? "**upper**" : "**lower**";
+    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.name(), p.unit,
+                       number_text(p.lower), number_text(p.upper), number_text(p.start),
+                       number_text(v[p.dof >= 0 ? p.dof : dofs[0]]), flag);
+  }
+  for (const BoundHit& h : hits) out += fmt::format("\n**{}**\n", bound_hit_text(h));
+  return out;
+}
+
 size_t diverged_evaluations(const TuneResult& r) {
   return static_cast<size_t>(std::count_if(r.history.begin(), r.history.end(),
                                            [](const TuneEvaluation& e) { return e.diverged; }));
 }
+
+namespace {
+
+std::string bound_comments(const TuneResult& r) {
+  std::string out;
+  for (const BoundHit& h : bound_hits(r)) out += "# " + bound_hit_text(h) + "\n";
+  return out;
+}
+
+}  // namespace
 
 std::string tuned_gains_yaml(const TuneResult& r, DofSet dofs) {
   if (r.best_diverged)
@@ -373,10 +625,10 @@ std::string tuned_gains_yaml(const TuneResult& r, DofSet dofs) {
   return fmt::format(
       "# uuvtrack tune: the best gains found for '{}' ({} {}, budget {}, seed {}); objective "
       "{} -> {}\n# Replaces the scenario's controllers map (a model section, if "
-      "any, is not repeated).\ncontrollers:\n{}",
+      "any, is not repeated).\n{}controllers:\n{}",
       r.controller, r.global_method, r.local_method, r.options.budget, r.options.seed,
       number_text(r.start_objective), number_text(r.best_objective),
-      config_yaml(r.best, dofs, "  "));
+      bound_comments(r), config_yaml(r.best, dofs, "  "));
 }
 
 std::string tune_history_csv(const TuneResult& r) {
@@ -429,13 +681,7 @@ std::string tune_report_markdown(const Scenario& s, const TuneResult& r, const R
                      r.start_objective > 0
                          ? 100 * (r.best_objective - r.start_objective) / r.start_objective
                          : 0.0);
-  out += "| gain | unit | lower | upper | start | tuned |\n|---|---|---|---|---|---|\n";
-  for (const TuneParameter& p : r.parameters) {
-    const Vec6& v = r.best.gains.at(p.section, p.key);
-    out += fmt::format("| {} | {} | {} | {} | {} | {} |\n", p.name(), p.unit, number_text(p.lower),
-                       number_text(p.upper), number_text(p.start),
-                       number_text(v[p.dof >= 0 ? p.dof : s.dofs()[0]]));
-  }
+  out += gains_table_markdown(r, s.dofs());
   for (const std::string& f : r.fixed) out += fmt::format("\nFixed: {}.", f);
   out += "\n\n## Metrics, scenario's gains -> tuned\n\n| metric |";
   for (int i : s.dofs()) out += fmt::format(" {} |", kPoseNames[static_cast<size_t>(i)]);
