@@ -10,6 +10,7 @@
 #include "uuvtrack/io/output_folder.h"
 #include "uuvtrack/io/results_writer.h"
 #include "uuvtrack/io/scenario_loader.h"
+#include "uuvtrack/study/study_tuning.h"
 
 namespace uuvtrack::cli {
 
@@ -145,19 +146,120 @@ std::string compare_one(const Scenario& s, const TuneFlags& flags, const std::fi
 
 }  // namespace
 
+int CompareCommand::run_study() const {
+  if (paper || !scenario.empty())
+    throw InputError(fmt::format("--study {}: give a scenario file, --paper or --study, one only",
+                                 flags.study.string()));
+  if (all_types)
+    throw InputError("--all-types: adds types to a scenario, not to a study (name them in its "
+                     "`controllers:`)");
+  const Study study = flags.load_study();
+  check_held_out_split(study, flags.train, flags.test);
+  const TuneOptions options = flags.options(study.dofs);
+  {
+    const Scenario base = study_run_scenario(study, study_run(study, 0));
+    std::vector<std::string> types;
+    for (const std::string& name : study.controllers)
+      types.push_back(base.find_controller(name)->type);
+    check_bounds_match(options.bounds, types);
+  }
+  StagedFolder staging(out, "--out");
+  set_staging(staging.path());
+  const std::filesystem::path& root = staging.path();
+  write_file_atomic(root / kOutputMarker, "A uuvtrack comparison folder (docs/controllers.md).\n");
+  std::vector<HeldOutTuning> tunings;
+  std::string snippet = "controllers:\n";
+  bool any_diverged = false;
+  for (const std::string& name : study.controllers) {
+    fmt::print("[{}] tuning {} on runs 0-{} ({} evaluations of {} simulations), scoring on runs "
+               "{}-{}...\n",
+               study.file, name, flags.train - 1, options.budget, flags.train, flags.train,
+               flags.train + flags.test - 1);
+    std::fflush(stdout);
+    HeldOutTuning h = tune_held_out(study, name, options, flags.train, flags.test);
+    const std::filesystem::path dir = root / "tune" / name;
+    std::filesystem::create_directories(dir);
+    write_file_atomic(dir / "tuned.yaml", tuned_gains_yaml(h.result, study.dofs));
+    write_file_atomic(dir / "history.csv", tune_history_csv(h.result));
+    write_file_atomic(dir / "held-out.csv", held_out_csv(h));
+    write_file_atomic(dir / "report.md", held_out_report_markdown(study, h));
+    const std::string one = tuned_gains_yaml(h.result, study.dofs);
+    snippet += one.substr(one.find("controllers:\n") + 13);
+    any_diverged = any_diverged || h.result.best_diverged || h.test_default.diverged_count() > 0 ||
+                   h.test_tuned.diverged_count() > 0;
+    print_bound_hits(h.result);
+    tunings.push_back(std::move(h));
+  }
+  write_file_atomic(root / "tuned.yaml", snippet);
+  const auto score = [](double v, int diverged) {
+    return diverged ? fmt::format("{:.4g} ({} diverged)", v, diverged) : fmt::format("{:.4g}", v);
+  };
+  std::string table =
+      "| controller | training: default | training: tuned | held out: default | held out: tuned "
+      "| held-out change | gains at a bound |\n|---|---:|---:|---:|---:|---:|---|\n";
+  for (const HeldOutTuning& h : tunings) {
+    const TuneResult& r = h.result;
+    int best_diverged = 0;
+    for (const TuneEvaluation& e : r.history)
+      if (e.objective == r.best_objective) {
+        best_diverged = e.diverged_draws;
+        break;
+      }
+    std::string bounds;
+    for (const BoundHit& b : bound_hits(r))
+      bounds += fmt::format("{}{} ({})", bounds.empty() ? "" : ", ", b.parameter,
+                            b.upper ? "upper" : "lower");
+    table += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", r.controller,
+                         score(r.start_objective, r.history.front().diverged_draws),
+                         score(r.best_objective, best_diverged),
+                         score(h.test_default.aggregate, h.test_default.diverged_count()),
+                         score(h.test_tuned.aggregate, h.test_tuned.diverged_count()),
+                         percent_change(h.test_default.aggregate, h.test_tuned.aggregate),
+                         bounds.empty() ? "-" : bounds);
+  }
+  double seconds = 0;
+  for (const HeldOutTuning& h : tunings) seconds += h.seconds;
+  const std::string md = fmt::format(
+      "# Fair comparison out of sample: every controller tuned on the same draws, scored on "
+      "others\n\n"
+      "Study `{}` (scenario `{}`, seed {}). Each controller was tuned on the study's runs 0-{} "
+      "({} training draws) with the same objective, budget ({} evaluations) and seed ({}), "
+      "then scored, with the scenario's gains (default) and with the tuned ones, on runs {}-{} "
+      "({} held-out draws) that no search saw. Score: the {} (lower is better; a diverged run "
+      "scores {} x (2 - t_diverged / T)). {:.1f} s in all.\n\n{}\n"
+      "Each controller's search, bounds and per-draw scores: `tune/NAME/report.md`; all tuned "
+      "gains: `tuned.yaml`.\n",
+      study.file, study.scenario_file.string(), study.seed, flags.train - 1, flags.train,
+      options.budget, options.seed, flags.train, flags.train + flags.test - 1, flags.test,
+      held_out_objective_label(options), kDivergedPenalty, seconds, table);
+  write_file_atomic(root / "comparison.md", md);
+  {
+    const CommitLock lock;
+    staging.commit();
+  }
+  fmt::print("\n{}\n-> {}\n", table, (out / "comparison.md").string());
+  return any_diverged ? 3 : 0;
+}
+
 int CompareCommand::run() const {
+  flags.check_study_flags();
+  if (!flags.study.empty()) return run_study();
   std::vector<Scenario> scenarios;
   if (paper) {
     if (!scenario.empty())
       throw InputError("--paper: give either a scenario file or --paper, not both");
     for (int n = 1; n <= 3; ++n) scenarios.push_back(flags.load({}, n));
   } else {
-    if (scenario.empty()) throw InputError("compare: expected a scenario file (or --paper)");
+    if (scenario.empty())
+      throw InputError("compare: expected a scenario file (or --paper, or --study STUDY.yaml)");
     scenarios.push_back(flags.load(scenario));
   }
   for (Scenario& s : scenarios) {
     if (all_types) add_all_types(s);
-    (void)flags.options(s.dofs());  // bad flags fail before anything runs
+    const TuneOptions options = flags.options(s.dofs());  // bad flags fail before anything runs
+    std::vector<std::string> types;
+    for (const ControllerConfig& c : s.controllers) types.push_back(c.type);
+    check_bounds_match(options.bounds, types);
   }
   // Everything goes into a staging folder beside --out, swapped in whole at the end.
   StagedFolder staging(out, "--out");

@@ -21,6 +21,9 @@ struct CompareCommand {
   TuneFlags flags;
 
   int run() const;
+  /// `compare --study`: every controller tuned on the same training draws, with the same
+  /// budget and seed, and scored on the same held-out draws.
+  int run_study() const;
 };
 
 std::unique_ptr<CompareCommand> add_compare_command(CLI::App& app);

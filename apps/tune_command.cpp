@@ -179,6 +179,7 @@ RunResult write_tune_outputs(const std::filesystem::path& dir, const Scenario& s
 }
 
 void print_bound_hits(const TuneResult& r) {
+  std::fflush(stdout);  // after what was printed before
   for (const BoundHit& h : bound_hits(r))
     fmt::print(stderr, "uuvtrack {}: warning: {}\n", r.controller, bound_hit_text(h));
 }

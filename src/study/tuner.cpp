@@ -130,13 +130,36 @@ std::string TuneParameter::name() const {
                  : fmt::format("{}.{}[{}]", section, key, kPoseNames[static_cast<size_t>(dof)]);
 }
 
+namespace {
+
+/// The user's bound of `spec` in `section`, checked, or nullptr.
+const TuneBound* user_bound(const std::vector<TuneBound>& bounds, const std::string& section,
+                            const GainSpec& spec) {
+  for (const TuneBound& b : bounds) {
+    if (b.section != section || b.key != spec.key) continue;
+    if (spec.is_integer())
+      throw InputError(fmt::format("--bounds '{}': {}.{} is an integer gain, fixed when tuning",
+                                   b.text, b.section, b.key));
+    if (!(std::isfinite(b.lower) && std::isfinite(b.upper) && b.lower < b.upper &&
+          spec.allows(b.lower) && spec.allows(b.upper)))
+      throw InputError(fmt::format(
+          "--bounds '{}': expected finite LO < HI, each {} (the rule of {}.{})", b.text,
+          spec.expected_text(), b.section, b.key));
+    return &b;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 std::vector<TuneParameter> tune_parameters(const ControllerConfig& config, DofSet dofs,
-                                           bool per_dof) {
+                                           bool per_dof, const std::vector<TuneBound>& bounds) {
   const ControllerType* type = find_controller_type(config.type);
   if (!type) throw std::invalid_argument("unknown controller type '" + config.type + "'");
   std::vector<TuneParameter> out;
   for (const GainSectionSpec& section : type->sections)
     for (const GainSpec& spec : section.gains) {
+      const TuneBound* bound = user_bound(bounds, section.name, spec);
       if (spec.is_integer()) continue;
       const Vec6 v = config.gains.contains(section.name, spec.key)
                          ? config.gains.at(section.name, spec.key)
@@ -144,9 +167,9 @@ std::vector<TuneParameter> tune_parameters(const ControllerConfig& config, DofSe
       TuneParameter p;
       p.section = section.name;
       p.key = spec.key;
-      p.lower = spec.lower;
-      p.upper = spec.upper;
-      p.log_scale = spec.lower > 0;
+      p.lower = bound ? bound->lower : spec.lower;
+      p.upper = bound ? bound->upper : spec.upper;
+      p.log_scale = p.lower > 0;
       p.unit = spec.unit;
       if (per_dof) {
         for (int i : dofs) {
@@ -181,33 +204,6 @@ ControllerConfig with_parameters(const ControllerConfig& config,
   return c;
 }
 
-
-void apply_bounds(std::vector<TuneParameter>& parameters, const std::vector<TuneBound>& bounds,
-                  const std::string& type) {
-  const ControllerType* t = find_controller_type(type);
-  for (const TuneBound& b : bounds) {
-    const GainSpec* spec = nullptr;
-    for (const GainSectionSpec& section : t->sections)
-      for (const GainSpec& g : section.gains)
-        if (section.name == b.section && g.key == b.key) spec = &g;
-    if (!spec) continue;  // another type's gain (compare tunes several)
-    if (spec->is_integer())
-      throw InputError(fmt::format("--bounds '{}': {}.{} is an integer gain, fixed when tuning",
-                                   b.text, b.section, b.key));
-    if (!(std::isfinite(b.lower) && std::isfinite(b.upper) && b.lower < b.upper &&
-          spec->allows(b.lower) && spec->allows(b.upper)))
-      throw InputError(fmt::format(
-          "--bounds '{}': expected finite LO < HI, each {} (the rule of {}.{})", b.text,
-          spec->expected_text(), b.section, b.key));
-    for (TuneParameter& p : parameters) {
-      if (p.section != b.section || p.key != b.key) continue;
-      p.lower = b.lower;
-      p.upper = b.upper;
-      p.log_scale = b.lower > 0;
-      p.start = std::clamp(p.start, p.lower, p.upper);
-    }
-  }
-}
 
 void check_bounds_match(const std::vector<TuneBound>& bounds,
                         const std::vector<std::string>& types) {
@@ -445,11 +441,10 @@ TuneResult tune_draws(const std::vector<TuneDraw>& draw_list, const std::string&
   r.options = options;
   r.start = *config;
   r.draws = draw_list.size();
-  r.parameters = tune_parameters(*config, first.dofs(), options.per_dof);
+  r.parameters = tune_parameters(*config, first.dofs(), options.per_dof, options.bounds);
   if (r.parameters.empty())
     throw InputError(
         fmt::format("--controller '{}': type {} has no gain to tune", controller, config->type));
-  apply_bounds(r.parameters, options.bounds, config->type);
   const ControllerType* type = find_controller_type(config->type);
   for (const GainSectionSpec& section : type->sections)
     for (const GainSpec& spec : section.gains)
@@ -532,6 +527,9 @@ std::vector<BoundHit> bound_hits(const TuneResult& r) {
 
 std::string bound_hit_text(const BoundHit& h) {
   const std::string gain = h.parameter.substr(0, h.parameter.find('['));
+  if (!h.upper && h.bound == 0)  // every gain's rule is >= 0 or > 0: 0 cannot be widened
+    return fmt::format("{} = {:.6g} is at its lower bound 0, the least its rule allows",
+                       h.parameter, h.value);
   return fmt::format("{} = {:.6g} is at its {} bound {:.6g}: widen `bounds`? (--bounds {}=LO:HI)",
                      h.parameter, h.value, h.upper ? "upper" : "lower", h.bound, gain);
 }

@@ -153,14 +153,13 @@ size_t diverged_evaluations(const TuneResult& result);
 /// "divergence penalty" when `diverged`. "weighted ITAE" when the DOFs' weights differ.
 std::string objective_label(const TuneObjective& objective, bool diverged = false);
 
-/// The parameters the tuner searches for `config` (its type's non-integer gains).
+/// The parameters the tuner searches for `config` (its type's non-integer gains), within the
+/// registry's bounds or the user's (`bounds`, those of this type's gains), each starting at
+/// the config's value clamped into them. InputError naming --bounds when a bound breaks its
+/// gain's rule, lower >= upper, or names an integer gain.
 std::vector<TuneParameter> tune_parameters(const ControllerConfig& config, DofSet dofs,
-                                           bool per_dof);
-
-/// The parameters with the user's bounds (TuneOptions::bounds) in place of the registry's;
-/// InputError naming --bounds when a bound breaks the gain's rule or lower >= upper.
-void apply_bounds(std::vector<TuneParameter>& parameters, const std::vector<TuneBound>& bounds,
-                  const std::string& type);
+                                           bool per_dof,
+                                           const std::vector<TuneBound>& bounds = {});
 
 /// InputError naming --bounds when a bound is of no gain to tune of any of `types`: expected
 /// one of their SECTION.KEY.
