@@ -154,7 +154,6 @@ int CompareCommand::run_study() const {
     throw InputError("--all-types: adds types to a scenario, not to a study (name them in its "
                      "`controllers:`)");
   const Study study = flags.load_study();
-  check_held_out_split(study, flags.train, flags.test);
   const TuneOptions options = flags.options(study.dofs);
   {
     const Scenario base = study_run_scenario(study, study_run(study, 0));
@@ -163,6 +162,7 @@ int CompareCommand::run_study() const {
       types.push_back(base.find_controller(name)->type);
     check_bounds_match(options.bounds, types);
   }
+  check_held_out_split(study, flags.train, flags.test);
   StagedFolder staging(out, "--out");
   set_staging(staging.path());
   const std::filesystem::path& root = staging.path();
@@ -214,7 +214,7 @@ int CompareCommand::run_study() const {
                          score(r.best_objective, best_diverged),
                          score(h.test_default.aggregate, h.test_default.diverged_count()),
                          score(h.test_tuned.aggregate, h.test_tuned.diverged_count()),
-                         percent_change(h.test_default.aggregate, h.test_tuned.aggregate),
+                         held_out_change(h),
                          bounds.empty() ? "-" : bounds);
   }
   double seconds = 0;
@@ -271,7 +271,8 @@ int CompareCommand::run() const {
       "# Fair comparison: every controller tuned with the same budget, objective and seed\n\n"
       "`default` is the scenario's gains; `tuned` the best found by `uuvtrack tune` "
       "(NLopt GN_ISRES then LN_BOBYQA within each gain's registry bounds; integer gains "
-      "fixed). Tuned on the scenario itself: an in-sample result, not a prediction.\n\n";
+      "fixed). Tuned on the scenario itself: an in-sample result, not a prediction (`compare "
+      "--study` scores out of sample).\n\n";
   for (const Scenario& s : scenarios) {
     const std::filesystem::path dir = paper ? root / s.name : root;
     md += compare_one(s, flags, dir, any_diverged);

@@ -193,7 +193,6 @@ int TuneCommand::run_study() const {
     throw InputError(fmt::format(
         "--match-paper {}: calibrates on one scenario, not with --study", flags.match_paper));
   const Study study = flags.load_study();
-  check_held_out_split(study, flags.train, flags.test);
   const TuneOptions options = flags.options(study.dofs);
   const Scenario base = study_run_scenario(study, study_run(study, 0));
   const ControllerConfig* config = base.find_controller(controller);
@@ -205,6 +204,7 @@ int TuneCommand::run_study() const {
         study.file, known));
   }
   check_bounds_match(options.bounds, {config->type});
+  check_held_out_split(study, flags.train, flags.test);
   StagedFolder staging(out, "--out");
   set_staging(staging.path());
   fmt::print("{}: tuning '{}' on runs 0-{} ({} evaluations of {} simulations), scoring on runs "
@@ -233,7 +233,7 @@ int TuneCommand::run_study() const {
       "  held-out draws, runs {}-{}:  default {:.6g} -> tuned {:.6g} ({}); diverged {} -> {} of "
       "{}\n",
       flags.train, flags.train + flags.test - 1, h.test_default.aggregate,
-      h.test_tuned.aggregate, percent_change(h.test_default.aggregate, h.test_tuned.aggregate),
+      h.test_tuned.aggregate, held_out_change(h),
       h.test_default.diverged_count(), h.test_tuned.diverged_count(), flags.test);
   fmt::print("  -> {}/tuned.yaml, history.csv, held-out.csv, report.md\n", out.string());
   print_bound_hits(r);

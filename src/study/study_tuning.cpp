@@ -29,7 +29,7 @@ void check_held_out_split(const Study& study, long train, long test) {
   if (train + test > study.run_count())
     throw InputError(fmt::format(
         "--train {} --test {}: {} draws, but {} has runs: {}: expected train + test <= {} "
-        "(or raise the study's runs with --runs)",
+        "(or raise the study's `runs:`)",
         train, test, train + test, study.file, study.runs, study.run_count()));
 }
 
@@ -58,6 +58,12 @@ std::string held_out_objective_label(const TuneOptions& o) {
 std::string percent_change(double from, double to) {
   if (!(from > 0) || !std::isfinite(from) || !std::isfinite(to)) return "-";
   return fmt::format("{:+.1f} %", 100 * (to - from) / from);
+}
+
+std::string held_out_change(const HeldOutTuning& h) {
+  if (h.test_default.diverged_count() > 0 || h.test_tuned.diverged_count() > 0)
+    return "- (runs diverged)";
+  return percent_change(h.test_default.aggregate, h.test_tuned.aggregate);
 }
 
 std::string held_out_csv(const HeldOutTuning& h) {
@@ -109,7 +115,7 @@ std::string held_out_report_markdown(const Study& study, const HeldOutTuning& h)
       percent_change(r.start_objective, r.best_objective), h.train, h.train + h.test - 1,
       score_text(h.test_default.aggregate, h.test_default.diverged_count(), h.test),
       score_text(h.test_tuned.aggregate, h.test_tuned.diverged_count(), h.test),
-      percent_change(h.test_default.aggregate, h.test_tuned.aggregate));
+      held_out_change(h));
   if (!r.improved) out += "The search found nothing better than the scenario's gains.\n\n";
   out += gains_table_markdown(r, study.dofs);
   for (const std::string& f : r.fixed) out += fmt::format("\nFixed: {}.", f);

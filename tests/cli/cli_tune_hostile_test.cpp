@@ -51,7 +51,8 @@ TEST(CliTuneHostile, TheObjectiveIsNamedWithItsPenalty) {
       run_cli({"tune", kCondition1.string(), "--controller", "bsmc", "--horizon", "0.5",
                "--budget", "3", "--penalty", "effort=1e-3", "--out", (tmp / "out").string()});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("ITAE + penalty"));
+  EXPECT_THAT(r.out, HasSubstr(": ITAE + 0.001 x effort "));
+  EXPECT_THAT(r.out, Not(HasSubstr("penalty")));  // "ITAE + penalty" named no weight
 }
 
 TEST(CliTuneHostile, HorizonIsCheckedAsAScenariosHorizon) {

@@ -120,5 +120,101 @@ TEST(CliCompare, PaperAllTypesDoesTheThreeConditionsWithEveryType) {
   EXPECT_THAT(both.err, HasSubstr("--paper: give either a scenario file or --paper, not both"));
 }
 
+
+/// A study of condition 1 over 1 s: 6 draws of the plant's mass and a disturbance phase.
+fs::path small_study(const TempDir& tmp, const std::string& extra_vary = "") {
+  const fs::path file = tmp / (extra_vary.empty() ? "small-study.yaml" : "grid-study.yaml");
+  write_text(file, "scenario: " + kCondition1.string() +
+                       "\ncontrollers: [bsmc, ntsmc]\nruns: 6\nseed: 2\nvary:\n"
+                       "  - {key: \"disturbance.delta[0].cos.phi\", uniform: [-pi, pi]}\n"
+                       "  - {key: vehicle.m, uniform: [0.8, 1.2], relative: true}\n" +
+                       extra_vary);
+  return file;
+}
+
+TEST(CliTuneStudy, TunesOnTrainingDrawsAndScoresOnHeldOutOnes) {
+  TempDir tmp;
+  const fs::path study = small_study(tmp);
+  const CliResult r = run_cli({"tune", "--study", study.string(), "--controller", "bsmc",
+                               "--train", "2", "--test", "3", "--horizon", "1", "--budget", "5",
+                               "--aggregate", "p90", "--jobs", "2", "--out",
+                               (tmp / "out").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(files_in(tmp / "out"),
+            (std::vector<std::string>{".uuvtrack-output", "held-out.csv", "history.csv",
+                                      "report.md", "tuned.yaml"}));
+  const std::vector<std::string> rows = csv_lines(tmp / "out/held-out.csv");
+  ASSERT_EQ(rows.size(), 4u);  // header + runs 2, 3, 4
+  EXPECT_EQ(rows[1].substr(0, 2), "2,");
+  EXPECT_EQ(rows[3].substr(0, 2), "4,");
+  EXPECT_THAT(r.out, HasSubstr("objective: p90 over the draws of ITAE"));
+  EXPECT_THAT(r.out, HasSubstr("training draws (in sample), runs 0-1: default "));
+  EXPECT_THAT(r.out, HasSubstr("held-out draws, runs 2-4:  default "));
+  EXPECT_THAT(read_text(tmp / "out/report.md"), HasSubstr("| **held out** | 2-4 |"));
+  // The same command, the same files.
+  const CliResult again = run_cli({"tune", "--study", study.string(), "--controller", "bsmc",
+                                   "--train", "2", "--test", "3", "--horizon", "1", "--budget",
+                                   "5", "--aggregate", "p90", "--out", (tmp / "again").string()});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  for (const char* f : {"held-out.csv", "history.csv", "tuned.yaml"})
+    EXPECT_EQ(read_text(tmp / "out" / f), read_text(tmp / "again" / f)) << f;
+}
+
+TEST(CliTuneStudy, CompareStudyScoresEveryControllerOnTheSameHeldOutDraws) {
+  TempDir tmp;
+  const CliResult r = run_cli({"compare", "--study", small_study(tmp).string(), "--train", "2",
+                               "--test", "2", "--horizon", "1", "--budget", "4", "--out",
+                               (tmp / "out").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = read_text(tmp / "out/comparison.md");
+  EXPECT_THAT(md, HasSubstr("| controller | training: default | training: tuned | held out: "
+                            "default | held out: tuned | held-out change | gains at a bound |"));
+  EXPECT_THAT(md, HasSubstr("| bsmc | "));
+  EXPECT_THAT(md, HasSubstr("| ntsmc | "));
+  EXPECT_THAT(md, HasSubstr("on runs 2-3 (2 held-out draws)"));
+  EXPECT_THAT(r.out, HasSubstr("| held out: default |"));
+  for (const char* name : {"bsmc", "ntsmc"})
+    EXPECT_EQ(csv_lines(tmp / "out/tune" / name / "held-out.csv").size(), 3u) << name;
+}
+
+TEST(CliTuneStudy, BadStudyFlagsAreExitTwoWithTheFlagNamed) {
+  TempDir tmp;
+  const std::string study = small_study(tmp).string(), out = (tmp / "out").string();
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"tune", kCondition1.string(), "--controller", "bsmc", "--train", "3", "--out", out},
+       "--train 3: only with --study STUDY.yaml (a scenario is one draw: nothing is held out)"},
+      {{"tune", kCondition1.string(), "--study", study, "--controller", "bsmc", "--out", out},
+       "give either a scenario file"},
+      {{"tune", "--controller", "bsmc", "--out", out},
+       "tune: expected a scenario file or --study STUDY.yaml"},
+      {{"tune", "--study", study, "--controller", "bsmc", "--train", "4", "--test", "3", "--out",
+        out},
+       "--train 4 --test 3: 7 draws, but " + study + " has runs: 6: expected train + test <= 6 (or raise the study's `runs:`)"},
+      {{"tune", "--study", study, "--controller", "bsmc", "--aggregate", "median", "--out", out},
+       "--aggregate 'median': expected one of: mean, p90, max"},
+      {{"tune", "--study", study, "--controller", "pid", "--out", out},
+       "--controller 'pid': no such controller in " + study},
+      {{"tune", "--study", study, "--controller", "bsmc", "--bounds", "bsmc.c1=2", "--out", out},
+       "--bounds 'bsmc.c1=2': expected SECTION.KEY=LO:HI"},
+      {{"tune", "--study", study, "--controller", "bsmc", "--bounds", "bsmc.c1=3:2", "--out",
+        out},
+       "--bounds 'bsmc.c1=3:2': expected LO < HI"},
+      {{"tune", "--study", study, "--controller", "bsmc", "--bounds", "ntsmc.kappa=1:2", "--out",
+        out},
+       "--bounds 'ntsmc.kappa=1:2': ntsmc.kappa is no gain to tune here"},
+      {{"compare", "--study", study, "--train", "0", "--out", out},
+       "--train 0: expected at least 1 draw"},
+      {{"tune", "--study", small_study(tmp, "  - {key: controllers.bsmc.bsmc.c1, values: [1, 2]}\n").string(),
+        "--controller", "bsmc", "--out", out},
+       "grid-study.yaml:8: `controllers.bsmc.bsmc.c1` is a grid axis"},
+  };
+  for (const auto& [args, message] : cases) {
+    const CliResult r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << message;
+    EXPECT_THAT(r.err, HasSubstr(message));
+  }
+  EXPECT_FALSE(fs::exists(tmp / "out"));  // nothing written on bad input
+}
+
 }  // namespace
 }  // namespace cli_test

@@ -135,7 +135,7 @@ TEST(StudyTuning, BadSplitsAreRefusedByName) {
   EXPECT_EQ(error_of([&] { check_held_out_split(s, 3, 0); }), "--test 0: expected at least 1 draw");
   EXPECT_EQ(error_of([&] { check_held_out_split(s, 5, 4); }),
             "--train 5 --test 4: 9 draws, but small.yaml has runs: 8: expected train + test <= 8 "
-            "(or raise the study's runs with --runs)");
+            "(or raise the study's `runs:`)");
   const Study grid = small_study("  - {key: controllers.bsmc.bsmc.c1, values: [1, 2]}\n");
   EXPECT_EQ(error_of([&] { check_held_out_split(grid, 2, 2); }),
             "small.yaml:8: `controllers.bsmc.bsmc.c1` is a grid axis: tuning out of sample needs "

@@ -42,6 +42,10 @@ std::string held_out_objective_label(const TuneOptions& options);
 /// The change from `from` to `to` as "-12.3 %", or "-" when it is no number (from <= 0).
 std::string percent_change(double from, double to);
 
+/// The held-out score's change from the default gains to the tuned ones, or "- (runs
+/// diverged)" when a held-out run of either diverged (its score is then mostly a penalty).
+std::string held_out_change(const HeldOutTuning& tuning);
+
 /// One row per held-out draw: run index, the default and the tuned gains' objective and
 /// whether each diverged.
 std::string held_out_csv(const HeldOutTuning& tuning);
