@@ -21,6 +21,12 @@ enum class RandomStream : std::uint32_t {
   VelocityNoise = 4,  ///< velocity measurement noise
   Bootstrap = 5,      ///< bootstrap resampling of a study's statistics
   Tuning = 6,         ///< a tuner's own randomness
+  // 16..: the navigation sensors (navigation_sensors.h), one stream each.
+  Imu = 16,           ///< IMU noise and bias walks
+  Dvl = 17,           ///< DVL noise, bias walk and bottom-lock losses
+  Depth = 18,         ///< depth sensor noise and bias walk
+  Compass = 19,       ///< compass noise and bias walk
+  Usbl = 20,          ///< USBL fix noise and outliers
 };
 
 inline std::mt19937_64 random_stream(std::uint64_t seed, std::uint64_t run_index,
