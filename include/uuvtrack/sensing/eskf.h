@@ -1,0 +1,167 @@
+#pragma once
+/// An error-state Kalman filter for inertial navigation (docs/navigation.md): the IMU drives a
+/// nominal state (NED position p and velocity v, attitude quaternion q from body to NED,
+/// accelerometer and gyro biases b_a, b_g); a 15-state error dx = [dp, dv, dtheta, db_a, db_g]
+/// with covariance P is corrected by DVL, depth, compass and USBL measurements and folded back
+/// into the nominal state after each correction. The attitude error is a small rotation in the
+/// body frame: R_true = R (I + S(dtheta)).
+///
+/// Error dynamics between IMU samples (f, w the bias-corrected readings, held over dt):
+///     dp' = dv,  dv' = -R S(f) dtheta - R db_a - R n_a,  dtheta' = -S(w) dtheta - db_g - n_g,
+///     db_a' = n_ba, db_g' = n_bg;
+/// discretized as Phi = I + F dt + (F dt)^2 / 2, Q_d = diag(0, s_a^2 dt^2, s_g^2 dt^2,
+/// w_a^2 dt, w_g^2 dt) with s the IMU's per-sample noise and w its bias walks.
+///
+/// Delayed measurements: buffer and replay. The filter keeps, for every IMU step of the last
+/// `history_s` seconds, the state and covariance before that step's corrections, the IMU
+/// sample and the corrections applied. A measurement valid at an earlier time is inserted at
+/// the step it belongs to (the last one at or before its time), and the filter is replayed
+/// from there to now. A measurement older than the history is dropped (counted).
+///
+/// Outliers: a measurement whose innovation's NIS = nu^T S^-1 nu exceeds the chi-square
+/// quantile of `gate_probability` for its dimension is rejected (not applied; counted).
+/// Decisions are taken once, when a measurement is first processed, and kept in replays.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "uuvtrack/core/types.h"
+#include "uuvtrack/sensing/navigation_sensors.h"
+
+namespace uuvtrack {
+
+inline constexpr int kErrorStates = 15;
+using Mat15 = Eigen::Matrix<double, kErrorStates, kErrorStates>;
+using Vec15 = Eigen::Matrix<double, kErrorStates, 1>;
+/// A measurement of up to three components, without allocation.
+using MeasurementVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
+using MeasurementJacobian = Eigen::Matrix<double, Eigen::Dynamic, kErrorStates, 0, 3, kErrorStates>;
+
+/// The error-state blocks' first indices.
+enum ErrorBlock : int { kDp = 0, kDv = 3, kDtheta = 6, kDba = 9, kDbg = 12 };
+
+struct NominalState {
+  Vec3 p = Vec3::Zero();  ///< NED position, m
+  Vec3 v = Vec3::Zero();  ///< NED velocity, m/s
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  ///< body to NED
+  Vec3 b_a = Vec3::Zero();  ///< accelerometer bias, m/s^2
+  Vec3 b_g = Vec3::Zero();  ///< gyro bias, rad/s
+
+  /// The state with the error dx folded in (p + dp, ..., q (x) exp(dtheta)).
+  NominalState plus(const Vec15& dx) const;
+};
+
+struct EskfParams {
+  // The IMU model (normally the IMU's own parameters).
+  double accel_noise = 0.01;      ///< per sample, m/s^2
+  double gyro_noise = 0.001;      ///< per sample, rad/s
+  double accel_bias_walk = 1e-4;  ///< m/s^2/sqrt(s)
+  double gyro_bias_walk = 1e-5;   ///< rad/s/sqrt(s)
+  double gravity = 9.81;          ///< m/s^2
+  // The aiding sensors' noise as the filter assumes it.
+  double dvl_noise = 0.01;            ///< m/s
+  double depth_noise = 0.01;          ///< m
+  double compass_noise = 0.01;        ///< rad
+  double usbl_noise = 0.1;            ///< m at zero range
+  double usbl_noise_per_metre = 0;    ///< m/m of slant range
+  Vec3 usbl_transceiver = Vec3::Zero();  ///< NED, m
+  // The initial uncertainty (one standard deviation).
+  double initial_position_sigma = 1;      ///< m
+  double initial_velocity_sigma = 0.1;    ///< m/s
+  double initial_attitude_sigma = 0.05;   ///< rad
+  double initial_accel_bias_sigma = 0.05; ///< m/s^2
+  double initial_gyro_bias_sigma = 0.005; ///< rad/s
+  double gate_probability = 0.999;  ///< chi-square gate; 1 gates nothing
+  double history_s = 2;             ///< how far back a delayed measurement may be replayed, s
+  double imu_rate_hz = 100;         ///< sizes the history
+};
+
+/// The filter's parameters matching these sensors (noise, walks, rates, transceiver).
+EskfParams eskf_params_matching(const NavigationSensorParams& sensors);
+
+/// The chi-square quantile of probability `probability` for `dof` = 1, 2 or 3 degrees of
+/// freedom (bisection on the closed-form distribution functions).
+double chi_square_quantile(double probability, int dof);
+
+/// What one kind of measurement did over a run.
+struct AidingStatistics {
+  long received = 0, rejected = 0, too_late = 0;
+  double nis_sum = 0;  ///< over the accepted ones
+  int dimension = 0;
+  MeasurementVector last_innovation;  ///< the latest innovation, accepted or not
+};
+
+class Eskf {
+ public:
+  /// Throws std::invalid_argument on a non-finite or negative parameter.
+  Eskf(const EskfParams& params, const NominalState& initial);
+
+  /// Starts a filter step at the IMU sample's time: propagates from the previous sample to it
+  /// (with the previous sample held), then keeps the new sample for the next step.
+  void propagate_to(const ImuSample& imu);
+  /// Processes an aiding measurement (at once, or by replay when it is older than now).
+  void correct(const AidingMeasurement& m);
+
+  const NominalState& state() const { return x_; }
+  const Mat15& covariance() const { return P_; }
+  double time() const { return t_; }
+  /// eta_hat = [p; ZYX Euler angles of q] and nu_hat = [R^T v; w - b_g] (the latest IMU
+  /// rate, bias corrected).
+  Vec6 eta() const;
+  Vec6 nu() const;
+  /// The error dx of this estimate against a true position, NED velocity and attitude (the
+  /// first nine components; the bias errors against the true biases given).
+  Vec15 error_to(const Vec3& p, const Vec3& v, const Mat3& R, const Vec3& b_a,
+                 const Vec3& b_g) const;
+  /// NEES of the first `dimension` error components (9: position, velocity, attitude; 15: all).
+  double nees(const Vec15& error, int dimension) const;
+
+  const AidingStatistics& statistics(AidingMeasurement::Kind kind) const {
+    return stats_[static_cast<size_t>(kind)];
+  }
+
+  /// The measurement model h(x) and its Jacobian H = dh/ddx at x (for a USBL fix the
+  /// noise depends on the measured value `y`); public for the tests.
+  MeasurementVector predict(const NominalState& x, AidingMeasurement::Kind kind) const;
+  MeasurementJacobian jacobian(const NominalState& x, AidingMeasurement::Kind kind) const;
+  /// The error-state transition over dt with the bias-corrected IMU readings f, w.
+  Mat15 transition(const NominalState& x, const Vec3& f, const Vec3& w, double dt) const;
+  /// The nominal state after dt with raw IMU readings held over dt.
+  NominalState propagate_nominal(const NominalState& x, const ImuSample& imu, double dt) const;
+
+ private:
+  struct Correction {
+    AidingMeasurement m;
+    bool accepted = false;
+  };
+  struct Step {
+    double t = 0;
+    NominalState x_before;  ///< before this step's corrections
+    Mat15 P_before;
+    ImuSample imu;  ///< the sample that propagates from this step to the next
+    std::array<Correction, 8> corrections;
+    int count = 0;
+  };
+
+  void predict_covariance(const NominalState& x, const ImuSample& imu, double dt);
+  /// Applies one correction; with `decide`, gates it first and records the decision.
+  void apply(Correction& c, bool decide);
+  Step& step_at(size_t age);  ///< age 0: the current step
+  void push_step();
+
+  EskfParams p_;
+  double gate_[4] = {0, 0, 0, 0};  ///< chi-square thresholds for dimensions 1..3
+  NominalState x_;
+  Mat15 P_;
+  double t_ = 0;
+  bool started_ = false;
+  ImuSample last_imu_;
+  std::vector<Step> history_;  ///< a ring, sized once
+  size_t head_ = 0, filled_ = 0;
+  std::array<AidingStatistics, 4> stats_;
+};
+
+}  // namespace uuvtrack

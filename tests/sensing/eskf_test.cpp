@@ -1,0 +1,368 @@
+// The error-state Kalman filter: its Jacobians against finite differences, the chi-square
+// gate, consistency (mean NEES within [d/2, 2d]) over a simulated trajectory, convergence from
+// a stated initial error, outlier rejection (a 50 m USBL fix moves nothing), the biases
+// estimated, and delayed fixes replayed to the same result as fixes on time.
+
+#include "uuvtrack/sensing/eskf.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "uuvtrack/sensing/attitude_math.h"
+#include "uuvtrack/sensing/navigation_sensors.h"
+
+namespace uuvtrack {
+namespace {
+
+using Kind = AidingMeasurement::Kind;
+
+/// A vehicle moving in 6 DOF: its body velocity is given in closed form; its pose is
+/// integrated with RK4 at 1 kHz.
+class Trajectory {
+ public:
+  explicit Trajectory(const Vec6& eta0) { eta_ = eta0; }
+  static Vec6 nu_at(double t) {
+    Vec6 nu;
+    nu << 1 + 0.2 * std::sin(0.1 * t), 0.1 * std::cos(0.2 * t), 0.05 * std::sin(0.3 * t),
+        0.05 * std::sin(0.5 * t), 0.03 * std::cos(0.4 * t), 0.1 * std::sin(0.05 * t);
+    return nu;
+  }
+  static Vec6 nu_dot_at(double t) {
+    Vec6 d;
+    d << 0.02 * std::cos(0.1 * t), -0.02 * std::sin(0.2 * t), 0.015 * std::cos(0.3 * t),
+        0.025 * std::cos(0.5 * t), -0.012 * std::sin(0.4 * t), 0.005 * std::cos(0.05 * t);
+    return d;
+  }
+  static Vec6 eta_dot(const Vec6& eta, const Vec6& nu) {
+    const double phi = eta[kPhi], theta = eta[kTheta];
+    Mat3 T;
+    T << 1, std::sin(phi) * std::tan(theta), std::cos(phi) * std::tan(theta), 0, std::cos(phi),
+        -std::sin(phi), 0, std::sin(phi) / std::cos(theta), std::cos(phi) / std::cos(theta);
+    Vec6 out;
+    out << rotation_zyx(eta[kPhi], eta[kTheta], eta[kPsi]) * nu.head<3>(), T * nu.tail<3>();
+    return out;
+  }
+  /// Advances to t + dt in 1 ms steps.
+  void advance(double dt) {
+    const int n = static_cast<int>(std::lround(dt / 1e-3));
+    for (int i = 0; i < n; ++i) {
+      const double h = 1e-3, t = t_;
+      const Vec6 k1 = eta_dot(eta_, nu_at(t));
+      const Vec6 k2 = eta_dot(eta_ + 0.5 * h * k1, nu_at(t + 0.5 * h));
+      const Vec6 k3 = eta_dot(eta_ + 0.5 * h * k2, nu_at(t + 0.5 * h));
+      const Vec6 k4 = eta_dot(eta_ + h * k3, nu_at(t + h));
+      eta_ += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+      t_ = (static_cast<double>(std::lround(t_ * 1e3)) + 1) * 1e-3;
+    }
+  }
+  NavigationTruth truth() const {
+    NavigationTruth tr;
+    tr.eta = eta_;
+    tr.nu = nu_at(t_);
+    tr.nu_dot = nu_dot_at(t_);
+    return tr;
+  }
+  double t() const { return t_; }
+
+ private:
+  Vec6 eta_;
+  double t_ = 0;
+};
+
+NavigationSensorParams realistic_sensors() {
+  NavigationSensorParams s;
+  s.imu.rate_hz = 100;
+  s.imu.accel_noise = 0.02;
+  s.imu.gyro_noise = 0.002;
+  s.imu.accel_bias.constant = Vec3(0.05, -0.04, 0.03);
+  s.imu.accel_bias.random_walk = 2e-4;
+  s.imu.gyro_bias.constant = Vec3(0.002, -0.001, 0.003);
+  s.imu.gyro_bias.random_walk = 2e-5;
+  s.dvl.enabled = true;
+  s.dvl.rate_hz = 5;
+  s.dvl.noise = 0.01;
+  s.depth.enabled = true;
+  s.depth.rate_hz = 10;
+  s.depth.noise = 0.02;
+  s.compass.enabled = true;
+  s.compass.rate_hz = 10;
+  s.compass.noise = 0.01;
+  s.usbl.enabled = true;
+  s.usbl.rate_hz = 1;
+  s.usbl.delay_s = 0.5;
+  s.usbl.noise = 0.2;
+  s.usbl.noise_per_metre = 0.005;
+  s.usbl.transceiver = Vec3(0, 0, 0);
+  return s;
+}
+
+NominalState true_state(const NavigationTruth& tr, const NavigationSensors& s) {
+  NominalState x;
+  const Mat3 R = rotation_zyx(tr.eta[kPhi], tr.eta[kTheta], tr.eta[kPsi]);
+  x.p = tr.eta.head<3>();
+  x.v = R * tr.nu.head<3>();
+  x.q = Eigen::Quaterniond(R);
+  x.b_a = s.accel_bias();
+  x.b_g = s.gyro_bias();
+  return x;
+}
+
+Vec15 error_of(const Eskf& f, const NavigationTruth& tr, const NavigationSensors& s) {
+  const Mat3 R = rotation_zyx(tr.eta[kPhi], tr.eta[kTheta], tr.eta[kPsi]);
+  return f.error_to(tr.eta.head<3>(), R * tr.nu.head<3>(), R, s.accel_bias(), s.gyro_bias());
+}
+
+struct RunSummary {
+  double mean_nees9 = 0, mean_nees15 = 0;
+  Vec15 final_error = Vec15::Zero();
+  Vec15 final_sigma = Vec15::Zero();
+  long usbl_rejected = 0, usbl_received = 0;
+};
+
+/// Runs sensors and filter over `horizon_s`; the filter starts at the truth plus
+/// `initial_error`. `inject` may alter each arriving measurement.
+RunSummary run(const NavigationSensorParams& sp, std::uint64_t seed, double horizon_s,
+               const Vec15& initial_error, const EskfParams& ep_in,
+               const std::function<void(AidingMeasurement&)>& inject = {}) {
+  Vec6 eta0;
+  eta0 << 20, -10, 5, 0.05, -0.03, 0.4;
+  Trajectory traj(eta0);
+  NavigationSensors sensors(sp, seed, 0);
+  EskfParams ep = ep_in;
+  NominalState x0 = true_state(traj.truth(), sensors).plus(initial_error);
+  x0.b_a.setZero();  // the biases unknown at the start
+  x0.b_g.setZero();
+  Eskf filter(ep, x0);
+  std::vector<AidingMeasurement> out;
+  out.reserve(8);
+  RunSummary r;
+  long counted = 0;
+  const double period = 0.01;
+  const long steps = std::lround(horizon_s / period);
+  for (long k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) * period;
+    const NavigationTruth tr = traj.truth();
+    if (std::optional<ImuSample> imu = sensors.sample_imu(t, tr)) filter.propagate_to(*imu);
+    sensors.sample_aiding(t, tr, out);
+    for (AidingMeasurement& m : out) {
+      if (inject) inject(m);
+      filter.correct(m);
+    }
+    if (t >= 30.0) {
+      const Vec15 e = error_of(filter, tr, sensors);
+      r.mean_nees9 += filter.nees(e, 9);
+      r.mean_nees15 += filter.nees(e, 15);
+      ++counted;
+    }
+    if (k == steps) {
+      r.final_error = error_of(filter, tr, sensors);
+      r.final_sigma = filter.covariance().diagonal().cwiseSqrt();
+    }
+    traj.advance(period);
+  }
+  r.mean_nees9 /= static_cast<double>(counted);
+  r.mean_nees15 /= static_cast<double>(counted);
+  r.usbl_rejected = filter.statistics(Kind::Usbl).rejected;
+  r.usbl_received = filter.statistics(Kind::Usbl).received;
+  return r;
+}
+
+NominalState some_state() {
+  NominalState x;
+  x.p = Vec3(3, -2, 10);
+  x.v = Vec3(1.2, -0.4, 0.3);
+  x.q = Eigen::Quaterniond(rotation_zyx(0.2, -0.3, 2.5));
+  x.b_a = Vec3(0.01, -0.02, 0.03);
+  x.b_g = Vec3(0.001, 0.002, -0.003);
+  return x;
+}
+
+/// b - a in the error coordinates (b = a.plus(result) to first order).
+Vec15 difference(const NominalState& b, const NominalState& a) {
+  Vec15 d;
+  d << b.p - a.p, b.v - a.v, rotation_vector_of(a.q.conjugate() * b.q), b.b_a - a.b_a,
+      b.b_g - a.b_g;
+  return d;
+}
+
+TEST(Eskf, MeasurementJacobiansMatchFiniteDifferences) {
+  const Eskf f(EskfParams{}, some_state());
+  const NominalState x = some_state();
+  for (Kind kind : {Kind::Dvl, Kind::Depth, Kind::Compass, Kind::Usbl}) {
+    const MeasurementJacobian H = f.jacobian(x, kind);
+    for (int i = 0; i < kErrorStates; ++i) {
+      const double eps = 1e-6;
+      const Vec15 e = Vec15::Unit(i) * eps;
+      const MeasurementVector fd =
+          (f.predict(x.plus(e), kind) - f.predict(x.plus(-e), kind)) / (2 * eps);
+      for (int r = 0; r < H.rows(); ++r)
+        EXPECT_NEAR(H(r, i), fd[r], 1e-7) << "kind " << static_cast<int>(kind) << " row " << r
+                                          << " column " << i;
+    }
+  }
+}
+
+TEST(Eskf, TheTransitionMatchesFiniteDifferencesOfThePropagation) {
+  const Eskf f(EskfParams{}, some_state());
+  const NominalState x = some_state();
+  ImuSample imu;
+  imu.specific_force = Vec3(0.3, -0.2, -9.7);
+  imu.angular_rate = Vec3(0.1, -0.05, 0.2);
+  const double dt = 0.01;
+  const Mat15 Phi =
+      f.transition(x, imu.specific_force - x.b_a, imu.angular_rate - x.b_g, dt);
+  const NominalState base = f.propagate_nominal(x, imu, dt);
+  for (int i = 0; i < kErrorStates; ++i) {
+    const double eps = 1e-6;
+    const Vec15 plus = difference(f.propagate_nominal(x.plus(Vec15::Unit(i) * eps), imu, dt), base);
+    const Vec15 minus =
+        difference(f.propagate_nominal(x.plus(-Vec15::Unit(i) * eps), imu, dt), base);
+    const Vec15 fd = (plus - minus) / (2 * eps);
+    // Phi is the transition to second order in dt: it agrees to O(dt^3) (about 1e-5 here).
+    for (int r = 0; r < kErrorStates; ++r)
+      EXPECT_NEAR(Phi(r, i), fd[r], 2e-5) << "row " << r << " column " << i;
+  }
+}
+
+TEST(Eskf, ChiSquareQuantilesAreTheTablesOnes) {
+  EXPECT_NEAR(chi_square_quantile(0.95, 1), 3.8415, 1e-3);
+  EXPECT_NEAR(chi_square_quantile(0.95, 2), 5.9915, 1e-3);
+  EXPECT_NEAR(chi_square_quantile(0.95, 3), 7.8147, 1e-3);
+  EXPECT_NEAR(chi_square_quantile(0.999, 1), 10.828, 1e-3);
+  EXPECT_NEAR(chi_square_quantile(0.999, 3), 16.266, 1e-3);
+  EXPECT_TRUE(std::isinf(chi_square_quantile(1.0, 3)));
+}
+
+TEST(Eskf, IsConsistentOverASimulatedTrajectory) {
+  // Mean NEES over 30..300 s, and over three seeds: within [d/2, 2d] for the 9 navigation
+  // states (position, velocity, attitude) and for all 15.
+  const NavigationSensorParams sp = realistic_sensors();
+  const EskfParams ep = eskf_params_matching(sp);
+  double mean9 = 0, mean15 = 0;
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const RunSummary r = run(sp, seed, 300, Vec15::Zero(), ep);
+    EXPECT_GT(r.mean_nees9, 0.5 * 9) << seed;
+    EXPECT_LT(r.mean_nees9, 2.0 * 9) << seed;
+    mean9 += r.mean_nees9 / 3;
+    mean15 += r.mean_nees15 / 3;
+  }
+  EXPECT_GT(mean9, 4.5);
+  EXPECT_LT(mean9, 18.0);
+  EXPECT_GT(mean15, 7.5);
+  EXPECT_LT(mean15, 30.0);
+  std::printf("mean NEES over three seeds: %.2f (d = 9), %.2f (d = 15)\n", mean9, mean15);
+}
+
+TEST(Eskf, ConvergesFromAStatedInitialError) {
+  // Started 3 m, 0.5 m/s and 10 deg of heading off (and the biases unknown): after 120 s the
+  // position is within 0.3 m, the heading within 0.5 deg, each inside 3 sigma.
+  const NavigationSensorParams sp = realistic_sensors();
+  EskfParams ep = eskf_params_matching(sp);
+  ep.initial_position_sigma = 3;
+  ep.initial_velocity_sigma = 0.5;
+  ep.initial_attitude_sigma = 0.2;
+  Vec15 e0 = Vec15::Zero();
+  e0.segment<3>(kDp) = Vec3(3, -3, 1);
+  e0.segment<3>(kDv) = Vec3(0.5, 0.3, -0.2);
+  e0[kDtheta + 2] = 10 * kPi / 180;
+  const RunSummary r = run(sp, 4, 120, e0, ep);
+  EXPECT_LT(r.final_error.segment<3>(kDp).norm(), 0.3);
+  EXPECT_LT(std::abs(r.final_error[kDtheta + 2]), 0.5 * kPi / 180);
+  for (int i = 0; i < 9; ++i) EXPECT_LT(std::abs(r.final_error[i]), 3 * r.final_sigma[i]) << i;
+}
+
+TEST(Eskf, EstimatesTheImuBiases) {
+  // The true biases: accelerometer (0.05, -0.04, 0.03) m/s^2, gyro (2, -1, 3) mrad/s, walking.
+  const NavigationSensorParams sp = realistic_sensors();
+  const RunSummary r = run(sp, 5, 300, Vec15::Zero(), eskf_params_matching(sp));
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LT(std::abs(r.final_error[kDba + i]), 0.01) << i;
+    EXPECT_LT(std::abs(r.final_error[kDbg + i]), 2e-4) << i;
+  }
+}
+
+TEST(Eskf, AFiftyMetreUsblOutlierMovesTheEstimateByLessThanATenthOfAMetre) {
+  const NavigationSensorParams sp = realistic_sensors();
+  Vec6 eta0;
+  eta0 << 20, -10, 5, 0.05, -0.03, 0.4;
+  Trajectory traj(eta0);
+  NavigationSensors sensors(sp, 6, 0);
+  Eskf filter(eskf_params_matching(sp), true_state(traj.truth(), sensors));
+  std::vector<AidingMeasurement> out;
+  out.reserve(8);
+  int outliers = 0;
+  for (long k = 0; k <= 12000; ++k) {  // 120 s
+    const double t = static_cast<double>(k) * 0.01;
+    const NavigationTruth tr = traj.truth();
+    if (std::optional<ImuSample> imu = sensors.sample_imu(t, tr)) filter.propagate_to(*imu);
+    sensors.sample_aiding(t, tr, out);
+    for (AidingMeasurement& m : out) {
+      if (m.kind == Kind::Usbl && t > 60 && k % 1000 < 100) {  // every 10 s, one fix
+        m.value += Vec3(30, -40, 0);                            // 50 m off
+        const Vec3 before = filter.state().p;
+        filter.correct(m);
+        EXPECT_LT((filter.state().p - before).norm(), 0.1) << t;
+        ++outliers;
+      } else {
+        filter.correct(m);
+      }
+    }
+    traj.advance(0.01);
+  }
+  EXPECT_EQ(outliers, 6);
+  EXPECT_EQ(filter.statistics(Kind::Usbl).rejected, 6);
+}
+
+TEST(Eskf, TheGateIsWhatRejectsTheOutliers) {
+  // One fix 50 m off at t = 100 s: gated, the run ends within 1 cm of the clean run (which
+  // has that fix's true value, the gated one none); with the gate open (probability 1) the
+  // outlier pulls the estimate off.
+  const NavigationSensorParams sp = realistic_sensors();
+  const EskfParams gate = eskf_params_matching(sp);
+  EskfParams open = gate;
+  open.gate_probability = 1;
+  const auto outlier = [](AidingMeasurement& m) {
+    if (m.kind == Kind::Usbl && std::lround(m.t_valid) == 100) m.value += Vec3(30, -40, 0);
+  };
+  const RunSummary gated_clean = run(sp, 6, 101, Vec15::Zero(), gate);
+  const RunSummary gated = run(sp, 6, 101, Vec15::Zero(), gate, outlier);
+  const RunSummary open_clean = run(sp, 6, 101, Vec15::Zero(), open);
+  const RunSummary ungated = run(sp, 6, 101, Vec15::Zero(), open, outlier);
+  EXPECT_EQ(gated.usbl_rejected, gated_clean.usbl_rejected + 1);
+  EXPECT_EQ(ungated.usbl_rejected, 0);
+  EXPECT_LT((gated.final_error - gated_clean.final_error).segment<3>(kDp).norm(), 0.01);
+  EXPECT_GT((ungated.final_error - open_clean.final_error).segment<3>(kDp).norm(), 0.2);
+}
+
+TEST(Eskf, DelayedFixesReplayedGiveTheFilterOfFixesOnTime) {
+  // Buffer and replay: fixes 0.5 s late end in the estimate that the same fixes on time give
+  // (the other sensors' measurements unchanged).
+  NavigationSensorParams late = realistic_sensors();
+  NavigationSensorParams on_time = late;
+  on_time.usbl.delay_s = 0;
+  const EskfParams ep = eskf_params_matching(late);
+  const RunSummary a = run(late, 8, 60.5, Vec15::Zero(), ep);
+  const RunSummary b = run(on_time, 8, 60.5, Vec15::Zero(), ep);
+  for (int i = 0; i < kErrorStates; ++i) EXPECT_NEAR(a.final_error[i], b.final_error[i], 1e-9) << i;
+  EXPECT_EQ(a.usbl_received, b.usbl_received);
+}
+
+TEST(Eskf, BadParametersAreRefusedWithTheirName) {
+  EskfParams p;
+  p.dvl_noise = -1;
+  try {
+    Eskf f(p, NominalState{});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("dvl_noise"), std::string::npos);
+  }
+  p = {};
+  p.gate_probability = 0;
+  EXPECT_THROW(Eskf(p, NominalState{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace uuvtrack
