@@ -15,3 +15,8 @@ target_compile_options(trajectory_bench PRIVATE ${UUVTRACK_WARNINGS})
 add_executable(plant_bench plant_bench.cpp)
 target_link_libraries(plant_bench PRIVATE uuvtrack::uuvtrack benchmark::benchmark)
 target_compile_options(plant_bench PRIVATE ${UUVTRACK_WARNINGS})
+
+# The estimator's cost per control period (navigation sensors + ESKF, docs/navigation.md).
+add_executable(navigation_bench navigation_bench.cpp)
+target_link_libraries(navigation_bench PRIVATE uuvtrack::uuvtrack benchmark::benchmark)
+target_compile_options(navigation_bench PRIVATE ${UUVTRACK_WARNINGS})

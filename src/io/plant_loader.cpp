@@ -270,7 +270,8 @@ EnvironmentParams environment(const Where& w, const YAML::Node& node) {
 SensorParams sensors(const Where& w, const YAML::Node& node, double control_period_s) {
   SensorParams s;
   if (!node || node.IsNull()) return s;
-  check_keys(w, node, {"pose", "velocity"});
+  // The navigation sensors are read with the estimator (navigation_yaml.h).
+  check_keys(w, node, {"pose", "velocity", "imu", "dvl", "depth", "compass", "usbl"});
   s.pose = measurement(w.child("pose"), node["pose"], kPoseNames, "m or rad", control_period_s);
   s.velocity = measurement(w.child("velocity"), node["velocity"], kVelocityNames, "m/s or rad/s",
                            control_period_s);

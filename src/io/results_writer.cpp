@@ -258,13 +258,22 @@ void append_number(std::string& out, double x) {
 
 /// Which of the real plant's optional column groups a scenario's CSVs have.
 struct PlantColumns {
-  bool thrusters, current, pose_measured, velocity_measured;
+  bool thrusters, current, pose_measured, velocity_measured, estimator;
   explicit PlantColumns(const Scenario& s)
       : thrusters(!s.vehicle.thrusters.empty()),
         current(!s.environment.current.is_zero()),
         pose_measured(!s.sensors.pose.is_identity()),
-        velocity_measured(!s.sensors.velocity.is_identity()) {}
+        velocity_measured(!s.sensors.velocity.is_identity()),
+        estimator(s.estimator.has_value()) {}
 };
+
+/// The estimator's columns: the covariance diagonal, the latest innovations (docs/navigation.md).
+constexpr std::array<std::string_view, kErrorStates> kVarianceNames{
+    "var_pn",  "var_pe",  "var_pd",  "var_vn",  "var_ve",  "var_vd",  "var_ax",  "var_ay",
+    "var_az",  "var_bax", "var_bay", "var_baz", "var_bgx", "var_bgy", "var_bgz"};
+constexpr std::array<std::string_view, 8> kInnovationNames{
+    "inn_dvl_u", "inn_dvl_v",  "inn_dvl_w",  "inn_depth",
+    "inn_compass", "inn_usbl_n", "inn_usbl_e", "inn_usbl_d"};
 
 void append_row(std::string& out, const LogRow& r, DofSet dofs, const PlantColumns& plant) {
   append_number(out, r.t);
@@ -294,6 +303,20 @@ void append_row(std::string& out, const LogRow& r, DofSet dofs, const PlantColum
     }
   if (plant.pose_measured) add(r.eta_m);
   if (plant.velocity_measured) add(r.nu_m);
+  if (plant.estimator) {
+    add(r.eta_m);  // the estimate
+    add(r.nu_m);
+    for (int i = 0; i < kErrorStates; ++i) {
+      out += ',';
+      append_number(out, r.estimation.variance[i]);
+    }
+    for (int i = 0; i < 8; ++i) {
+      out += ',';
+      append_number(out, r.estimation.innovation[i]);
+    }
+    out += ',';
+    append_number(out, r.estimation.nees);
+  }
   out += '\n';
 }
 
@@ -319,6 +342,12 @@ std::string log_csv(const Scenario& scenario, const RunResult& result) {
         "# real plant: e_* and we_* are the true state's errors; f_* thruster forces N; res_* "
         "the allocation's residual tau_req - B f_cmd, N (x y z), N m (phi theta psi); vc_n vc_e "
         "vc_d the current's NED velocity m/s; *_m what the controller measured (pose, velocity)\n";
+  if (plant.estimator)
+    out +=
+        "# estimator (ESKF, docs/navigation.md): *_hat the estimate the controller sees; var_* "
+        "the error covariance's diagonal (position m^2, velocity (m/s)^2 NED, attitude rad^2, "
+        "accelerometer bias (m/s^2)^2, gyro bias (rad/s)^2); inn_* the latest innovation of "
+        "each aiding sensor (m/s, m, rad; nan before the first); nees of the 15 error states\n";
   std::string header = "t";
   const std::array<std::string, 11> groups{"",     "_d",       "",       "_d",  "e_", "we_",
                                            "tau_", "tau_cmd_", "delta_", "z1_", "s_"};
@@ -353,11 +382,48 @@ std::string log_csv(const Scenario& scenario, const RunResult& result) {
     for (int i : result.dofs) column("", kPoseNames[static_cast<size_t>(i)], "_m");
   if (plant.velocity_measured)
     for (int i : result.dofs) column("", kVelocityNames[static_cast<size_t>(i)], "_m");
+  if (plant.estimator) {
+    for (int i : result.dofs) column("", kPoseNames[static_cast<size_t>(i)], "_hat");
+    for (int i : result.dofs) column("", kVelocityNames[static_cast<size_t>(i)], "_hat");
+    for (std::string_view name : kVarianceNames) column("", name, "");
+    for (std::string_view name : kInnovationNames) column("", name, "");
+    header += ",nees";
+  }
   out += header + '\n';
   out.reserve(out.size() + result.log.size() * 56 * 12);
   for (const LogRow& r : result.log) append_row(out, r, result.dofs, plant);
   return out;
 }
+
+namespace {
+
+ordered_json estimation_json(const EstimationMetrics& m, DofSet dofs) {
+  ordered_json e;
+  e["rms_eta"] = to_json(m.rms_eta, dofs);
+  e["rms_nu"] = to_json(m.rms_nu, dofs);
+  e["mean_nees"] = m.mean_nees;
+  e["nees_dimension"] = m.nees_dimension;
+  ordered_json sensors = ordered_json::object();
+  const char* const names[] = {"dvl", "depth", "compass", "usbl"};
+  for (size_t i = 0; i < m.sensors.size(); ++i) {
+    const AidingStatistics& s = m.sensors[i];
+    if (s.received == 0) continue;
+    const long accepted = s.received - s.rejected - s.too_late;
+    ordered_json j;
+    j["received"] = s.received;
+    j["rejected"] = s.rejected;
+    j["too_late"] = s.too_late;
+    j["fraction_rejected"] = static_cast<double>(s.rejected) / static_cast<double>(s.received);
+    j["mean_nis"] =
+        accepted > 0 ? ordered_json(s.nis_sum / static_cast<double>(accepted)) : ordered_json(nullptr);
+    j["nis_dimension"] = s.dimension;
+    sensors[names[i]] = j;
+  }
+  e["sensors"] = sensors;
+  return e;
+}
+
+}  // namespace
 
 std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>& results) {
   ordered_json root;
@@ -392,6 +458,7 @@ std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>&
                         {"fraction_infeasible", t.fraction_infeasible},
                         {"max_residual_norm", t.max_residual_norm}};
     }
+    if (r.estimation) c["estimation"] = estimation_json(*r.estimation, r.dofs);
     c["run_index"] = r.run_index;
     c["wall_time_s"] = r.wall_time_s;
     controllers[r.controller] = c;

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <vector>
 
+#include "io/navigation_yaml.h"
 #include "io/plant_yaml.h"
 #include "uuvtrack/io/trajectory_loader.h"
 #include "io/vehicle_loader.h"
@@ -460,7 +461,7 @@ Scenario scenario_from_root(const YAML::Node& root, const std::string& text,
   const Where w{origin, "", lines};
   check_keys(w, root,
              {"name", "description", "vehicle", "simulation", "initial", "reference", "disturbance",
-              "actuator", "environment", "sensors", "seed", "controllers"});
+              "actuator", "environment", "sensors", "estimator", "seed", "controllers"});
   Scenario s;
   s.file = origin;
   s.source_text = text;
@@ -508,6 +509,9 @@ Scenario scenario_from_root(const YAML::Node& root, const std::string& text,
   s.actuator_delay = actuator.delay;
   s.environment = plant_yaml::environment(w.child("environment"), root["environment"]);
   s.sensors = plant_yaml::sensors(w.child("sensors"), root["sensors"], period);
+  s.navigation = navigation_yaml::sensors(w.child("sensors"), root["sensors"], period,
+                                          s.simulation.horizon_s);
+  s.estimator = navigation_yaml::estimator(w, root, s.navigation);
   // A delay longer than the run delivers nothing in it, and would hold its samples for nothing.
   const double run_periods = std::ceil(s.simulation.horizon_s / period - 1e-9);
   const auto delay_within_horizon = [&](const Where& wd, const YAML::Node& node, int periods) {

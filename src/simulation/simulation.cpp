@@ -68,6 +68,10 @@ SimulationLoop::SimulationLoop(const Scenario& scenario, const ControllerConfig&
                controller_ && controller_->disturbance_estimate() != nullptr) {
   if (!controller_) throw std::invalid_argument("Simulation: no controller");
   controller_->reset();  // a caller's controller may have run before: every run starts afresh
+  if (scenario.estimator)
+    navigation_ = std::make_unique<NavigationLoop>(
+        scenario.navigation, *scenario.estimator, scenario.seed, run_index,
+        scenario.initial.eta.cwiseProduct(mask_), scenario.initial.nu.cwiseProduct(mask_));
   thruster_metrics_.max_abs_force = ThrustVector::Zero(actuation_.thrusters());
   log_.reserve(static_cast<size_t>(control_steps_ / decimation_ + 2));
   if (shared_reference_ &&
@@ -149,7 +153,7 @@ bool SimulationLoop::step_beside_reference(ControlPeriod& p) {
 
 bool SimulationLoop::plant_steps_in_lanes() const {
   return substeps_ == 1 && plant_.paper_straight_line() && !has_current_ &&
-         !actuation_.has_thrusters();
+         !actuation_.has_thrusters() && !navigation_;
 }
 
 void SimulationLoop::begin_control(ControlPeriod& p, bool errors_given_later) {
@@ -201,6 +205,13 @@ void SimulationLoop::control_error(ControlPeriod& p, bool inputs_only) {
   // What the controller sees: the measurement, or the truth itself (the same bits) when the
   // sensors are clean. Noise on a DOF outside the vehicle's set is dropped.
   p.eta_m = eta, p.nu_m = nu;
+  if (navigation_) {
+    navigate(t, p.attitude);
+    p.eta_m = navigation_->eta_hat().cwiseProduct(mask_);
+    p.nu_m = navigation_->nu_hat().cwiseProduct(mask_);
+    error_now(p.e, t, p.eta_m, Attitude(p.eta_m), p.nu_m, p.attitude_d, inputs_only);
+    return;
+  }
   if (!sensors_identity_) {
     p.eta_m = sensors_.measure_pose(eta).cwiseProduct(mask_);
     p.nu_m = sensors_.measure_velocity(nu).cwiseProduct(mask_);
@@ -209,6 +220,20 @@ void SimulationLoop::control_error(ControlPeriod& p, bool inputs_only) {
     error_now(p.e, t, eta, p.attitude, nu, p.attitude_d, inputs_only);
   else
     error_now(p.e, t, p.eta_m, Attitude(p.eta_m), p.nu_m, p.attitude_d, inputs_only);
+}
+
+void SimulationLoop::navigate(double t, const Attitude& attitude) {
+  // The true motion at the control instant: nu_dot from the plant with the force and delta of
+  // now (in the current, as the plant integrates it).
+  NavigationTruth truth;
+  truth.eta = x_.head<6>();
+  truth.nu = x_.tail<6>();
+  const Vec6 v_c = linear(current_.velocity_ned());
+  const Vec12 x_dot =
+      detail::vehicle_rhs_in_current(plant_, attitude, x_, x_, last_tau_, delta_now_, v_c);
+  truth.nu_dot = x_dot.tail<6>();
+  truth.water_velocity_body = (truth.nu - plant_.J_inv_times(attitude, v_c)).head<3>();
+  navigation_->step(t, truth);
 }
 
 void SimulationLoop::actuate(ControlPeriod& p) {
@@ -226,7 +251,7 @@ void SimulationLoop::actuate(ControlPeriod& p) {
   }
   if (k_ % decimation_ == 0) {
     const double t = time();
-    if (sensors_identity_) {
+    if (sensors_identity_ && !navigation_) {
       log_row(t, p.e, p.tau_cmd, p.tau, delta_now_, p.eta_m, p.nu_m);
     } else {
       // The logged errors are the true state's (the controller's are from its measurement).
@@ -255,7 +280,8 @@ bool SimulationLoop::finish_period(bool ok) {
     error_now(e_end, t_end, eta_end, Attitude(eta_end), nu_end,
               trajectory_ || shared_reference_ ? Attitude() : Attitude(x_d_.head<6>()));
     log_row(t_end, e_end, last_tau_cmd_, last_tau_, delta_now_,
-            sensors_identity_ ? eta_end : last_eta_m_, sensors_identity_ ? nu_end : last_nu_m_);
+            sensors_identity_ && !navigation_ ? eta_end : last_eta_m_,
+            sensors_identity_ && !navigation_ ? nu_end : last_nu_m_);
     finished_ = true;
     return false;
   }
@@ -352,6 +378,7 @@ void SimulationLoop::log_row(double t, const TrackingError& e, const Vec6& tau_c
   row.v_c = current_.velocity_ned();
   row.eta_m = eta_m;
   row.nu_m = nu_m;
+  if (navigation_) navigation_->fill(row.estimation);
   if (log_.size() < log_.capacity()) log_.push_back(row);  // never reallocates in the loop
 }
 
@@ -405,6 +432,7 @@ RunResult SimulationLoop::result() const {
   r.run_index = run_index_;
   r.metrics = metrics_.finish();
   r.thruster_metrics = thruster_metrics_;
+  if (navigation_) r.estimation = navigation_->finish();
   if (k_ > 0) {
     r.thruster_metrics.fraction_infeasible =
         static_cast<double>(infeasible_count_) / static_cast<double>(k_);

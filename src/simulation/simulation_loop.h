@@ -18,6 +18,7 @@
 #include "uuvtrack/simulation/scenario.h"
 #include "uuvtrack/simulation/simulation.h"
 #include "simulation/disturbance_oscillators.h"
+#include "simulation/navigation_loop.h"
 #include "simulation/plant_lanes.h"
 #include "simulation/shared_input_tables.h"
 
@@ -117,6 +118,7 @@ class SimulationLoop {
   /// The measurement and tracking error at t = k_ T, from p.attitude (only the error's inputs
   /// with inputs_only).
   void control_error(ControlPeriod& p, bool inputs_only = false);
+  void navigate(double t, const Attitude& attitude);  ///< the estimator's control instant
   /// Integrates plant and reference over the control period from t = k_ T, the force of the
   /// first plant step `tau0` given (the later ones from the actuation), `attitude` the plant's
   /// at t. Returns false when the run diverged.
@@ -166,6 +168,7 @@ class SimulationLoop {
   std::uint64_t run_index_;
   Sensors sensors_;        ///< what the controller sees
   bool sensors_identity_;  ///< the controller sees the truth itself
+  std::unique_ptr<NavigationLoop> navigation_;  ///< with an estimator: what the controller sees
   Actuation actuation_;    ///< delay, box, allocation, thruster dynamics
   OceanCurrent current_;   ///< nu_c, stepped at every plant step
   bool has_current_;

@@ -9,6 +9,8 @@
 #include "uuvtrack/control/controller_factory.h"
 #include "uuvtrack/actuation/actuation.h"
 #include "uuvtrack/environment/ocean_current.h"
+#include "uuvtrack/sensing/eskf.h"
+#include "uuvtrack/sensing/navigation_sensors.h"
 #include "uuvtrack/sensing/sensors.h"
 #include "uuvtrack/core/signal.h"
 #include "uuvtrack/reference/trajectory.h"
@@ -47,6 +49,14 @@ struct ReferenceSpec {
   std::string model_file;   ///< where that model came from
 };
 
+/// The scenario's `estimator: {eskf: {...}}` (docs/navigation.md): the filter's parameters
+/// (by default those matching the navigation sensors) and the error of its initial estimate
+/// against the true initial state.
+struct EstimatorSpec {
+  EskfParams eskf;
+  Vec15 initial_error = Vec15::Zero();  ///< [dp m, dv m/s, dtheta rad, db_a, db_g]
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -62,6 +72,8 @@ struct Scenario {
   int actuator_delay = 0;         ///< commands applied this many control periods late
   EnvironmentParams environment;  ///< the ocean current
   SensorParams sensors;           ///< what the controller measures (default: the truth)
+  NavigationSensorParams navigation;    ///< sensors.imu, dvl, depth, compass, usbl
+  std::optional<EstimatorSpec> estimator;  ///< set: the controller sees the ESKF's estimate
   std::vector<ControllerConfig> controllers;
   std::string source_text;  ///< the file's text as loaded (copied into output folders)
 

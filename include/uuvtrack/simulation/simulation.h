@@ -23,11 +23,32 @@
 #include "uuvtrack/actuation/thrusters.h"
 #include "uuvtrack/control/controller.h"
 #include "uuvtrack/core/types.h"
+#include "uuvtrack/sensing/eskf.h"
 #include "uuvtrack/simulation/metrics.h"
 #include "uuvtrack/simulation/scenario.h"
 #include "uuvtrack/simulation/shared_inputs.h"
 
 namespace uuvtrack {
+
+/// The estimator's columns of a logged sample (docs/navigation.md).
+struct EstimationLog {
+  Vec15 variance = Vec15::Zero();  ///< the ESKF covariance's diagonal (error-state units^2)
+  /// The latest innovation of each aiding sensor: DVL u v w (m/s), depth (m), compass (rad),
+  /// USBL n e d (m); NaN before its first measurement.
+  Eigen::Matrix<double, 8, 1> innovation = Eigen::Matrix<double, 8, 1>::Zero();
+  double nees = 0;  ///< of all 15 error states against the truth
+};
+
+/// What the estimator did over a run.
+struct EstimationMetrics {
+  Vec6 rms_eta = Vec6::Zero();  ///< RMS of eta_hat - eta at control instants (angles wrapped)
+  Vec6 rms_nu = Vec6::Zero();   ///< RMS of nu_hat - nu
+  double mean_nees = 0;         ///< over control instants
+  int nees_dimension = kErrorStates;
+  /// Per aiding sensor (dvl, depth, compass, usbl): measurements received, rejected by the
+  /// gate, too late for the history, and the mean NIS of the accepted ones (NaN for none).
+  std::array<AidingStatistics, 4> sensors{};
+};
 
 /// One logged sample (see docs/output-format.md for the columns and units).
 /// 6-vectors; components outside the run's DOF set are 0.
@@ -38,8 +59,9 @@ struct LogRow {
   ThrustVector f;  ///< thruster forces over the next plant step, N (no thrusters: empty)
   Vec6 residual = Vec6::Zero();  ///< the allocation's tau_req - B f_cmd on the DOF set, N, N m
   Vec3 v_c = Vec3::Zero();       ///< the current's NED velocity, m/s
-  Vec6 eta_m = Vec6::Zero();     ///< measured pose, m, rad
-  Vec6 nu_m = Vec6::Zero();      ///< measured velocity, m/s, rad/s
+  Vec6 eta_m = Vec6::Zero();     ///< measured pose, m, rad (with an estimator: eta_hat)
+  Vec6 nu_m = Vec6::Zero();      ///< measured velocity, m/s, rad/s (with an estimator: nu_hat)
+  EstimationLog estimation;      ///< with an estimator
 };
 
 /// What the thrusters did in a run (all zero without thrusters).
@@ -62,6 +84,7 @@ struct RunResult {
   std::uint64_t run_index = 0;   ///< with the scenario's seed, seeds the random processes
   Metrics metrics;
   ThrusterMetrics thruster_metrics;
+  std::optional<EstimationMetrics> estimation;  ///< with an estimator
   std::vector<LogRow> log;
   double wall_time_s = 0;
 };

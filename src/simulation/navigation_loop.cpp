@@ -1,0 +1,80 @@
+#include "simulation/navigation_loop.h"
+
+#include <cmath>
+#include <limits>
+
+#include "uuvtrack/sensing/attitude_math.h"
+
+namespace uuvtrack {
+
+namespace {
+
+using Kind = AidingMeasurement::Kind;
+
+/// The true initial state plus the stated error; the biases start unknown (zero, plus the
+/// error's bias part).
+NominalState initial_estimate(const Vec6& eta0, const Vec6& nu0, const Vec15& error) {
+  NominalState x;
+  const Mat3 R = rotation_zyx(eta0[kPhi], eta0[kTheta], eta0[kPsi]);
+  x.p = eta0.head<3>();
+  x.v = R * nu0.head<3>();
+  x.q = Eigen::Quaterniond(R);
+  return x.plus(error);
+}
+
+}  // namespace
+
+NavigationLoop::NavigationLoop(const NavigationSensorParams& sensors, const EstimatorSpec& spec,
+                               std::uint64_t seed, std::uint64_t run_index, const Vec6& eta0,
+                               const Vec6& nu0)
+    : sensors_(sensors, seed, run_index),
+      filter_(spec.eskf, initial_estimate(eta0, nu0, spec.initial_error)) {
+  arrived_.reserve(16);
+  eta_hat_ = filter_.eta();
+  nu_hat_ = filter_.nu();
+}
+
+void NavigationLoop::step(double t, const NavigationTruth& truth) {
+  if (std::optional<ImuSample> imu = sensors_.sample_imu(t, truth)) filter_.propagate_to(*imu);
+  sensors_.sample_aiding(t, truth, arrived_);
+  for (const AidingMeasurement& m : arrived_) filter_.correct(m);
+  eta_hat_ = filter_.eta();
+  nu_hat_ = filter_.nu();
+  const Mat3 R = rotation_zyx(truth.eta[kPhi], truth.eta[kTheta], truth.eta[kPsi]);
+  const Vec15 e = filter_.error_to(truth.eta.head<3>(), R * truth.nu.head<3>(), R,
+                                   sensors_.accel_bias(), sensors_.gyro_bias());
+  nees_ = filter_.nees(e, kErrorStates);
+  nees_sum_ += nees_;
+  Vec6 de = eta_hat_ - truth.eta;
+  for (int i = kPhi; i <= kPsi; ++i) de[i] = wrap_to_pi(de[i]);
+  sum_sq_eta_ += de.cwiseAbs2();
+  sum_sq_nu_ += (nu_hat_ - truth.nu).cwiseAbs2();
+  ++samples_;
+}
+
+void NavigationLoop::fill(EstimationLog& row) const {
+  row.variance = filter_.covariance().diagonal();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto latest = [&](Kind kind, int i) {
+    const AidingStatistics& s = filter_.statistics(kind);
+    return s.last_innovation.size() > i ? s.last_innovation[i] : nan;
+  };
+  row.innovation << latest(Kind::Dvl, 0), latest(Kind::Dvl, 1), latest(Kind::Dvl, 2),
+      latest(Kind::Depth, 0), latest(Kind::Compass, 0), latest(Kind::Usbl, 0),
+      latest(Kind::Usbl, 1), latest(Kind::Usbl, 2);
+  row.nees = nees_;
+}
+
+EstimationMetrics NavigationLoop::finish() const {
+  EstimationMetrics m;
+  const double n = samples_ > 0 ? static_cast<double>(samples_) : 1.0;
+  m.rms_eta = (sum_sq_eta_ / n).cwiseSqrt();
+  m.rms_nu = (sum_sq_nu_ / n).cwiseSqrt();
+  m.mean_nees = nees_sum_ / n;
+  m.nees_dimension = kErrorStates;
+  for (Kind kind : {Kind::Dvl, Kind::Depth, Kind::Compass, Kind::Usbl})
+    m.sensors[static_cast<size_t>(kind)] = filter_.statistics(kind);
+  return m;
+}
+
+}  // namespace uuvtrack
