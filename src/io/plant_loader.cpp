@@ -267,11 +267,15 @@ EnvironmentParams environment(const Where& w, const YAML::Node& node) {
   return e;
 }
 
-SensorParams sensors(const Where& w, const YAML::Node& node, double control_period_s) {
+SensorParams sensors(const Where& w, const YAML::Node& node, double control_period_s,
+                     bool navigation_keys) {
   SensorParams s;
   if (!node || node.IsNull()) return s;
-  // The navigation sensors are read with the estimator (navigation_yaml.h).
-  check_keys(w, node, {"pose", "velocity", "imu", "dvl", "depth", "compass", "usbl"});
+  // A scenario's navigation sensors are read with its estimator (navigation_yaml.h).
+  if (navigation_keys)
+    check_keys(w, node, {"pose", "velocity", "imu", "dvl", "depth", "compass", "usbl"});
+  else
+    check_keys(w, node, {"pose", "velocity"});
   s.pose = measurement(w.child("pose"), node["pose"], kPoseNames, "m or rad", control_period_s);
   s.velocity = measurement(w.child("velocity"), node["velocity"], kVelocityNames, "m/s or rad/s",
                            control_period_s);

@@ -17,7 +17,9 @@ std::vector<Thruster> thrusters(const yaml_reading::Where& w, const YAML::Node& 
 /// A scenario's `environment:` map.
 EnvironmentParams environment(const yaml_reading::Where& w, const YAML::Node& node);
 /// A scenario's `sensors:` map; `control_period_s` (s) turns periods into whole periods.
-SensorParams sensors(const yaml_reading::Where& w, const YAML::Node& node, double control_period_s);
+/// `navigation_keys`: also allow (and leave to navigation_yaml.h) imu, dvl, depth, compass, usbl.
+SensorParams sensors(const yaml_reading::Where& w, const YAML::Node& node, double control_period_s,
+                     bool navigation_keys = false);
 /// A scenario's `actuator:` map.
 ActuatorParams actuator(const yaml_reading::Where& w, const YAML::Node& node,
                         double control_period_s, DofSet dofs);

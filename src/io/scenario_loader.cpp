@@ -508,7 +508,7 @@ Scenario scenario_from_root(const YAML::Node& root, const std::string& text,
   s.tau_max = actuator.tau_max ? actuator.tau_max : s.vehicle.tau_max;
   s.actuator_delay = actuator.delay;
   s.environment = plant_yaml::environment(w.child("environment"), root["environment"]);
-  s.sensors = plant_yaml::sensors(w.child("sensors"), root["sensors"], period);
+  s.sensors = plant_yaml::sensors(w.child("sensors"), root["sensors"], period, true);
   s.navigation = navigation_yaml::sensors(w.child("sensors"), root["sensors"], period,
                                           s.simulation.horizon_s);
   s.estimator = navigation_yaml::estimator(w, root, s.navigation);
