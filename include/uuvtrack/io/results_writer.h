@@ -21,6 +21,7 @@ struct LogColumns {
   std::vector<std::string> names;
   DofSet dofs = DofSet::all();
   bool thrusters = false, current = false, pose_measured = false, velocity_measured = false;
+  bool estimator = false;  ///< *_hat, var_*, inn_*, nees (docs/navigation.md)
 };
 LogColumns log_columns(const Scenario& scenario, const RunResult& result);
 
