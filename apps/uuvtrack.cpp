@@ -254,8 +254,11 @@ int command_validate(const std::vector<fs::path>& files) {
         const VehicleParameters v = load_vehicle_file(file);
         std::string dofs;
         for (int i : v.dofs) dofs += fmt::format("{}{}", dofs.empty() ? "" : ", ", kPoseNames[static_cast<size_t>(i)]);
-        fmt::print("{}: ok (vehicle file: '{}', m = {} kg, DOF set [{}])\n", file.string(),
-                   v.name, v.m, dofs);
+        std::string actuators;  // a torpedo AUV's fins and propeller (docs/auv.md)
+        for (const FinParams& f : v.fins) actuators += fmt::format(", fin {}", f.name);
+        if (v.propeller) actuators += ", a propeller";
+        fmt::print("{}: ok (vehicle file: '{}', m = {} kg, DOF set [{}]{}{})\n", file.string(),
+                   v.name, v.m, dofs, v.hull ? ", torpedo hull" : "", actuators);
       } else if (kind == "study") {
         const Study st = load_study_file(file);  // its scenario is loaded and checked too
         std::string names;

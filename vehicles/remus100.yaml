@@ -4,10 +4,9 @@
 # the same model as MSS CRAFT/AUV/models/remus100.m. Every number below is PVS's; "derived"
 # values are what PVS computes from them (run on that commit), given for checking.
 #
-# NOT LOADABLE YET (issue 21): the vehicle loader does not know the keys `hull`, `fins` and
-# `propeller`: `uuvtrack validate` rejects the file (exit 2, "neither a scenario ... nor a
-# vehicle file"). This file records the data for the loader
-# and plant that issue 21 adds; docs/auv.md lists what remains.
+# The loader reads `hull`, `fins` and `propeller` into the plant of docs/auv.md (the
+# fins' deflections and the propeller's rpm are plant states); its xdot equals PVS's
+# remus100.dynamics() (tests/model/auv_plant_test.cpp).
 #
 # Units SI, angles in rad unless a key ends in _deg; Fossen's body frame (x forward, y
 # starboard, z down, origin CO at the hull's centre).

@@ -471,6 +471,14 @@ Scenario scenario_from_root(const YAML::Node& root, const std::string& text,
   const YAML::Node vehicle = root["vehicle"];
   if (!vehicle) fail_missing(w, root, "vehicle", "a vehicle file path, or a map of its parameters");
   s.vehicle = vehicle_at(w.child("vehicle"), vehicle, base_dir, reader, s.vehicle_file);
+  // A torpedo AUV's plant (fins' and propeller's states, auv_plant.h) has no closed loop yet:
+  // its rigid body alone would run "ok" with tau applied directly (docs/auv.md).
+  if (s.vehicle.hull)
+    fail(w.child("vehicle"), vehicle,
+         fmt::format("a vehicle without a hull: '{}' is a torpedo AUV (hull, fins, propeller), whose "
+                     "plant the library has (AuvPlant) but whose closed loop (guidance, "
+                     "autopilots, fin and rpm commands) scenarios cannot run yet; see docs/auv.md",
+                     s.vehicle.name));
   const DofSet dofs = s.vehicle.dofs;
 
   s.simulation = simulation_options(w.child("simulation"), root["simulation"]);
@@ -566,10 +574,10 @@ std::string detect_file_kind(const std::filesystem::path& path) {
   const YAML::Node root = parse_yaml(read_or_fail(path, read_text_file, "file"), path.string());
   if (root["scenario"]) return "study";  // a scenario has no such key; a study names one
   if (root["controllers"] || root["reference"] || root["initial"]) return "scenario";
-  if (root["m"] || root["X_udot"] || root["W"]) return "vehicle";
+  if (root["m"] || root["X_udot"] || root["W"] || root["hull"]) return "vehicle";
   throw InputError(fmt::format(
       "{}: neither a scenario (keys controllers, reference, initial), a study (key scenario) "
-      "nor a vehicle file (keys m, I_y, X_udot, ...)",
+      "nor a vehicle file (keys m, I_y, X_udot, ..., or hull)",
       path.string()));
 }
 

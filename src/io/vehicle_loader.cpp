@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 
+#include "io/auv_vehicle_loader.h"
 #include "io/plant_yaml.h"
 #include "uuvtrack/core/input_error.h"
 
@@ -153,6 +154,7 @@ DofSet vehicle_dof_set(const YAML::Node& root, const std::string& origin) {
 }
 
 VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& origin) {
+  if (is_auv_vehicle(root)) return auv_vehicle_from_node(root, origin);  // docs/auv.md
   const Where w{origin, ""};
   std::vector<std::string> allowed{"name", "source", "dofs", "m",       "W",        "B",
                                    "r_G",  "r_B",    "z_B",  "inertia", "I_xy",     "I_xz",

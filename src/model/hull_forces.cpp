@@ -31,14 +31,13 @@ double Hoerner(double B, double T) {
   return ys[k - 1] + s * (ys[k] - ys[k - 1]);
 }
 
-Vec6 crossFlowDrag(double L, double B, double T, const Vec6& nu_r, double rho) {
-  constexpr int kStrips = 20;
-  const double dx = L / kStrips;
+Vec6 crossFlowDrag(double L, double B, double T, const Vec6& nu_r, double rho, int strips) {
+  const double dx = L / strips;
   const double per_speed_squared = 0.5 * rho * T * Hoerner(B, T) * dx;  // N s^2/m^2 per strip
   const double v_r = nu_r[1], r = nu_r[5];
   double Y = 0, N = 0;
   double x = -L / 2;
-  for (int i = 0; i <= kStrips; ++i, x += dx) {  // 21 stations, both ends included
+  for (int i = 0; i <= strips; ++i, x += dx) {  // strips + 1 stations, both ends included
     const double v_local = v_r + x * r;          // the strip's sway speed, m/s
     const double f = per_speed_squared * std::abs(v_local) * v_local;
     Y -= f;

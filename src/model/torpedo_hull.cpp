@@ -27,6 +27,7 @@ TorpedoHull::TorpedoHull(const TorpedoHullParams& params) : p_(params) {
   require(p_.zeta_roll >= 0 && p_.zeta_pitch >= 0 && p_.added_roll_inertia_ratio >= 0 &&
               p_.linear_damping_fade >= 0 && p_.wetted_area_ratio > 0 && p_.drag_coefficient >= 0,
           "damping ratios, fade and drag coefficient >= 0, wetted-area ratio > 0");
+  require(p_.cross_flow_strips >= 1 && p_.cross_flow_strips <= 1000, "cross_flow_strips in 1..1000");
   require(p_.r_G[2] > p_.r_B[2], "the CG below the CB (z_G > z_B), for a roll frequency");
 
   a_ = p_.length / 2;
@@ -117,7 +118,8 @@ Vec6 TorpedoHull::hull_force(const Vec6& nu_r) const {
   const double U_r = nu_r.head<3>().norm();
   const double alpha = std::atan2(nu_r[2], nu_r[0]);
   return gnc::forceLiftDrag(p_.diameter, S_, CD_0_, alpha, U_r, p_.rho) +
-         gnc::crossFlowDrag(p_.length, p_.diameter, p_.diameter, nu_r, p_.rho);
+         gnc::crossFlowDrag(p_.length, p_.diameter, p_.diameter, nu_r, p_.rho,
+                            p_.cross_flow_strips);
 }
 
 Vec6 TorpedoHull::restoring_force(const Vec6& eta) const {

@@ -25,9 +25,10 @@ double Hoerner(double B, double T);
 /// Only sway and yaw: [0, Y, 0, 0, 0, N]. MSS/PVS: crossFlowDrag(L, B, T, nu_r).
 /// @param L length, m  @param B beam, m  @param T draft, m
 /// @param nu_r velocity relative to the water, m/s and rad/s (v_r = nu_r[1], r = nu_r[5])
-/// @param rho water density, kg/m^3
+/// @param rho water density, kg/m^3  @param strips n (PVS: 20), n + 1 stations of width L/n
 /// @return N, N m
-Vec6 crossFlowDrag(double L, double B, double T, const Vec6& nu_r, double rho = 1026);
+Vec6 crossFlowDrag(double L, double B, double T, const Vec6& nu_r, double rho = 1026,
+                  int strips = 20);
 
 /// Lift and drag of a submerged "wing" (the hull) in the vertical plane at angle of attack
 /// alpha: aspect ratio AR = b^2 / S, C_L = pi AR / (1 + sqrt(1 + (AR/2)^2)) alpha (linear, no

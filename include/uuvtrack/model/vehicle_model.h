@@ -14,8 +14,11 @@
 #include <string>
 #include <vector>
 
+#include "uuvtrack/actuation/fin.h"
+#include "uuvtrack/actuation/propeller.h"
 #include "uuvtrack/actuation/thrusters.h"
 #include "uuvtrack/core/types.h"
+#include "uuvtrack/model/torpedo_hull_params.h"
 
 namespace uuvtrack {
 
@@ -37,6 +40,12 @@ struct VehicleParameters {
   double B = 0;                     ///< buoyancy, N
   std::optional<Vec6> tau_max;      ///< generalized-force limits, N and N m (+inf: none)
   std::vector<Thruster> thrusters;  ///< the thruster layout (empty: tau is applied directly)
+  /// A torpedo-shaped AUV (the vehicle file's `hull:`, `fins:`, `propeller:`): its plant is
+  /// auv_plant.h's (torpedo_hull.h's kinetics, the fins' and propeller's states); the fields
+  /// above are its rigid body, added mass and zero-speed damping (TorpedoHull::vehicle_parameters).
+  std::optional<TorpedoHullParams> hull;
+  std::vector<FinParams> fins;              ///< in the file's order
+  std::optional<PropellerParams> propeller;
 };
 
 /// Factors on a vehicle's parameters: a controller's model that is deliberately wrong.

@@ -1,0 +1,113 @@
+// The vehicle loader's `hull`, `fins` and `propeller` keys (src/io/auv_vehicle_loader.cpp): the
+// shipped REMUS 100 file loads, and each kind of mistake is an InputError naming the file, the
+// key, the value and what was expected.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "uuvtrack/core/input_error.h"
+#include "uuvtrack/io/scenario_loader.h"
+
+namespace uuvtrack {
+namespace {
+
+std::string remus100_text() {
+  std::ifstream in(std::string(UUVTRACK_SOURCE_DIR) + "/vehicles/remus100.yaml");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The shipped file with `from` replaced by `to` (which must occur once).
+std::string edited(const std::string& from, const std::string& to) {
+  std::string text = remus100_text();
+  const size_t at = text.find(from);
+  if (at == std::string::npos || text.find(from, at + 1) != std::string::npos)
+    throw std::runtime_error("not once in remus100.yaml: " + from);
+  return text.replace(at, from.size(), to);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    (void)load_vehicle_text(text, "remus.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(AuvVehicleLoader, LoadsTheShippedFile) {
+  const VehicleParameters v = load_vehicle_text(remus100_text(), "remus100.yaml");
+  ASSERT_TRUE(v.hull.has_value());
+  EXPECT_EQ(v.fins.size(), 2u);
+  ASSERT_TRUE(v.propeller.has_value());
+  EXPECT_NEAR(v.fins[0].max_deflection, 15 * kPi / 180, 1e-15);
+  EXPECT_NEAR(v.propeller->kt_slope, (0.1798 - 0.4566) / 0.6632, 1e-15);
+  EXPECT_NEAR(v.M_A(1, 1), 29.4376366157, 1e-9);
+  EXPECT_TRUE(v.dofs == DofSet::all());
+}
+
+TEST(AuvVehicleLoader, MistakesNameFileKeyValueAndExpectation) {
+  const struct {
+    std::string from, to, key, expected;
+  } cases[] = {
+      {"  length: 1.6 ", "  lenght: 1.6 ", "hull.lenght", "did you mean 'length'"},
+      {"  length: 1.6 ", "  length: -1.6 ", "hull.length", "> 0"},
+      {"  diameter: 0.19 ", "  diameter: 2 ", "hull.diameter", "below the length"},
+      {"  r_G: [0, 0, 0.02]", "  r_G: [0, 0, -0.02]", "hull.r_G", "CG below the CB"},
+      {"  zero_munk_terms: true", "  zero_munk_terms: maybe", "hull.zero_munk_terms",
+       "true or false"},
+      {"    axis: [0, 0, -1]", "    axis: [1, 0, 0]", "fins[0].axis", "perpendicular"},
+      {"    max_deflection_deg: 15  # deltaMax_r", "    max_deflection_deg: 95",
+       "fins[0].max_deflection_deg", "below 90 deg"},
+      {"  - name: stern_plane", "  - name: rudder", "fins[1].name", "no other fin"},
+      {"  kt0: 0.4566 ", "  kt_slope: 1\n  kt0: 0.4566 ", "propeller.kt_slope", "not both"},
+      {"  max_rpm: 1525 ", "  max_rpm: 0 ", "propeller.max_rpm", "> 0"},
+      {"dofs: [x, y, z, phi, theta, psi]", "dofs: [x, y, z, theta, psi]", "dofs",
+       "all six DOFs"},
+  };
+  for (const auto& c : cases) {
+    const std::string message = error_of(edited(c.from, c.to));
+    SCOPED_TRACE(c.to + " -> " + message);
+    EXPECT_NE(message.find("remus.yaml:"), std::string::npos);
+    EXPECT_NE(message.find("'" + c.key + "'"), std::string::npos);
+    EXPECT_NE(message.find(c.expected), std::string::npos);
+  }
+}
+
+TEST(AuvVehicleLoader, AMissingHullKeyIsNamed) {
+  const std::string message = error_of(edited("  T_yaw: 1 ", "  # T_yaw: 1 "));
+  EXPECT_NE(message.find("hull.T_yaw"), std::string::npos) << message;
+  EXPECT_NE(message.find("missing"), std::string::npos) << message;
+}
+
+}  // namespace
+}  // namespace uuvtrack
+
+namespace uuvtrack {
+namespace {
+
+// Until the closed loop exists, a scenario must not run REMUS 100's rigid body with tau applied
+// directly and call it "ok".
+TEST(AuvVehicleLoader, AScenarioOnATorpedoAuvIsRefused) {
+  const std::string scenario =
+      "name: remus\nvehicle: vehicles/remus100.yaml\nsimulation: {horizon: 1}\n"
+      "initial: {eta: [0, 0, 0, 0, 0, 0], nu: [0, 0, 0, 0, 0, 0]}\n"
+      "reference: {tau_d: [0, 0, 0, 0, 0, 0]}\n"
+      "controllers: {pid: {type: pid}}\n";
+  try {
+    (void)load_scenario_text(scenario, "remus-scenario.yaml", UUVTRACK_SOURCE_DIR);
+    FAIL() << "loaded";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("remus-scenario.yaml:2: key 'vehicle'"), std::string::npos) << m;
+    EXPECT_NE(m.find("torpedo AUV"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace uuvtrack
