@@ -88,6 +88,24 @@ def dynamics_cases(n, with_actuators):
     return out
 
 
+def autopilot_runs(runs, steps):
+    """depthHeadingAutopilot over `steps` calls at random states: its outputs depend on its own
+    states (reference models, integrals) and each call's eta, nu."""
+    out = []
+    for _ in range(runs):
+        z_ref, psi_ref_deg = float(rng.uniform(0, 100)), float(rng.uniform(-180, 180))
+        n_ref, h = float(rng.uniform(0, 1525)), float(rng.choice([0.02, 0.05, 0.1]))
+        auv = remus100("depthHeadingAutopilot", z_ref, psi_ref_deg, n_ref, 0, 0)
+        calls = []
+        for _ in range(steps):
+            eta, nu = state()
+            u = auv.depthHeadingAutopilot(eta.copy(), nu.copy(), h)
+            calls.append({"eta": floats(eta), "nu": floats(nu), "u_control": floats(u)})
+        out.append({"z_ref": z_ref, "psi_ref_deg": psi_ref_deg, "n_ref": n_ref,
+                    "sampleTime": h, "calls": calls})
+    return out
+
+
 doc = {
     "_meta": {
         "description": "Input/output pairs produced by running Fossen's PythonVehicleSimulator "
@@ -115,5 +133,9 @@ doc = {
                              ".dynamics (fins, propeller, actuator rates)",
                  "cases": dynamics_cases(60, True)},
 }
+doc["depthHeadingAutopilot"] = {
+    "function": "remus100('depthHeadingAutopilot', z_ref, psi_ref_deg, n_ref, 0, 0)"
+                ".depthHeadingAutopilot(eta, nu, sampleTime), called in sequence on one object",
+    "cases": autopilot_runs(6, 50)}
 json.dump(doc, sys.stdout, indent=1)
 sys.stdout.write("\n")

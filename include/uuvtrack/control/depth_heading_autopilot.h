@@ -1,0 +1,73 @@
+#pragma once
+/// The depth and heading autopilots of PythonVehicleSimulator's REMUS 100
+/// (vehicles/remus100.py `depthHeadingAutopilot`, lib/control.py `integralSMC`, lib/guidance.py
+/// `refModel3`, commit c717e07; Fossen 2021, Sec. 16.3 and eq. 16.479): they give the fin and
+/// propeller commands [delta_r (rad), delta_s (rad), n (rpm)] of auv_plant.h from the measured
+/// pose and velocity, a depth, a heading and an rpm. Discrete time, one update per control
+/// period h, forward-Euler states, as PVS's.
+///
+/// Heading, integral sliding mode on the Nomoto model T r_dot + r = K delta: a third-order
+/// reference model (natural frequency wn_d, damping zeta_d, |r_d| <= r_max) turns psi_ref into
+/// psi_d, r_d, a_d; with e = ssa(psi - psi_d), e_r = r - r_d and the integral z of e,
+///   sigma = e_r + 2 lambda e + lambda^2 z
+///   delta_r = (T (a_d - 2 lambda e_r - lambda^2 e) + r_d - 2 lambda e - lambda^2 z
+///              - K_d sigma - K_sigma sat(sigma / phi_b)) / K.
+/// Depth, successive loops: z_d low-pass filters z_ref (exp(-h wn_d_z)); the outer PI loop
+///   theta_d = Kp_z ((z - z_d) + z_int / T_z)
+/// and the inner PID-type pitch loop, with heave-velocity feedback,
+///   delta_s = Kp_theta ssa(theta - theta_d) + Kd_theta q + Ki_theta theta_int + K_w w
+/// (PVS computes the negative of this and returns its negative). The propeller holds n_ref.
+/// Kept as PVS has them: psi_ref is not wrapped (the reference model runs on the raw angle), the
+/// commands are not saturated (the actuators saturate), the integrals have no anti-windup.
+
+#include "uuvtrack/core/types.h"
+
+namespace uuvtrack {
+
+/// PVS's gains for REMUS 100 (remus100.py __init__).
+struct DepthHeadingAutopilotParams {
+  // heading
+  double T_nomoto = 1.0;          ///< s (= T_yaw)
+  double K_nomoto = 5.0 / 20.0;   ///< 1/s, r_max / delta_max
+  double wn_d = 0.1;              ///< rad/s, reference model
+  double zeta_d = 1.0;            ///< reference model damping
+  double r_max = 5.0 * kPi / 180;  ///< rad/s, reference model's rate limit
+  double lambda = 0.1;            ///< 1/s, sliding surface
+  double phi_b = 0.1;             ///< boundary layer, rad/s
+  double K_d = 0.5;               ///< 1/s
+  double K_sigma = 0.05;          ///< switching gain, rad/s^2
+  // depth
+  double wn_d_z = 0.02;  ///< rad/s, depth command filter
+  double Kp_z = 0.1;     ///< rad/m, outer loop
+  double T_z = 100.0;    ///< s, outer loop's integral time
+  double Kp_theta = 5.0, Kd_theta = 2.0, Ki_theta = 0.3;  ///< pitch PID: 1, s, 1/s
+  double K_w = 5.0;      ///< s/m, heave velocity feedback
+};
+
+/// The autopilots' internal states (PVS's: all zero at the start).
+struct DepthHeadingAutopilotState {
+  double psi_d = 0, r_d = 0, a_d = 0;  ///< heading reference: rad, rad/s, rad/s^2
+  double e_psi_int = 0;                ///< rad s
+  double z_d = 0, z_int = 0;           ///< m, m s
+  double theta_int = 0;                ///< rad s
+};
+
+class DepthHeadingAutopilot {
+ public:
+  explicit DepthHeadingAutopilot(const DepthHeadingAutopilotParams& params = {});
+
+  /// One control period h (s): the commands [delta_r, delta_s, n] (rad, rad, rpm) at the
+  /// measured eta, nu for depth z_ref (m), heading psi_ref (rad) and rpm n_ref; advances the
+  /// states.
+  Vec3 update(const Vec6& eta, const Vec6& nu, double z_ref, double psi_ref, double n_ref,
+              double h);
+
+  const DepthHeadingAutopilotState& state() const { return s_; }
+  const DepthHeadingAutopilotParams& params() const { return p_; }
+
+ private:
+  DepthHeadingAutopilotParams p_;
+  DepthHeadingAutopilotState s_;
+};
+
+}  // namespace uuvtrack
