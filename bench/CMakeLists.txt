@@ -4,6 +4,8 @@ add_executable(uuvtrack_bench uuvtrack_bench.cpp)
 target_link_libraries(uuvtrack_bench PRIVATE uuvtrack::uuvtrack benchmark::benchmark)
 # The benchmarks time implementation pieces too (src/<block>/*.h: powers, lanes).
 target_include_directories(uuvtrack_bench PRIVATE ${CMAKE_SOURCE_DIR}/src)
+# The BlueROV2 helix benchmark reads its scenario from the source tree.
+target_compile_definitions(uuvtrack_bench PRIVATE UUVTRACK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_options(uuvtrack_bench PRIVATE ${UUVTRACK_WARNINGS})
 
 # Trajectory::at(t) of each geometric reference (docs/references.md).

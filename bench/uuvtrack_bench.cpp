@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "uuvtrack/paper/builtin.h"
@@ -275,33 +276,62 @@ BENCHMARK_CAPTURE(BM_StudyRun, fdo_ntsmc_shared_reference_and_disturbance, "fdo-
                   SharedDelta::kTable)
     ->Unit(benchmark::kMillisecond);
 
-/// Four such runs (shared reference and oscillators) stepped together, their plants in vector
-/// lanes (simulation_lanes.h), as a study runs them; the time per run is the counter.
-void BM_StudyRunsInLanes(benchmark::State& state) {
-  static const Scenario metrics_only = [] {
-    Scenario s = condition1();
-    s.simulation.log_decimation = std::numeric_limits<int>::max();
-    return s;
-  }();
-  const ControllerConfig* config = metrics_only.find_controller("fdo-ntsmc");
-  const SharedInputs shared{make_shared_inputs(metrics_only).reference, nullptr,
-                            make_shared_oscillators(metrics_only)};
+/// A scenario as a study runs it: metrics only (the log keeps its first and last rows),
+/// `horizon` seconds.
+Scenario metrics_only(Scenario s, double horizon) {
+  s.simulation.log_decimation = std::numeric_limits<int>::max();
+  s.simulation.horizon_s = horizon;
+  return s;
+}
+
+/// BlueROV2 Heavy on its helix (scenarios/bluerov2/helix.yaml: 6 DOF, full M, eight thrusters,
+/// 1 kHz control), 60 s, as a study runs it.
+const Scenario& bluerov2_helix() {
+  static const Scenario s = metrics_only(
+      load_scenario_file(std::string(UUVTRACK_SOURCE_DIR) + "/scenarios/bluerov2/helix.yaml"), 60.0);
+  return s;
+}
+
+/// Four runs of a scenario (condition 1 with its shared reference and oscillators, or the
+/// BlueROV2 helix) stepped together, their plants in vector lanes (simulation_lanes.h), as a
+/// study runs them; the time per run is the counter. With `alone`, the four runs step one
+/// after another, each alone.
+void BM_StudyRunsInLanes(benchmark::State& state, bool bluerov2, bool alone) {
+  static const Scenario paper = metrics_only(condition1(), condition1().simulation.horizon_s);
+  const Scenario& scenario = bluerov2 ? bluerov2_helix() : paper;
+  const ControllerConfig* config = scenario.find_controller("fdo-ntsmc");
+  const SharedInputs shared =
+      bluerov2 ? SharedInputs{}
+               : SharedInputs{make_shared_inputs(scenario).reference, nullptr,
+                              make_shared_oscillators(scenario)};
   for (auto _ : state) {
     std::vector<std::unique_ptr<SimulationLoop>> sims;
     std::vector<SimulationLoop*> runs;
     for (int l = 0; l < kRunLanes; ++l) {
-      sims.push_back(std::make_unique<SimulationLoop>(metrics_only, *config, l, shared));
+      sims.push_back(std::make_unique<SimulationLoop>(scenario, *config, l, shared));
       runs.push_back(sims.back().get());
     }
-    run_in_lanes(runs);
+    if (alone) {
+      for (SimulationLoop* run : runs)
+        while (run->step()) {
+        }
+    } else {
+      run_in_lanes(runs);
+    }
     for (const auto& sim : sims)
       if (sim->result().status != RunStatus::Ok) state.SkipWithError("run diverged");
   }
   state.counters["per_run"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * kRunLanes,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["control_steps_per_run"] =
+      static_cast<double>(scenario.simulation.control_steps());
 }
-BENCHMARK(BM_StudyRunsInLanes)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_StudyRunsInLanes, paper_condition1, false, false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_StudyRunsInLanes, bluerov2_helix, true, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_StudyRunsInLanes, bluerov2_helix_alone, true, true)
+    ->Unit(benchmark::kMillisecond);
 
 /// Precomputing condition 1's reference and disturbance (once per scenario or study).
 void BM_MakeSharedInputs(benchmark::State& state) {

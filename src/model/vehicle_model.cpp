@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "uuvtrack/core/rk4.h"
-#include "model/paper_plant.h"
+#include "model/vehicle_dynamics.h"
 #include "model/vehicle_rhs.h"
 
 namespace uuvtrack {
@@ -18,14 +18,13 @@ Mat3 skew(const Vec3& a) {
   return s;
 }
 
-/// C(nu) nu for the Coriolis matrix of Fossen's m2c(M, nu), without forming it:
-/// with a = M nu, C(nu) nu = [nu2 x a1; nu1 x a1 + nu2 x a2].
+/// A six-vector's storage as the array the templated model writes.
+double (&six(Vec6& v))[6] { return *reinterpret_cast<double(*)[6]>(v.data()); }
+
+/// C(nu) nu for the Coriolis matrix of Fossen's m2c(M, nu), with a = M nu (vehicle_dynamics.h).
 inline Vec6 coriolis_force(const Vec6& a, const Vec6& nu) {
-  const double u = nu[0], v = nu[1], w = nu[2], p = nu[3], q = nu[4], r = nu[5];
   Vec6 f;
-  f << q * a[2] - r * a[1], r * a[0] - p * a[2], p * a[1] - q * a[0],
-      (v * a[2] - w * a[1]) + (q * a[5] - r * a[4]), (w * a[0] - u * a[2]) + (r * a[3] - p * a[5]),
-      (u * a[1] - v * a[0]) + (p * a[4] - q * a[3]);
+  dynamics::coriolis_force(a.data(), nu.data(), six(f));
   return f;
 }
 
@@ -71,11 +70,7 @@ Attitude::Attitude(const Attitude& base, const Vec6& eta_base, const Vec6& eta) 
 }
 
 VehicleModel::VehicleModel(const VehicleParameters& parameters)
-    : p_(parameters),
-      mask_(parameters.dofs.mask()),
-      roll_held_(!parameters.dofs.contains(kPhi)),
-      // the roll-held formulas give 0 for roll themselves: only sets without pitch need masks
-      output_mask_needed_(!(parameters.dofs == DofSet::all() || parameters.dofs == DofSet::paper())) {
+    : p_(parameters), mask_(parameters.dofs.mask()) {
   const Mat6 P = mask_.asDiagonal();
   M_RB_ = P * M_RB() * P;
   M_A_ = P * p_.M_A * P;
@@ -86,24 +81,14 @@ VehicleModel::VehicleModel(const VehicleParameters& parameters)
   const Mat6 I_out = Vec6(Vec6::Ones() - mask_).asDiagonal();
   M_inv_ = P * (M_ + I_out).inverse() * P;
   diagonal_ = diagonal_matrix(M_RB_) && diagonal_matrix(M_A_) && diagonal_matrix(D_L_);
-  m_diag_ = M_.diagonal();
-  gm_ = p_.W * p_.r_G - p_.B * p_.r_B;
-  d_lin_diag_ = D_L_.diagonal();
-  for (int i = 0; i < kMaxDofs; ++i) m_inv_diag_[i] = mask_[i] > 0 ? 1.0 / m_diag_[i] : 0.0;
-  if (diagonal_) M_inv_ = m_inv_diag_.asDiagonal();
-  auto paper = std::make_shared<PaperPlantCoefficients<double>>();
-  for (int i = 0; i < kMaxDofs; ++i) {
-    paper->m[i] = m_diag_[i];
-    paper->m_inv[i] = m_inv_diag_[i];
-    paper->d_lin[i] = d_lin_diag_[i];
-    paper->d_quad[i] = D_quadratic_[i];
+  if (diagonal_) {
+    Vec6 m_inv_diag;
+    for (int i = 0; i < kMaxDofs; ++i) m_inv_diag[i] = mask_[i] > 0 ? 1.0 / M_(i, i) : 0.0;
+    M_inv_ = m_inv_diag.asDiagonal();
   }
-  paper->net = p_.W - p_.B;
-  for (int i = 0; i < 3; ++i) paper->gm[i] = gm_[i];
-  paper_ = std::move(paper);
+  constants_ = std::make_shared<const VehicleConstants<double>>(vehicle_constants(*this));
+  shape_ = std::make_shared<const VehicleShape>(vehicle_shape(*this));
 }
-
-const PaperPlantCoefficients<double>& VehicleModel::paper_coefficients() const { return *paper_; }
 
 Mat6 VehicleModel::M_RB() const {
   Mat6 m;
@@ -122,21 +107,10 @@ Mat6 VehicleModel::D(const Vec6& nu_r) const {
   return D_L_ + Mat6(D_quadratic_.cwiseProduct(nu_r.cwiseAbs()).asDiagonal());
 }
 
-Vec6 VehicleModel::g(const Attitude& a) const { return masked(restoring(a)); }
-
-Vec6 VehicleModel::restoring(const Attitude& a) const {
-  // Fossen's gvect(W, B, theta, phi, r_bg, r_bb), with W r_G - B r_B = gm_ precomputed
-  const double net = p_.W - p_.B;  // N, positive when the vehicle is heavy
-  const double st = a.st, ct = a.ct;
+Vec6 VehicleModel::g(const Attitude& a) const {
   Vec6 g;
-  if (roll_held_) {  // phi = 0
-    g << net * st, 0.0, -net * ct, -gm_[1] * ct, gm_[2] * st + gm_[0] * ct, -gm_[1] * st;
-    return g;
-  }
-  const double sphi = a.sphi, cphi = a.cphi;
-  g << net * st, -net * ct * sphi, -net * ct * cphi, -gm_[1] * ct * cphi + gm_[2] * ct * sphi,
-      gm_[2] * st + gm_[0] * ct * cphi, -gm_[0] * ct * sphi - gm_[1] * st;
-  return g;
+  dynamics::restoring(*shape_, *constants_, attitude_of(a), six(g));
+  return masked(g);
 }
 
 Mat6 VehicleModel::J(const Vec6& eta) const {
@@ -158,32 +132,30 @@ Mat6 VehicleModel::J_dot(const Vec6& eta, const Vec6& eta_dot) const {
 }
 
 Vec6 VehicleModel::M_inv_times(const Vec6& f) const {
-  if (diagonal_) return m_inv_diag_.cwiseProduct(f);
-  return M_inv_ * f;
+  Vec6 out;
+  dynamics::M_inv_times(*shape_, *constants_, f.data(), six(out));
+  return out;
 }
 
 Vec6 VehicleModel::M_times(const Vec6& a) const {
-  if (diagonal_) return m_diag_.cwiseProduct(a);
-  return M_ * a;
+  Vec6 out;
+  dynamics::M_times(*shape_, *constants_, a.data(), six(out));
+  return out;
 }
 
 inline void VehicleModel::add_damping(const Vec6& nu_r, Vec6& f) const {
   if (diagonal_) {
     for (int i = 0; i < kMaxDofs; ++i)
-      f[i] += (d_lin_diag_[i] + D_quadratic_[i] * std::abs(nu_r[i])) * nu_r[i];
+      f[i] += (D_L_(i, i) + D_quadratic_[i] * std::abs(nu_r[i])) * nu_r[i];
   } else {
     f += D_L_ * nu_r + D_quadratic_.cwiseProduct(nu_r.cwiseAbs()).cwiseProduct(nu_r);
   }
 }
 
 Vec6 VehicleModel::coriolis_damping_force(const Vec6& nu) const {
-  return masked(coriolis_damping(nu));
-}
-
-Vec6 VehicleModel::coriolis_damping(const Vec6& nu) const {
-  Vec6 f = coriolis_force(diagonal_ ? m_diag_.cwiseProduct(nu) : Vec6(M_ * nu), nu);
-  add_damping(nu, f);
-  return f;
+  Vec6 f;
+  dynamics::coriolis_damping(*shape_, *constants_, nu.data(), six(f));
+  return masked(f);
 }
 
 Vec6 VehicleModel::coriolis_damping_force(const Vec6& nu, const Vec6& nu_r) const {
@@ -198,7 +170,10 @@ Vec6 VehicleModel::nu_dot(const Attitude& a, const Vec6& nu, const Vec6& tau,
                           const Vec6& delta) const {
   // M^-1 tau_delta = M^-1 M J^-1 delta = J^-1 delta
   // M^-1 is zero outside the DOF set: the forces there need no masking
-  return M_inv_times(tau - coriolis_damping(nu) - restoring(a)) + J_inv_times(a, delta);
+  Vec6 out;
+  dynamics::nu_dot(*shape_, *constants_, attitude_of(a), nu.data(), tau.data(), delta.data(),
+                   six(out));
+  return out;
 }
 
 Vec6 VehicleModel::nu_dot(const Attitude& a, const Vec6& nu, const Vec6& nu_r, const Vec6& tau,
@@ -214,13 +189,8 @@ Vec6 VehicleModel::nu_dot(const Attitude& a, const Vec6& nu, const Vec6& nu_r, c
 Vec12 VehicleModel::state_derivative(const Attitude& a, const Vec6& nu, const Vec6& tau,
                                      const Vec6& delta) const {
   Vec12 x_dot;
-  if (!paper_straight_line()) {
-    x_dot << J_times(a, nu), nu_dot(a, nu, tau, delta);
-    return x_dot;
-  }
-  // The paper's vehicle (diagonal M and D_L, roll held, x y z theta psi): J_times, then
-  // M^-1 (tau - (C nu + D nu) - g) + J^-1 delta, in one straight line (paper_plant.h).
-  paper_state_derivative(*paper_, pitch_yaw(a), nu.data(), tau.data(), delta.data(), x_dot.data());
+  dynamics::state_derivative(*shape_, *constants_, attitude_of(a), nu.data(), tau.data(),
+                             delta.data(), x_dot.data());
   return x_dot;
 }
 
@@ -235,101 +205,27 @@ Vec12 VehicleModel::rk4_step(const Attitude& attitude, const Vec12& x, const Vec
 }
 
 Vec6 VehicleModel::Theta(const Attitude& a, const Vec6& nu) const {
-  if (paper_straight_line()) return paper_theta(a, nu);
-  const Vec6 accel = -M_inv_times(coriolis_damping(nu) + restoring(a));
-  return J_times(a, accel) + J_dot_times(a, J_times(a, nu), nu);
-}
-
-Vec6 VehicleModel::paper_theta(const Attitude& a, const Vec6& nu) const {
-  double theta[6];
-  uuvtrack::paper_theta(*paper_, pitch_yaw(a), nu.data(), theta);
-  return Eigen::Map<const Vec6>(theta);
+  Vec6 out;
+  dynamics::theta(*shape_, *constants_, attitude_of(a), nu.data(), six(out));
+  return out;
 }
 
 Vec6 VehicleModel::J_times(const Attitude& a, const Vec6& v) const {
-  const double sf = a.sphi, cf = a.cphi, st = a.st, ct = a.ct, sp = a.sp, cp = a.cp;
   Vec6 out;
-  if (roll_held_) {  // phi = 0: R = Rz(psi) Ry(theta), T = [1 0 tan; 0 1 0; 0 0 1/cos]
-    out[0] = cp * ct * v[0] - sp * v[1] + cp * st * v[2];
-    out[1] = sp * ct * v[0] + cp * v[1] + sp * st * v[2];
-    out[2] = -st * v[0] + ct * v[2];
-    out[3] = 0.0;
-    out[4] = v[4];
-    out[5] = v[5] / ct;
-    return mask_output(out);
-  }
-  // R_zyx(phi, theta, psi) [u v w]
-  out[0] = cp * ct * v[0] + (-sp * cf + cp * st * sf) * v[1] + (sp * sf + cp * cf * st) * v[2];
-  out[1] = sp * ct * v[0] + (cp * cf + sf * st * sp) * v[1] + (-cp * sf + st * sp * cf) * v[2];
-  out[2] = -st * v[0] + ct * sf * v[1] + ct * cf * v[2];
-  // T_zyx(phi, theta) [p q r]
-  out[3] = v[3] + (sf * v[4] + cf * v[5]) * (st / ct);
-  out[4] = cf * v[4] - sf * v[5];
-  out[5] = (sf * v[4] + cf * v[5]) / ct;
-  return mask_output(out);
+  dynamics::J_times(*shape_, *constants_, attitude_of(a), v.data(), six(out));
+  return out;
 }
 
 Vec6 VehicleModel::J_inv_times(const Attitude& a, const Vec6& v) const {
-  const double sf = a.sphi, cf = a.cphi, st = a.st, ct = a.ct, sp = a.sp, cp = a.cp;
   Vec6 out;
-  if (roll_held_) {  // phi = 0
-    out[0] = cp * ct * v[0] + sp * ct * v[1] - st * v[2];
-    out[1] = -sp * v[0] + cp * v[1];
-    out[2] = cp * st * v[0] + sp * st * v[1] + ct * v[2];
-    out[3] = 0.0;
-    out[4] = v[4];
-    out[5] = v[5] * ct;
-    return mask_output(out);
-  }
-  // R^T [x_dot y_dot z_dot]
-  out[0] = cp * ct * v[0] + sp * ct * v[1] - st * v[2];
-  out[1] = (-sp * cf + cp * st * sf) * v[0] + (cp * cf + sf * st * sp) * v[1] + ct * sf * v[2];
-  out[2] = (sp * sf + cp * cf * st) * v[0] + (-cp * sf + st * sp * cf) * v[1] + ct * cf * v[2];
-  // T^-1 [phi_dot theta_dot psi_dot]
-  out[3] = v[3] - st * v[5];
-  out[4] = cf * v[4] + ct * sf * v[5];
-  out[5] = -sf * v[4] + ct * cf * v[5];
-  return mask_output(out);
+  dynamics::J_inv_times(*shape_, *constants_, attitude_of(a), v.data(), six(out));
+  return out;
 }
 
 Vec6 VehicleModel::J_dot_times(const Attitude& a, const Vec6& eta_dot, const Vec6& v) const {
-  const double sf = a.sphi, cf = a.cphi, st = a.st, ct = a.ct, sp = a.sp, cp = a.cp;
-  const Vec6 rate = masked(eta_dot);  // a DOF outside the set does not move
-  const double fd = rate[kPhi], td = rate[kTheta], pd = rate[kPsi];
   Vec6 out;
-  if (roll_held_) {  // phi = 0, phi_dot = 0: only theta and psi move R and T
-    out << (-cp * st * td - sp * ct * pd) * v[0] - cp * pd * v[1] +
-               (cp * ct * td - sp * st * pd) * v[2],
-        (-sp * st * td + cp * ct * pd) * v[0] - sp * pd * v[1] +
-            (sp * ct * td + cp * st * pd) * v[2],
-        -ct * td * v[0] - st * td * v[2], 0.0, 0.0, st / (ct * ct) * td * v[5];
-    return mask_output(out);
-  }
-  // dR/dt = dR/dphi phi_dot + dR/dtheta theta_dot + dR/dpsi psi_dot, entry by entry
-  const double r00 = -cp * st * td - sp * ct * pd;
-  const double r01 =
-      (sp * sf + cp * st * cf) * fd + cp * ct * sf * td - (cp * cf + sp * st * sf) * pd;
-  const double r02 =
-      (sp * cf - cp * st * sf) * fd + cp * ct * cf * td + (cp * sf - sp * st * cf) * pd;
-  const double r10 = -sp * st * td + cp * ct * pd;
-  const double r11 =
-      (-cp * sf + sp * st * cf) * fd + sp * ct * sf * td + (-sp * cf + cp * st * sf) * pd;
-  const double r12 =
-      (-cp * cf - sp * st * sf) * fd + sp * ct * cf * td + (sp * sf + cp * st * cf) * pd;
-  const double r20 = -ct * td;
-  const double r21 = ct * cf * fd - st * sf * td;
-  const double r22 = -ct * sf * fd - st * cf * td;
-  // dT/dt
-  const double sec2 = 1.0 / (ct * ct);
-  const double t01 = cf * (st / ct) * fd + sf * sec2 * td;
-  const double t02 = -sf * (st / ct) * fd + cf * sec2 * td;
-  const double t11 = -sf * fd, t12 = -cf * fd;
-  const double t21 = cf / ct * fd + sf * st * sec2 * td;
-  const double t22 = -sf / ct * fd + cf * st * sec2 * td;
-  out << r00 * v[0] + r01 * v[1] + r02 * v[2], r10 * v[0] + r11 * v[1] + r12 * v[2],
-      r20 * v[0] + r21 * v[1] + r22 * v[2], t01 * v[4] + t02 * v[5], t11 * v[4] + t12 * v[5],
-      t21 * v[4] + t22 * v[5];
-  return masked(out);
+  dynamics::J_dot_times(*shape_, *constants_, attitude_of(a), eta_dot.data(), v.data(), six(out));
+  return out;
 }
 
 VehicleParameters scale_parameters(const VehicleParameters& p, const ParameterScale& s) {

@@ -1,12 +1,12 @@
 #pragma once
 // Moving four runs' vectors in and out of lanes (plant_lanes.h, ntsmc_lanes.h): loads, stores
 // and the 4 x 4 transpose, moves only, so the values' bits are kept. Private to the library.
-// Always inlined: the callers are AVX2 and SSE2 functions (paper_plant.h says why).
+// Always inlined: the callers are AVX2 and SSE2 functions (vehicle_dynamics.h says why).
 
 #include <cstddef>
 #include <cstring>
 
-#include "model/paper_plant.h"
+#include "model/vehicle_dynamics.h"
 #include "simulation/plant_lanes.h"
 
 namespace uuvtrack::lane_moves {
@@ -68,21 +68,15 @@ template <bool kShuffle>
     if (keep[l]) rows[l][4] = col[4][l], rows[l][5] = col[5][l];
 }
 
-/// Four runs' pitch and yaw in lanes: rows[l] points at run l's st, ct, sp, cp (contiguous, as
-/// in Attitude: &attitude.st).
+/// Four runs' attitudes in lanes: rows[l] points at run l's sphi, cphi, st, ct, sp, cp
+/// (contiguous in Attitude: &attitude.sphi).
 template <bool kShuffle>
-[[gnu::always_inline]] inline PitchYaw<Lanes> pitch_yaw_columns(
+[[gnu::always_inline]] inline AttitudeOf<Lanes> attitude_columns(
     const double* const (&rows)[kRunLanes]) {
-  static_assert(offsetof(Attitude, cp) == offsetof(Attitude, st) + 3 * sizeof(double));
-  Lanes sc[4];
-  if constexpr (kShuffle) {
-    for (int l = 0; l < kRunLanes; ++l) sc[l] = load_lanes(rows[l]);
-    transpose(sc);
-  } else {
-    for (int l = 0; l < kRunLanes; ++l)
-      for (int j = 0; j < 4; ++j) sc[j][l] = rows[l][j];
-  }
-  return {sc[0], sc[1], sc[2], sc[3]};
+  static_assert(offsetof(Attitude, cp) == offsetof(Attitude, sphi) + 5 * sizeof(double));
+  Lanes c[6];
+  six_columns<kShuffle>(rows, c);
+  return {c[0], c[1], c[2], c[3], c[4], c[5]};
 }
 
 /// The first active lane, or -1 when none is.
@@ -100,17 +94,14 @@ inline int lane_sources(const bool (&active)[kRunLanes], int (&src)[kRunLanes]) 
   return first;
 }
 
-/// One run's vehicle constants into lane `lane` of the lanes' constants.
-inline void set_lane(PaperPlantCoefficients<Lanes>& c, int lane,
-                     const PaperPlantCoefficients<double>& p) {
-  for (int i = 0; i < 6; ++i) {
-    c.m[i][lane] = p.m[i];
-    c.m_inv[i][lane] = p.m_inv[i];
-    c.d_lin[i][lane] = p.d_lin[i];
-    c.d_quad[i][lane] = p.d_quad[i];
-  }
-  c.net[lane] = p.net;
-  for (int i = 0; i < 3; ++i) c.gm[i][lane] = p.gm[i];
+/// One run's vehicle constants into lane `lane` of the lanes' constants (every member of
+/// VehicleConstants is a T or an array of T: the two are arrays of doubles and of lanes).
+inline void set_lane(VehicleConstants<Lanes>& c, int lane, const VehicleConstants<double>& p) {
+  constexpr size_t n = sizeof(VehicleConstants<double>) / sizeof(double);
+  static_assert(sizeof(VehicleConstants<Lanes>) == n * sizeof(Lanes));
+  Lanes* to = reinterpret_cast<Lanes*>(&c);
+  const double* from = reinterpret_cast<const double*>(&p);
+  for (size_t i = 0; i < n; ++i) to[i][lane] = from[i];
 }
 
 }  // namespace uuvtrack::lane_moves

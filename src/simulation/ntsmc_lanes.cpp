@@ -6,7 +6,7 @@
 #include "core/cpu_features.h"
 #include "core/fractional_powers.h"
 #include "control/laws/ntsmc_law.h"
-#include "model/paper_plant.h"
+#include "model/vehicle_dynamics.h"
 
 namespace uuvtrack {
 
@@ -15,7 +15,7 @@ namespace {
 using Lanes = RunLanes;
 using lane_moves::lane_sources;
 using lane_moves::load_lanes;
-using lane_moves::pitch_yaw_columns;
+using lane_moves::attitude_columns;
 using lane_moves::six_columns;
 using lane_moves::six_rows;
 using lane_moves::store_lanes;
@@ -23,15 +23,15 @@ using Rows = const double* [kRunLanes];
 using OutRows = double* [kRunLanes];
 
 /// The law's inputs and outputs, lane by lane: each run's six-vectors, and its attitude's
-/// st, ct, sp, cp (contiguous in Attitude).
+/// sphi, cphi, st, ct, sp, cp (contiguous in Attitude).
 struct LawRows {
-  Rows eta_e, omega_e, Theta_e, z1, dof_mask, pitch_yaw;
+  Rows eta_e, omega_e, Theta_e, z1, dof_mask, attitude;
   OutRows s, tau_cmd;  ///< s read and written; tau_cmd written
 };
 
 /// The observer's, lane by lane.
 struct ObserverRows {
-  Rows omega_e, Theta_e, tau, dof_mask, pitch_yaw;
+  Rows omega_e, Theta_e, tau, dof_mask, attitude;
   OutRows z0, z1, z2;
 };
 
@@ -47,7 +47,9 @@ struct ObserverRows {
 /// NtsmcController::compute's law, DOF by DOF for the four lanes.
 template <bool kShuffle>
 [[gnu::always_inline]] inline void law_lanes(const LawRows& r, const NtsmcLaneGains& g,
-                                             unsigned dofs, const bool (&keep)[kRunLanes]) {
+                                             const VehicleShape& shape,
+                                             const VehicleConstants<Lanes>& model, unsigned dofs,
+                                             const bool (&keep)[kRunLanes]) {
   Lanes eta_e[6], omega_e[6], Theta_e[6], z1[6], dof_mask[6], s[6], a[6];
   six_columns<kShuffle>(r.eta_e, eta_e);
   six_columns<kShuffle>(r.omega_e, omega_e);
@@ -68,8 +70,8 @@ template <bool kShuffle>
   }
   // tau = M J(eta)^-1 a: TrackingError::force_for in the model's operations.
   Lanes j_inv_a[6], tau[6];
-  paper_J_inv_times(pitch_yaw_columns<kShuffle>(r.pitch_yaw), a, j_inv_a);
-  for (int i = 0; i < 6; ++i) tau[i] = load_lanes(g.m[i]) * j_inv_a[i];
+  dynamics::J_inv_times(shape, model, attitude_columns<kShuffle>(r.attitude), a, j_inv_a);
+  dynamics::M_times(shape, model, j_inv_a, tau);
   six_rows<kShuffle>(s, r.s, keep);
   six_rows<kShuffle>(tau, r.tau_cmd, keep);
 }
@@ -77,6 +79,8 @@ template <bool kShuffle>
 /// FiniteTimeDisturbanceObserver::update, DOF by DOF for the four lanes.
 template <bool kShuffle>
 [[gnu::always_inline]] inline void observer_lanes(const ObserverRows& r, const NtsmcLaneGains& g,
+                                                  const VehicleShape& shape,
+                                                  const VehicleConstants<Lanes>& model,
                                                   unsigned dofs, double dt,
                                                   const bool (&keep)[kRunLanes]) {
   Lanes z0[6], z1[6], z2[6], omega_e[6], Theta_e[6], tau[6], dof_mask[6];
@@ -89,8 +93,8 @@ template <bool kShuffle>
   six_columns<kShuffle>(r.dof_mask, dof_mask);
   // input = J(eta) M^-1 tau + Theta_e: TrackingError::acceleration_of in the model's operations.
   Lanes m_inv_tau[6], input[6];
-  for (int i = 0; i < 6; ++i) m_inv_tau[i] = load_lanes(g.m_inv[i]) * tau[i];
-  paper_J_times(pitch_yaw_columns<kShuffle>(r.pitch_yaw), m_inv_tau, input);
+  dynamics::M_inv_times(shape, model, tau, m_inv_tau);
+  dynamics::J_times(shape, model, attitude_columns<kShuffle>(r.attitude), m_inv_tau, input);
   for (int i = 0; i < 6; ++i) input[i] = input[i] + Theta_e[i];
   for (int d = 0; d < 6; ++d) {
     if (!((dofs >> d) & 1u)) continue;  // no lane observes it: the estimates kept
@@ -111,24 +115,31 @@ template <bool kShuffle>
   six_rows<kShuffle>(z2, r.z2, keep);
 }
 
-void law_lanes_sse2(const LawRows& r, const NtsmcLaneGains& g, unsigned dofs,
+void law_lanes_sse2(const LawRows& r, const NtsmcLaneGains& g, const VehicleShape& shape,
+                    const VehicleConstants<Lanes>& model, unsigned dofs,
                     const bool (&keep)[kRunLanes]) {
-  law_lanes<false>(r, g, dofs, keep);
+  law_lanes<false>(r, g, shape, model, dofs, keep);
 }
-void observer_lanes_sse2(const ObserverRows& r, const NtsmcLaneGains& g, unsigned dofs, double dt,
+void observer_lanes_sse2(const ObserverRows& r, const NtsmcLaneGains& g, const VehicleShape& shape,
+                         const VehicleConstants<Lanes>& model, unsigned dofs, double dt,
                          const bool (&keep)[kRunLanes]) {
-  observer_lanes<false>(r, g, dofs, dt, keep);
+  observer_lanes<false>(r, g, shape, model, dofs, dt, keep);
 }
 
 #if defined(__x86_64__)
 __attribute__((target("avx2"))) void law_lanes_avx2(const LawRows& r, const NtsmcLaneGains& g,
+                                                    const VehicleShape& shape,
+                                                    const VehicleConstants<Lanes>& model,
                                                     unsigned dofs, const bool (&keep)[kRunLanes]) {
-  law_lanes<true>(r, g, dofs, keep);
+  law_lanes<true>(r, g, shape, model, dofs, keep);
 }
 __attribute__((target("avx2"))) void observer_lanes_avx2(const ObserverRows& r,
-                                                         const NtsmcLaneGains& g, unsigned dofs,
-                                                         double dt, const bool (&keep)[kRunLanes]) {
-  observer_lanes<true>(r, g, dofs, dt, keep);
+                                                         const NtsmcLaneGains& g,
+                                                         const VehicleShape& shape,
+                                                         const VehicleConstants<Lanes>& model,
+                                                         unsigned dofs, double dt,
+                                                         const bool (&keep)[kRunLanes]) {
+  observer_lanes<true>(r, g, shape, model, dofs, dt, keep);
 }
 #endif
 
@@ -150,11 +161,11 @@ bool NtsmcLanes::can_share(const std::vector<Controller*>& controllers) {
 
 void NtsmcLanes::set_controller(int lane, NtsmcController* c, const VehicleModel& model) {
   if (lane < 0 || lane >= kRunLanes) throw std::invalid_argument("NtsmcLanes: no such lane");
-  if (!model.paper_straight_line())
-    throw std::invalid_argument("NtsmcLanes: the controller's model is not of the paper's kind");
+  if (lane > 0 && !(model.shape() == shape_))
+    throw std::invalid_argument("NtsmcLanes: the controller's model is not of lane 0's shape");
+  shape_ = model.shape();
+  lane_moves::set_lane(model_, lane, model.constants());
   c_[lane] = c;
-  const PaperPlantCoefficients<double>& m = model.paper_coefficients();
-  for (int d = 0; d < 6; ++d) g_.m[d][lane] = m.m[d], g_.m_inv[d][lane] = m.m_inv[d];
   for (int d = 0; d < 6; ++d) {
     g_.k[d][lane] = c->gains_.k[d];
     g_.q_over_p[d][lane] = c->q_over_p_[d];
@@ -192,16 +203,16 @@ void NtsmcLanes::compute(ControlPeriod (&p)[kRunLanes], const bool (&active)[kRu
     r.Theta_e[l] = e.Theta_e.data();
     r.z1[l] = c.fdo_ ? c.fdo_->z1_.data() : kZero.data();
     r.dof_mask[l] = c.dof_mask_.data();
-    r.pitch_yaw[l] = &e.attitude.st;
+    r.attitude[l] = &e.attitude.sphi;
     r.s[l] = c.s_.data();
     r.tau_cmd[l] = p[l].tau_cmd.data();
   }
 #if defined(__x86_64__)
   if (widest_ && processor_has_avx2()) {
-    law_lanes_avx2(r, g_, dofs, active);
+    law_lanes_avx2(r, g_, shape_, model_, dofs, active);
   } else
 #endif
-    law_lanes_sse2(r, g_, dofs, active);
+    law_lanes_sse2(r, g_, shape_, model_, dofs, active);
 }
 
 void NtsmcLanes::applied(const ControlPeriod (&p)[kRunLanes], const bool (&active)[kRunLanes],
@@ -218,7 +229,7 @@ void NtsmcLanes::applied(const ControlPeriod (&p)[kRunLanes], const bool (&activ
     r.omega_e[l] = e.omega_e.data();
     r.Theta_e[l] = e.Theta_e.data();
     r.tau[l] = p[src[l]].tau.data();
-    r.pitch_yaw[l] = &e.attitude.st;
+    r.attitude[l] = &e.attitude.sphi;
     r.dof_mask[l] = fdo.dof_mask_.data();
     r.z0[l] = fdo.z0_.data();
     r.z1[l] = fdo.z1_.data();
@@ -226,10 +237,10 @@ void NtsmcLanes::applied(const ControlPeriod (&p)[kRunLanes], const bool (&activ
   }
 #if defined(__x86_64__)
   if (widest_ && processor_has_avx2()) {
-    observer_lanes_avx2(r, g_, dofs, dt, active);
+    observer_lanes_avx2(r, g_, shape_, model_, dofs, dt, active);
   } else
 #endif
-    observer_lanes_sse2(r, g_, dofs, dt, active);
+    observer_lanes_sse2(r, g_, shape_, model_, dofs, dt, active);
 }
 
 }  // namespace uuvtrack

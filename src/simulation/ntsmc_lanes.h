@@ -17,7 +17,6 @@ namespace uuvtrack {
 struct NtsmcLaneGains {
   double k[6][kRunLanes], q_over_p[6][kRunLanes], alpha[6][kRunLanes], kappa[6][kRunLanes];
   double gain0[6][kRunLanes], gain1[6][kRunLanes], gain2[6][kRunLanes];  ///< the FDO's
-  double m[6][kRunLanes], m_inv[6][kRunLanes];  ///< the model's M diagonal and its inverse
 };
 
 class NtsmcLanes {
@@ -27,9 +26,8 @@ class NtsmcLanes {
   static bool can_share(const std::vector<Controller*>& controllers);
 
   /// Lane `lane`'s controller (one of those can_share accepted; kept by pointer) and the model
-  /// its tracking errors are in, which must be of the paper's kind (the force M J^-1 a and the
-  /// observer's input J M^-1 tau are computed in lanes too). Throws std::invalid_argument
-  /// otherwise.
+  /// its tracking errors are in, of lane 0's shape (the force M J^-1 a and the observer's input
+  /// J M^-1 tau are computed in lanes too). Throws std::invalid_argument otherwise.
   void set_controller(int lane, NtsmcController* controller, const VehicleModel& model);
 
   /// p[l].tau_cmd = controller(l).compute(p[l].e) for each lane l with active[l], with the
@@ -44,6 +42,8 @@ class NtsmcLanes {
  private:
   NtsmcController* c_[kRunLanes] = {};
   NtsmcLaneGains g_{};
+  VehicleConstants<RunLanes> model_{};  ///< the controllers' models
+  VehicleShape shape_;
   bool widest_ = true;
 };
 

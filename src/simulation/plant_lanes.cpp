@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "core/cpu_features.h"
-#include "model/paper_plant.h"
+#include "model/vehicle_dynamics.h"
 #include "simulation/lane_moves.h"
 
 namespace uuvtrack {
@@ -20,19 +20,22 @@ using lane_moves::store_lanes;
 using lane_moves::transpose;
 
 /// The stage's attitude: Attitude(base, eta_base, eta) lane by lane. Its small-angle rotation
-/// is computed for all lanes at once; a lane where the constructor takes another branch (no
-/// move at all, or a move beyond 0.01 rad: sin and cos anew) gets the constructor's own answer.
-/// Roll, held, moves by nothing; were it to move, the rotation of pitch and yaw would still be
-/// the constructor's (only its roll's sine and cosine, unused here, would differ).
-[[gnu::always_inline]] inline PitchYaw<Lanes> stage_attitude(const PitchYaw<Lanes>& base,
-                                                             const Lanes* eta_base,
-                                                             const Lanes* eta, const Inputs& in) {
-  PitchYaw<Lanes> a;
-  rotate_small(base.st, base.ct, eta[kTheta] - eta_base[kTheta], a.st, a.ct);
-  rotate_small(base.sp, base.cp, eta[kPsi] - eta_base[kPsi], a.sp, a.cp);
+/// is computed for all lanes at once (roll's kept where it did not move, as the constructor
+/// does); a lane where the constructor takes another branch (no move at all, or a move beyond
+/// 0.01 rad: sin and cos anew) gets the constructor's own answer.
+[[gnu::always_inline]] inline AttitudeOf<Lanes> stage_attitude(const AttitudeOf<Lanes>& base,
+                                                               const Lanes* eta_base,
+                                                               const Lanes* eta, const Inputs& in) {
   const Lanes d_phi = eta[kPhi] - eta_base[kPhi], d_theta = eta[kTheta] - eta_base[kTheta],
               d_psi = eta[kPsi] - eta_base[kPsi];
-  const auto unmoved = (d_phi == 0.0) & (d_theta == 0.0) & (d_psi == 0.0);
+  AttitudeOf<Lanes> a;
+  rotate_small(base.sphi, base.cphi, d_phi, a.sphi, a.cphi);
+  const auto roll_still = d_phi == 0.0;
+  a.sphi = roll_still ? base.sphi : a.sphi;
+  a.cphi = roll_still ? base.cphi : a.cphi;
+  rotate_small(base.st, base.ct, d_theta, a.st, a.ct);
+  rotate_small(base.sp, base.cp, d_psi, a.sp, a.cp);
+  const auto unmoved = roll_still & (d_theta == 0.0) & (d_psi == 0.0);
   const auto far =
       (magnitude(d_phi) > 0.01) | (magnitude(d_theta) > 0.01) | (magnitude(d_psi) > 0.01);
   const auto other_branch = unmoved | far;
@@ -41,6 +44,7 @@ using lane_moves::transpose;
     Vec6 from, to;
     for (int i = 0; i < 6; ++i) from[i] = eta_base[i][l], to[i] = eta[i][l];
     const Attitude own(in[l]->attitude, from, to);
+    a.sphi[l] = own.sphi, a.cphi[l] = own.cphi;
     a.st[l] = own.st, a.ct[l] = own.ct, a.sp[l] = own.sp, a.cp[l] = own.cp;
   }
   return a;
@@ -72,14 +76,15 @@ template <bool kShuffle, typename Get>
   }
 }
 
-/// rk4_step_with_input (rk4.h) over paper_state_derivative for the four lanes: each stage's
+/// rk4_step_with_input (rk4.h) over the model's state_derivative for the four lanes: each stage's
 /// state x + (h/2) k, and x + (h/6) (((k1 + 2 k2) + 2 k3) + k4), in Eigen's order. kShuffle:
 /// the runs' vectors go in and out of lanes by 4 x 4 transposes (fast with AVX2; SSE2 does
 /// better element by element). kTauVaries: some lane's tau varies over the step (a held
 /// lane's tau then serves as its tau_mid and tau_end too, the same bits).
 template <bool kShuffle, bool kTauVaries>
-[[gnu::always_inline]] inline void rk4_lanes(const PaperPlantCoefficients<Lanes>& c,
-                                             const Inputs& in, double h,
+[[gnu::always_inline]] inline void rk4_lanes(const VehicleShape& shape,
+                                             const VehicleConstants<Lanes>& c, const Inputs& in,
+                                             double h,
                                              Vec12 (&x_next)[kRunLanes]) {
   Lanes x[12], tau[6], d_start[6], d_mid[6], d_end[6];
   for (int i = 0; i < 12; i += 4)
@@ -104,18 +109,22 @@ template <bool kShuffle, bool kTauVaries>
       in, [](const PlantStepInputs& s) { return s.delta_mid.data(); }, d_mid);
   gather_six<kShuffle>(
       in, [](const PlantStepInputs& s) { return s.delta_end.data(); }, d_end);
-  const double* const attitude_rows[kRunLanes] = {&in[0]->attitude.st, &in[1]->attitude.st,
-                                                  &in[2]->attitude.st, &in[3]->attitude.st};
-  const PitchYaw<Lanes> base = lane_moves::pitch_yaw_columns<kShuffle>(attitude_rows);
+  const double* const attitude_rows[kRunLanes] = {&in[0]->attitude.sphi, &in[1]->attitude.sphi,
+                                                  &in[2]->attitude.sphi, &in[3]->attitude.sphi};
+  const AttitudeOf<Lanes> base = lane_moves::attitude_columns<kShuffle>(attitude_rows);
   const double half_h = 0.5 * h;
   Lanes k1[12], k2[12], k3[12], k4[12], stage[12];
-  paper_state_derivative(c, base, x + 6, tau, d_start, k1);  // stage 1: x itself, its attitude
+  const auto rhs = [&](const AttitudeOf<Lanes>& a, const Lanes* nu, const Lanes* tau_s,
+                       const Lanes* delta, Lanes* k) {
+    dynamics::state_derivative(shape, c, a, nu, tau_s, delta, k);
+  };
+  rhs(base, x + 6, tau, d_start, k1);  // stage 1: x itself, its attitude
   for (int i = 0; i < 12; ++i) stage[i] = x[i] + half_h * k1[i];
-  paper_state_derivative(c, stage_attitude(base, x, stage, in), stage + 6, tau_mid, d_mid, k2);
+  rhs(stage_attitude(base, x, stage, in), stage + 6, tau_mid, d_mid, k2);
   for (int i = 0; i < 12; ++i) stage[i] = x[i] + half_h * k2[i];
-  paper_state_derivative(c, stage_attitude(base, x, stage, in), stage + 6, tau_mid, d_mid, k3);
+  rhs(stage_attitude(base, x, stage, in), stage + 6, tau_mid, d_mid, k3);
   for (int i = 0; i < 12; ++i) stage[i] = x[i] + h * k3[i];
-  paper_state_derivative(c, stage_attitude(base, x, stage, in), stage + 6, tau_end, d_end, k4);
+  rhs(stage_attitude(base, x, stage, in), stage + 6, tau_end, d_end, k4);
   const double sixth_h = h / 6.0;
   for (int i = 0; i < 12; i += 4) {
     Lanes next[4];
@@ -132,29 +141,40 @@ template <bool kShuffle, bool kTauVaries>
 }
 
 template <bool kTauVaries>
-void rk4_lanes_sse2(const PaperPlantCoefficients<Lanes>& c, const Inputs& in, double h,
-                    Vec12 (&x_next)[kRunLanes]) {
-  rk4_lanes<false, kTauVaries>(c, in, h, x_next);
+void rk4_lanes_sse2(const VehicleShape& shape, const VehicleConstants<Lanes>& c,
+                    const Inputs& in, double h, Vec12 (&x_next)[kRunLanes]) {
+  rk4_lanes<false, kTauVaries>(shape, c, in, h, x_next);
 }
 
 #if defined(__x86_64__)
 template <bool kTauVaries>
-__attribute__((target("avx2"))) void rk4_lanes_avx2(const PaperPlantCoefficients<Lanes>& c,
+__attribute__((target("avx2"))) void rk4_lanes_avx2(const VehicleShape& shape,
+                                                    const VehicleConstants<Lanes>& c,
                                                     const Inputs& in, double h,
                                                     Vec12 (&x_next)[kRunLanes]) {
-  rk4_lanes<true, kTauVaries>(c, in, h, x_next);
+  rk4_lanes<true, kTauVaries>(shape, c, in, h, x_next);
 }
 
 #endif
 
 }  // namespace
 
+bool PlantLanes::can_share(const std::vector<const VehicleModel*>& models) {
+  if (models.empty() || models.size() > static_cast<size_t>(kRunLanes)) return false;
+  for (const VehicleModel* m : models)
+    if (!(m->shape() == models[0]->shape())) return false;
+  return true;
+}
+
 void PlantLanes::set_vehicle(int lane, const VehicleModel& model) {
   if (lane < 0 || lane >= kRunLanes) throw std::invalid_argument("PlantLanes: no such lane");
-  if (!model.paper_straight_line())
+  if (shape_set_ && !(model.shape() == shape_))
     throw std::invalid_argument(
-        "PlantLanes: the vehicle is not of the paper's kind (diagonal M and D_L, roll held)");
-  lane_moves::set_lane(c_, lane, model.paper_coefficients());
+        "PlantLanes: the vehicle's model takes other branches (M, roll, DOF set) than the "
+        "other lanes'");
+  shape_ = model.shape();
+  shape_set_ = true;
+  lane_moves::set_lane(c_, lane, model.constants());
 }
 
 void PlantLanes::rk4_step(const PlantStepInputs (&in)[kRunLanes], double h,
@@ -169,16 +189,16 @@ void PlantLanes::rk4_step(const Inputs& in, double h, Vec12 (&x_next)[kRunLanes]
 #if defined(__x86_64__)
   if (widest_ && processor_has_avx2()) {
     if (tau_varies)
-      rk4_lanes_avx2<true>(c_, in, h, x_next);
+      rk4_lanes_avx2<true>(shape_, c_, in, h, x_next);
     else
-      rk4_lanes_avx2<false>(c_, in, h, x_next);
+      rk4_lanes_avx2<false>(shape_, c_, in, h, x_next);
     return;
   }
 #endif
   if (tau_varies)
-    rk4_lanes_sse2<true>(c_, in, h, x_next);
+    rk4_lanes_sse2<true>(shape_, c_, in, h, x_next);
   else
-    rk4_lanes_sse2<false>(c_, in, h, x_next);
+    rk4_lanes_sse2<false>(shape_, c_, in, h, x_next);
 }
 
 }  // namespace uuvtrack

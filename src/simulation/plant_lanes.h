@@ -1,15 +1,18 @@
 #pragma once
 /// The RK4 plant steps of four runs at once, one run per lane of a vector of four doubles: each
-/// operation of paper_plant.h's straight line serves the four runs. For a study's runs of the
-/// paper's kind of vehicle (VehicleModel::paper_straight_line), whose plants differ only in
-/// their constants. Each lane gives exactly the bits of VehicleModel::rk4_step for its run.
+/// operation of the model (vehicle_dynamics.h, the code VehicleModel runs alone) serves the
+/// four runs. For a study's runs of any vehicle whose models share one VehicleShape (the same
+/// branches: diagonal or full M, roll held or not, the DOF set); their constants may differ.
+/// Each lane gives exactly the bits of VehicleModel::rk4_step for its run.
 ///
 /// Built for SSE2 (each operation as two two-lane instructions) and, where the processor has it,
 /// for AVX2 (one four-lane instruction), chosen once at the first call as the fractional powers'
 /// way is (fractional_powers.h). Neither uses fused multiply-add, so both give the same bits.
 
+#include <vector>
+
 #include "uuvtrack/model/vehicle_model.h"
-#include "model/paper_plant.h"
+#include "model/vehicle_dynamics.h"
 
 namespace uuvtrack {
 
@@ -31,7 +34,10 @@ struct PlantStepInputs {
 
 class PlantLanes {
  public:
-  /// Lane `lane`'s vehicle. Throws std::invalid_argument unless model.paper_straight_line().
+  /// Whether these models can share the lanes: one to kRunLanes of them, of one shape.
+  static bool can_share(const std::vector<const VehicleModel*>& models);
+  /// Lane `lane`'s vehicle. The first set gives the lanes' shape; a vehicle of another shape
+  /// throws std::invalid_argument.
   void set_vehicle(int lane, const VehicleModel& model);
 
   /// One RK4 step h (s) of every lane's plant: x_next[l] gets the bits of
@@ -49,7 +55,9 @@ class PlantLanes {
   void use_widest(bool widest) { widest_ = widest; }
 
  private:
-  PaperPlantCoefficients<RunLanes> c_{};
+  VehicleConstants<RunLanes> c_{};
+  VehicleShape shape_;
+  bool shape_set_ = false;
   bool widest_ = true;
 };
 

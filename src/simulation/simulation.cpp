@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "core/cpu_features.h"
+#include "model/vehicle_dynamics.h"
 #include "model/vehicle_rhs.h"
 #include "simulation/loop_times.h"
 
@@ -83,9 +84,12 @@ SimulationLoop::SimulationLoop(const Scenario& scenario, const ControllerConfig&
       throw std::invalid_argument("Simulation: shared inputs of another horizon or step");
   }
   // Only with AVX2: with SSE2, two used lanes of four cost what the two steps cost alone, and
-  // the run measured slower (README, Performance).
-  if (!trajectory_ && !shared_reference_ && plant_steps_in_lanes() &&
-      reference_model_.paper_straight_line() && processor_has_avx2()) {
+  // the run measured slower (README, Performance). Only for a diagonal vehicle without roll
+  // (the paper's kind), where it was measured faster.
+  const VehicleShape& shape = plant_.shape();
+  if (!trajectory_ && !shared_reference_ && plant_steps_in_lanes() && !actuation_.has_thrusters() &&
+      reference_model_.shape() == shape && shape.diagonal && shape.roll_held &&
+      !shape.output_mask_needed && processor_has_avx2()) {
     reference_lanes_ = std::make_unique<ReferenceBesidePlant>();
     for (int lane = 0; lane < kRunLanes; ++lane)
       reference_lanes_->lanes.set_vehicle(lane, lane % 2 == 0 ? plant_ : reference_model_);
@@ -147,9 +151,13 @@ bool SimulationLoop::step_beside_reference(ControlPeriod& p) {
   return end_plant_step(x_next[0], true);
 }
 
-bool SimulationLoop::plant_steps_in_lanes() const {
-  return substeps_ == 1 && plant_.paper_straight_line() && !has_current_ &&
-         !actuation_.has_thrusters();
+bool SimulationLoop::plant_steps_in_lanes() const { return substeps_ == 1 && !has_current_; }
+
+void SimulationLoop::note_thrust() {
+  if (!actuation_.has_thrusters()) return;
+  const ThrustVector& f = actuation_.force();
+  thruster_metrics_.thrust_effort += h_ * f.cwiseAbs().sum();
+  thruster_metrics_.max_abs_force = thruster_metrics_.max_abs_force.cwiseMax(f.cwiseAbs());
 }
 
 void SimulationLoop::begin_control(ControlPeriod& p, bool errors_given_later) {
@@ -161,6 +169,7 @@ void SimulationLoop::begin_control(ControlPeriod& p, bool errors_given_later) {
 
 void SimulationLoop::begin_plant_step(const ControlPeriod& p, PlantStepInputs& in,
                                   bool deltas_given) {
+  note_thrust();
   in.attitude = p.attitude;
   in.x = x_;
   in.tau = p.tau;
@@ -274,7 +283,6 @@ bool SimulationLoop::integrate_period(const Vec6& tau0, Attitude attitude) {
   const auto plant_in_current = [&](const Vec12& x, const Vec6& delta) {
     return detail::vehicle_rhs_in_current(plant_, attitude, x_start, x, tau, delta, v_c);
   };
-  const bool thrusters = actuation_.has_thrusters();
   for (int j = 0; j < substeps_; ++j) {
     const long n = k_ * substeps_ + j;  // the plant instant at the step's start
     if (j > 0) {
@@ -282,11 +290,7 @@ bool SimulationLoop::integrate_period(const Vec6& tau0, Attitude attitude) {
       attitude = Attitude(x_start.head<6>());
       tau = actuation_.step(h_);
     }
-    if (thrusters) {
-      const ThrustVector& f = actuation_.force();
-      thruster_metrics_.thrust_effort += h_ * f.cwiseAbs().sum();
-      thruster_metrics_.max_abs_force = thruster_metrics_.max_abs_force.cwiseMax(f.cwiseAbs());
-    }
+    note_thrust();
     const detail::PlantStepTimes times = detail::plant_step_times(k_, j, substeps_, period_, h_);
     Vec6 delta_mid, delta_end;
     disturbance_over(n, times, delta_mid, delta_end);

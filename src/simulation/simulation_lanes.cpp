@@ -1,6 +1,7 @@
 #include "simulation/simulation_lanes.h"
 
 #include <map>
+#include <utility>
 
 #include "simulation/lane_moves.h"
 #include "simulation/ntsmc_lanes.h"
@@ -110,7 +111,9 @@ void run_group(const std::vector<SimulationLoop*>& group, double h) {
 }  // namespace
 
 void run_in_lanes(const std::vector<SimulationLoop*>& runs) {
-  std::map<double, std::vector<SimulationLoop*>> by_step;  // runs in lanes, by plant step
+  // Runs in lanes, by plant step and by their plants' shape (the lanes take one shape's
+  // branches).
+  std::map<std::pair<double, unsigned>, std::vector<SimulationLoop*>> by_step;
   for (SimulationLoop* s : runs) {
     if (s->finished()) continue;
     if (!s->plant_steps_in_lanes()) {
@@ -118,15 +121,18 @@ void run_in_lanes(const std::vector<SimulationLoop*>& runs) {
       }
       continue;
     }
-    std::vector<SimulationLoop*>& waiting = by_step[s->plant_step_s()];
+    const VehicleShape& shape = s->plant().shape();
+    const unsigned shape_key = (shape.dof_bits << 3) | (shape.diagonal ? 1u : 0u) |
+                               (shape.roll_held ? 2u : 0u) | (shape.output_mask_needed ? 4u : 0u);
+    std::vector<SimulationLoop*>& waiting = by_step[{s->plant_step_s(), shape_key}];
     waiting.push_back(s);
     if (waiting.size() == static_cast<size_t>(kRunLanes)) {
       run_group(waiting, s->plant_step_s());
       waiting.clear();
     }
   }
-  for (const auto& [h, waiting] : by_step)
-    if (!waiting.empty()) run_group(waiting, h);
+  for (const auto& [key, waiting] : by_step)
+    if (!waiting.empty()) run_group(waiting, key.first);
 }
 
 }  // namespace uuvtrack

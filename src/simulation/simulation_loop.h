@@ -59,8 +59,8 @@ class SimulationLoop {
   double time() const { return static_cast<double>(k_) * period_; }
 
   /// Whether this run's plant steps can go in the lanes of one vector with other runs'
-  /// (plant_lanes.h, simulation_lanes.h): one plant step per control period, the paper's kind
-  /// of vehicle, no thrusters, no current.
+  /// (plant_lanes.h, simulation_lanes.h): one plant step per control period, no current. Any
+  /// vehicle (runs in one group share their models' shape); thrusters are stepped by each run.
   bool plant_steps_in_lanes() const;
   /// step() in parts, for runs in lanes (simulation_lanes.h), so that several runs' laws and
   /// plant steps can be computed together between them:
@@ -121,6 +121,8 @@ class SimulationLoop {
   /// first plant step `tau0` given (the later ones from the actuation), `attitude` the plant's
   /// at t. Returns false when the run diverged.
   bool integrate_period(const Vec6& tau0, Attitude attitude);
+  /// The thrusters' metrics of the plant step about to be taken (nothing without thrusters).
+  void note_thrust();
   /// delta at the middle and end of plant step n (times: its times).
   void disturbance_over(long n, const detail::PlantStepTimes& times, Vec6& delta_mid,
                         Vec6& delta_end) const;

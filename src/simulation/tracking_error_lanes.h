@@ -1,13 +1,13 @@
 #pragma once
 /// The tracking errors (tracking_error.h) of four runs at once, one run per lane: eta_e,
 /// omega_e and Theta_e from each run's measured state, attitude and reference sample, for
-/// controllers' models of the paper's kind (VehicleModel::paper_straight_line). The arithmetic
-/// is paper_plant.h's J(eta) and Theta in set_tracking_error's order, so each lane gets exactly
-/// the bits of its own set_tracking_error. For a study's runs in lanes (simulation_lanes.h).
+/// controllers' models of one shape (any vehicle: vehicle_dynamics.h). The arithmetic is the
+/// model's own J(eta) and Theta in set_tracking_error's order, so each lane gets exactly the
+/// bits of its own set_tracking_error. For a study's runs in lanes (simulation_lanes.h).
 
 #include <vector>
 
-#include "model/paper_plant.h"
+#include "model/vehicle_dynamics.h"
 #include "simulation/plant_lanes.h"
 #include "simulation/simulation_loop.h"
 
@@ -15,7 +15,7 @@ namespace uuvtrack {
 
 class TrackingErrorLanes {
  public:
-  /// Whether these models can share lanes: 1 to kRunLanes of them, all of the paper's kind.
+  /// Whether these models can share lanes: 1 to kRunLanes of them, all of one shape.
   static bool can_share(const std::vector<const VehicleModel*>& models);
 
   /// Lane `lane`'s model (one can_share accepted).
@@ -29,7 +29,8 @@ class TrackingErrorLanes {
   void use_widest(bool widest) { widest_ = widest; }
 
  private:
-  PaperPlantCoefficients<RunLanes> c_{};
+  VehicleConstants<RunLanes> c_{};
+  VehicleShape shape_;
   bool widest_ = true;
 };
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <cstring>
 #include <random>
 #include <stdexcept>
@@ -32,7 +34,27 @@ VehicleParameters varied_paper_vehicle(std::mt19937_64& rng) {
   return p;
 }
 
-/// A state of the paper's DOF set (roll and its rate 0), a force and three disturbances.
+/// A 6-DOF vehicle of full M and D_L (BlueROV2 Heavy, or the test's full vehicle), its constants
+/// scaled by factors drawn in [0.8, 1.2].
+VehicleParameters varied_full_vehicle(std::mt19937_64& rng, bool bluerov2) {
+  std::uniform_real_distribution<double> f(0.8, 1.2);
+  VehicleParameters p =
+      bluerov2 ? load_vehicle_file(std::filesystem::path(UUVTRACK_SOURCE_DIR) / "vehicles/bluerov2-heavy.yaml")
+               : test::full_vehicle();
+  p.m *= f(rng);
+  p.I_o *= f(rng);
+  p.M_A *= f(rng);
+  p.D_L *= f(rng);
+  for (int i = 0; i < 6; ++i) p.D_quadratic[i] *= f(rng);
+  p.W *= f(rng);
+  p.B *= f(rng);
+  p.r_G = Vec3(0.01 * f(rng), -0.005 * f(rng), 0.02 * f(rng));  // M_RB full
+  return p;
+}
+
+enum class Vehicles { kPaper, kBlueRov2, kFull };
+
+/// A state of the vehicle's DOF set, a force and three disturbances.
 PlantStepInputs random_inputs(std::mt19937_64& rng, const Vec6& mask, double angular_rate) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   PlantStepInputs s;
@@ -61,10 +83,13 @@ struct RandomLanes {
   std::vector<VehicleModel> models;
   PlantLanes lanes;
   PlantStepInputs in[kRunLanes];
-  RandomLanes(std::mt19937_64& rng, bool widest, double angular_rate) {
+  RandomLanes(std::mt19937_64& rng, bool widest, double angular_rate,
+              Vehicles kind = Vehicles::kPaper) {
     lanes.use_widest(widest);
     for (int l = 0; l < kRunLanes; ++l) {
-      models.emplace_back(varied_paper_vehicle(rng));
+      models.emplace_back(kind == Vehicles::kPaper
+                              ? varied_paper_vehicle(rng)
+                              : varied_full_vehicle(rng, kind == Vehicles::kBlueRov2));
       lanes.set_vehicle(l, models.back());
       in[l] = random_inputs(rng, models.back().dofs().mask(), angular_rate);
     }
@@ -76,13 +101,15 @@ Vec12 plant_step_alone(const VehicleModel& model, const PlantStepInputs& in, dou
   return model.rk4_step(in.attitude, in.x, in.tau, in.delta_start, in.delta_mid, in.delta_end, h);
 }
 
-void expect_lanes_match(bool widest, double h, double angular_rate, bool hold_attitude) {
+void expect_lanes_match(bool widest, double h, double angular_rate, bool hold_attitude,
+                        Vehicles kind = Vehicles::kPaper) {
   std::mt19937_64 rng(widest ? 11 : 12);
   for (int trial = 0; trial < 300; ++trial) {
-    RandomLanes r(rng, widest, angular_rate);
+    RandomLanes r(rng, widest, angular_rate, kind);
     const std::vector<VehicleModel>& models = r.models;
     auto& in = r.in;
-    if (hold_attitude) {  // lane 1 without pitch or yaw rate: its stages do not turn at all
+    if (hold_attitude) {  // lane 1 without angular rates: its stages do not turn at all
+      in[1].x[9] = 0.0;
       in[1].x[10] = 0.0;
       in[1].x[11] = 0.0;
     }
@@ -102,6 +129,16 @@ TEST(PlantLanes, EveryLaneGivesItsRunsBitsWithSse2) { expect_lanes_match(false, 
 
 TEST(PlantLanes, EveryLaneGivesItsRunsBitsWithTheWidestBuild) {
   expect_lanes_match(true, 1e-3, 0.5, false);
+}
+
+TEST(PlantLanes, EveryLaneGivesItsRunsBitsForSixDofVehiclesOfFullM) {
+  // BlueROV2 Heavy and a vehicle with every term of Fossen's model (full M_A and D_L, r_G off
+  // the origin, roll free), in both builds, at ordinary and at far-turning steps.
+  for (const Vehicles kind : {Vehicles::kBlueRov2, Vehicles::kFull}) {
+    expect_lanes_match(false, 1e-3, 0.5, false, kind);
+    expect_lanes_match(true, 1e-3, 0.5, false, kind);
+    expect_lanes_match(true, 0.05, 1.0, true, kind);
+  }
 }
 
 TEST(PlantLanes, LanesWhoseStagesDoNotTurnOrTurnFarGiveTheirBitsToo) {
@@ -176,12 +213,17 @@ TEST(PlantLanes, TheLanesAreIndependent) {
   EXPECT_FALSE(same_bits(before[2], after[2]));
 }
 
-TEST(PlantLanes, RefusesAVehicleOutsideThePapersKind) {
+TEST(PlantLanes, RefusesAVehicleOfAnotherShapeThanTheOtherLanes) {
+  const VehicleModel paper(test::paper_vehicle()), full(test::full_vehicle());
+  EXPECT_TRUE(PlantLanes::can_share({&paper, &paper}));
+  EXPECT_TRUE(PlantLanes::can_share({&full, &full}));
+  EXPECT_FALSE(PlantLanes::can_share({&paper, &full}));  // diagonal and roll held, or neither
+  EXPECT_FALSE(PlantLanes::can_share({}));
   PlantLanes lanes;
-  EXPECT_THROW(lanes.set_vehicle(0, VehicleModel(test::full_vehicle())), std::invalid_argument);
-  EXPECT_THROW(lanes.set_vehicle(kRunLanes, VehicleModel(test::paper_vehicle())),
-               std::invalid_argument);
-  EXPECT_NO_THROW(lanes.set_vehicle(0, VehicleModel(test::paper_vehicle())));
+  EXPECT_NO_THROW(lanes.set_vehicle(0, full));
+  EXPECT_THROW(lanes.set_vehicle(1, paper), std::invalid_argument);
+  EXPECT_THROW(lanes.set_vehicle(kRunLanes, full), std::invalid_argument);
+  EXPECT_NO_THROW(lanes.set_vehicle(1, full));
 }
 
 }  // namespace

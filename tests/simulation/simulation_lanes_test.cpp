@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -55,6 +57,15 @@ std::string difference(const RunResult& a, const RunResult& b) {
       (m.fdo_rms_error && !same_vector(*m.fdo_rms_error, *n.fdo_rms_error)))
     return "fdo_rms_error";
   if (!same_bits(m.duration_s, n.duration_s)) return "duration_s";
+  const ThrusterMetrics &f = a.thruster_metrics, &g = b.thruster_metrics;
+  if (!same_bits(f.thrust_effort, g.thrust_effort) ||
+      !same_bits(f.max_residual_norm, g.max_residual_norm) ||
+      !same_bits(f.fraction_infeasible, g.fraction_infeasible) ||
+      !same_bits(f.fraction_saturated, g.fraction_saturated) ||
+      f.max_abs_force.size() != g.max_abs_force.size() ||
+      std::memcmp(f.max_abs_force.data(), g.max_abs_force.data(),
+                  sizeof(double) * static_cast<size_t>(f.max_abs_force.size())) != 0)
+    return "thruster_metrics";
   if (a.log.size() != b.log.size()) return "log size";
   for (size_t i = 0; i < a.log.size(); ++i) {
     const LogRow &r = a.log[i], &s = b.log[i];
@@ -234,17 +245,49 @@ TEST(SimulationLanes, ARunThatDivergesOrEndsEarlyLeavesTheOthersUntouched) {
   EXPECT_EQ(check.result().status, RunStatus::Diverged);  // the case tests what it says
 }
 
+/// BlueROV2 Heavy's helix (6 DOF, full M, its eight thrusters) over `horizon` s, the plant's
+/// constants scaled by factors in [0.8, 1.2] (the controllers keep the vehicle file's model).
+Scenario varied_bluerov2_helix(double horizon, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> f(0.8, 1.2);
+  Scenario s = load_scenario_file(std::filesystem::path(UUVTRACK_SOURCE_DIR) / "scenarios/bluerov2/helix.yaml");
+  s.simulation.horizon_s = horizon;
+  s.vehicle.m *= f(rng);
+  s.vehicle.I_o *= f(rng);
+  s.vehicle.M_A *= f(rng);
+  s.vehicle.D_L *= f(rng);
+  s.vehicle.r_G = Vec3(0.0, 0.0, 0.01 * f(rng));
+  return s;
+}
+
+TEST(SimulationLanes, BlueRov2HelixRunsInLanesGiveTheBitsTheyGiveAlone) {
+  // Six runs of varied BlueROV2 plants on the helix, its thrusters allocated by each run: the
+  // three controllers, FDO-NTSMC's four of them sharing the law's and the errors' lanes.
+  std::mt19937_64 rng(17);
+  std::vector<Case> cases;
+  for (int i = 0; i < 4; ++i) cases.push_back({varied_bluerov2_helix(3.0, rng), "fdo-ntsmc", {}});
+  expect_lanes_give_alone_bits(cases, 4);
+  std::vector<Case> mixed = {{varied_bluerov2_helix(3.0, rng), "ntsmc", {}},
+                             {varied_bluerov2_helix(2.0, rng), "bsmc", {}},
+                             {varied_bluerov2_helix(3.0, rng), "ntsmc", {}}};
+  expect_lanes_give_alone_bits(mixed, 3);
+  SimulationLoop with_thrusters(cases[0].scenario, *cases[0].scenario.find_controller("ntsmc"));
+  EXPECT_TRUE(with_thrusters.plant_steps_in_lanes());
+  while (with_thrusters.step()) {
+  }
+  EXPECT_GT(with_thrusters.result().thruster_metrics.thrust_effort, 0.0);  // the thrusters are used
+}
+
 TEST(SimulationLanes, RunsThatCannotGoInLanesRunAloneAmongThem) {
   std::mt19937_64 rng(9);
   Scenario off_centre = varied_scenario(1, 2.0, rng);
-  off_centre.vehicle.r_G = Vec3(0.0, 0.0, 0.02);  // M_RB not diagonal: not the paper's kind
+  off_centre.vehicle.r_G = Vec3(0.0, 0.0, 0.02);  // M_RB not diagonal: lanes of its own shape
   Scenario substeps = varied_scenario(1, 2.0, rng);
   substeps.simulation.control_period_s = 0.002;  // two plant steps per control period
   std::vector<Case> cases = {{varied_scenario(1, 2.0, rng), "fdo-ntsmc", {}},
                              {off_centre, "fdo-ntsmc", {}},
                              {substeps, "ntsmc", {}},
                              {varied_scenario(1, 2.0, rng), "bsmc", {}}};
-  expect_lanes_give_alone_bits(cases, 2);
+  expect_lanes_give_alone_bits(cases, 3);
   SimulationLoop alone_only(substeps, *substeps.find_controller("ntsmc"));
   ControlPeriod p;
   EXPECT_THROW(alone_only.begin_control(p), std::logic_error);

@@ -74,16 +74,18 @@ TEST(TrackingErrorLanes, EachLaneGetsItsOwnTrackingErrorBits) {
   }
 }
 
-TEST(TrackingErrorLanes, OnlyModelsOfThePapersKindShareLanes) {
+TEST(TrackingErrorLanes, OnlyModelsOfOneShapeShareLanes) {
   const Scenario paper = builtin_paper_scenario(1);
   VehicleParameters off_centre = paper.vehicle;
   off_centre.r_G = Vec3(0.0, 0.0, 0.02);
   const VehicleModel a(paper.vehicle), b(off_centre);
   EXPECT_TRUE(TrackingErrorLanes::can_share({&a, &a}));
   EXPECT_FALSE(TrackingErrorLanes::can_share({&a, &b}));
+  EXPECT_TRUE(TrackingErrorLanes::can_share({&b, &b}));  // M_RB full: any vehicle
   EXPECT_FALSE(TrackingErrorLanes::can_share({}));
   TrackingErrorLanes lanes;
-  EXPECT_THROW(lanes.set_model(0, b), std::invalid_argument);
+  EXPECT_NO_THROW(lanes.set_model(0, b));
+  EXPECT_THROW(lanes.set_model(1, a), std::invalid_argument);
 }
 
 }  // namespace

@@ -69,9 +69,11 @@ struct Attitude {
   Attitude(const Attitude& base, const Vec6& eta_base, const Vec6& eta);
 };
 
-/// The constants of the paper's straight line (the library's own: src/model/paper_plant.h).
+/// The model over its number type (the library's own: src/model/vehicle_dynamics.h): its
+/// constants, one value per lane, and the branches its code takes.
 template <typename T>
-struct PaperPlantCoefficients;
+struct VehicleConstants;
+struct VehicleShape;
 
 /// A const model: holds parameters and what is derived from them; state is always passed in.
 /// Vectors are 6-vectors; components outside the DOF set are zero on input and output.
@@ -90,11 +92,10 @@ class VehicleModel {
   const Mat6& M_inv() const { return M_inv_; }
   /// True when M and D_L are diagonal (the paper's vehicle): the hot path skips matrix products.
   bool is_diagonal() const { return diagonal_; }
-  /// True for the paper's kind of vehicle (diagonal, roll held, pitch and yaw in the DOF set):
-  /// state_derivative is then paper_plant.h's straight line over paper_coefficients().
-  bool paper_straight_line() const { return diagonal_ && roll_held_ && !output_mask_needed_; }
-  /// Those constants (for the library's runs in vector lanes).
-  const PaperPlantCoefficients<double>& paper_coefficients() const;
+  /// The hot path's constants and branches (vehicle_dynamics.h): the library's runs alone and
+  /// in vector lanes both compute with them.
+  const VehicleConstants<double>& constants() const { return *constants_; }
+  const VehicleShape& shape() const { return *shape_; }
 
   /// C(nu) = C_RB(nu) + C_A(nu) (nu_r = nu), restricted to the DOF set; skew-symmetric.
   Mat6 C(const Vec6& nu) const;
@@ -168,19 +169,11 @@ class VehicleModel {
 
  private:
   Vec6 masked(const Vec6& v) const { return v.cwiseProduct(mask_); }
-  /// C nu + D nu (no current), and g, not masked: for nu_dot and Theta, whose M^-1 masks them.
-  Vec6 coriolis_damping(const Vec6& nu) const;
-  Vec6 restoring(const Attitude& attitude) const;
-  /// Theta for the paper's vehicle (diagonal, roll held): the general formula's bits.
-  Vec6 paper_theta(const Attitude& attitude, const Vec6& nu) const;
   /// f += D(nu_r) nu_r.
   void add_damping(const Vec6& nu_r, Vec6& f) const;
 
   VehicleParameters p_;
   Vec6 mask_;
-  bool roll_held_;  ///< roll outside the DOF set: phi = p = 0, the simpler formulas apply
-  bool output_mask_needed_;  ///< the kinematic outputs must be masked (sets without pitch)
-  Vec6 mask_output(const Vec6& v) const { return output_mask_needed_ ? masked(v) : v; }
   Mat6 M_;      ///< M_RB + M_A on the DOF set
   Mat6 M_inv_;  ///< (M on the DOF set)^-1, embedded
   Mat6 M_A_;    ///< M_A on the DOF set
@@ -188,10 +181,9 @@ class VehicleModel {
   Mat6 D_L_;    ///< D_L on the DOF set
   Vec6 D_quadratic_;
   bool diagonal_ = false;
-  Vec6 m_diag_, m_inv_diag_, d_lin_diag_;  ///< the diagonals, for the diagonal hot path
-  Vec3 gm_;  ///< W r_G - B r_B, N m: the restoring moments' arms
-  /// The same for the paper's straight line; immutable, shared by copies of the model.
-  std::shared_ptr<const PaperPlantCoefficients<double>> paper_;
+  /// The hot path's; immutable, shared by copies of the model.
+  std::shared_ptr<const VehicleConstants<double>> constants_;
+  std::shared_ptr<const VehicleShape> shape_;
 };
 
 }  // namespace uuvtrack

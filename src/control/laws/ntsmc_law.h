@@ -5,7 +5,7 @@
 /// both, so each lane gives exactly the bits of the other (no fused multiply-add: the portable
 /// build has none).
 ///
-/// Every function is always inlined, for the reason paper_plant.h gives: ntsmc_lanes.cpp calls
+/// Every function is always inlined, for the reason vehicle_dynamics.h gives: ntsmc_lanes.cpp calls
 /// them from an AVX2 function and an SSE2 one, which pass vectors in different registers.
 
 #include <cmath>
