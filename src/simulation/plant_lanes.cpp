@@ -114,17 +114,15 @@ template <bool kShuffle, bool kTauVaries>
   const AttitudeOf<Lanes> base = lane_moves::attitude_columns<kShuffle>(attitude_rows);
   const double half_h = 0.5 * h;
   Lanes k1[12], k2[12], k3[12], k4[12], stage[12];
-  const auto rhs = [&](const AttitudeOf<Lanes>& a, const Lanes* nu, const Lanes* tau_s,
-                       const Lanes* delta, Lanes* k) {
-    dynamics::state_derivative(shape, c, a, nu, tau_s, delta, k);
-  };
-  rhs(base, x + 6, tau, d_start, k1);  // stage 1: x itself, its attitude
+  // (No lambda here: a lambda does not take its caller's target("avx2"), nor its inlining.)
+  using dynamics::state_derivative;
+  state_derivative(shape, c, base, x + 6, tau, d_start, k1);  // stage 1: x itself, its attitude
   for (int i = 0; i < 12; ++i) stage[i] = x[i] + half_h * k1[i];
-  rhs(stage_attitude(base, x, stage, in), stage + 6, tau_mid, d_mid, k2);
+  state_derivative(shape, c, stage_attitude(base, x, stage, in), stage + 6, tau_mid, d_mid, k2);
   for (int i = 0; i < 12; ++i) stage[i] = x[i] + half_h * k2[i];
-  rhs(stage_attitude(base, x, stage, in), stage + 6, tau_mid, d_mid, k3);
+  state_derivative(shape, c, stage_attitude(base, x, stage, in), stage + 6, tau_mid, d_mid, k3);
   for (int i = 0; i < 12; ++i) stage[i] = x[i] + h * k3[i];
-  rhs(stage_attitude(base, x, stage, in), stage + 6, tau_end, d_end, k4);
+  state_derivative(shape, c, stage_attitude(base, x, stage, in), stage + 6, tau_end, d_end, k4);
   const double sixth_h = h / 6.0;
   for (int i = 0; i < 12; i += 4) {
     Lanes next[4];
