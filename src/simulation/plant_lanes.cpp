@@ -23,16 +23,19 @@ using lane_moves::transpose;
 /// is computed for all lanes at once (roll's kept where it did not move, as the constructor
 /// does); a lane where the constructor takes another branch (no move at all, or a move beyond
 /// 0.01 rad: sin and cos anew) gets the constructor's own answer.
-[[gnu::always_inline]] inline AttitudeOf<Lanes> stage_attitude(const AttitudeOf<Lanes>& base,
+[[gnu::always_inline]] inline AttitudeOf<Lanes> stage_attitude(bool roll_held,
+                                                               const AttitudeOf<Lanes>& base,
                                                                const Lanes* eta_base,
                                                                const Lanes* eta, const Inputs& in) {
   const Lanes d_phi = eta[kPhi] - eta_base[kPhi], d_theta = eta[kTheta] - eta_base[kTheta],
               d_psi = eta[kPsi] - eta_base[kPsi];
-  AttitudeOf<Lanes> a;
-  rotate_small(base.sphi, base.cphi, d_phi, a.sphi, a.cphi);
+  AttitudeOf<Lanes> a = base;  // roll held: phi stays 0, the constructor keeps base's roll
   const auto roll_still = d_phi == 0.0;
-  a.sphi = roll_still ? base.sphi : a.sphi;
-  a.cphi = roll_still ? base.cphi : a.cphi;
+  if (!roll_held) {
+    rotate_small(base.sphi, base.cphi, d_phi, a.sphi, a.cphi);
+    a.sphi = roll_still ? base.sphi : a.sphi;
+    a.cphi = roll_still ? base.cphi : a.cphi;
+  }
   rotate_small(base.st, base.ct, d_theta, a.st, a.ct);
   rotate_small(base.sp, base.cp, d_psi, a.sp, a.cp);
   const auto unmoved = roll_still & (d_theta == 0.0) & (d_psi == 0.0);
@@ -82,10 +85,11 @@ template <bool kShuffle, typename Get>
 /// better element by element). kTauVaries: some lane's tau varies over the step (a held
 /// lane's tau then serves as its tau_mid and tau_end too, the same bits).
 template <bool kShuffle, bool kTauVaries>
-[[gnu::always_inline]] inline void rk4_lanes(const VehicleShape& shape,
+[[gnu::always_inline]] inline void rk4_lanes(const VehicleShape& shape_given,
                                              const VehicleConstants<Lanes>& c, const Inputs& in,
                                              double h,
                                              Vec12 (&x_next)[kRunLanes]) {
+  const VehicleShape shape = shape_given;  // a local copy: no store can change its branches
   Lanes x[12], tau[6], d_start[6], d_mid[6], d_end[6];
   for (int i = 0; i < 12; i += 4)
     gather_four<kShuffle>(
@@ -118,11 +122,11 @@ template <bool kShuffle, bool kTauVaries>
   using dynamics::state_derivative;
   state_derivative(shape, c, base, x + 6, tau, d_start, k1);  // stage 1: x itself, its attitude
   for (int i = 0; i < 12; ++i) stage[i] = x[i] + half_h * k1[i];
-  state_derivative(shape, c, stage_attitude(base, x, stage, in), stage + 6, tau_mid, d_mid, k2);
+  state_derivative(shape, c, stage_attitude(shape.roll_held, base, x, stage, in), stage + 6, tau_mid, d_mid, k2);
   for (int i = 0; i < 12; ++i) stage[i] = x[i] + half_h * k2[i];
-  state_derivative(shape, c, stage_attitude(base, x, stage, in), stage + 6, tau_mid, d_mid, k3);
+  state_derivative(shape, c, stage_attitude(shape.roll_held, base, x, stage, in), stage + 6, tau_mid, d_mid, k3);
   for (int i = 0; i < 12; ++i) stage[i] = x[i] + h * k3[i];
-  state_derivative(shape, c, stage_attitude(base, x, stage, in), stage + 6, tau_end, d_end, k4);
+  state_derivative(shape, c, stage_attitude(shape.roll_held, base, x, stage, in), stage + 6, tau_end, d_end, k4);
   const double sixth_h = h / 6.0;
   for (int i = 0; i < 12; i += 4) {
     Lanes next[4];

@@ -24,10 +24,11 @@ struct ErrorRows {
 };
 
 template <bool kShuffle>
-[[gnu::always_inline]] inline void errors_in_lanes(const VehicleShape& shape,
+[[gnu::always_inline]] inline void errors_in_lanes(const VehicleShape& shape_given,
                                                    const VehicleConstants<Lanes>& c,
                                                    const ErrorRows& r,
                                                    const bool (&keep)[kRunLanes]) {
+  const VehicleShape shape = shape_given;  // a local copy: no store can change its branches
   Lanes eta[6], nu[6], eta_d[6], eta_d_dot[6], eta_d_ddot[6];
   six_columns<kShuffle>(r.eta, eta);
   six_columns<kShuffle>(r.nu, nu);
