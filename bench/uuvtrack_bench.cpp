@@ -300,10 +300,9 @@ void BM_StudyRunsInLanes(benchmark::State& state, bool bluerov2, bool alone) {
   static const Scenario paper = metrics_only(condition1(), condition1().simulation.horizon_s);
   const Scenario& scenario = bluerov2 ? bluerov2_helix() : paper;
   const ControllerConfig* config = scenario.find_controller("fdo-ntsmc");
-  const SharedInputs shared =
-      bluerov2 ? SharedInputs{}
-               : SharedInputs{make_shared_inputs(scenario).reference, nullptr,
-                              make_shared_oscillators(scenario)};
+  // As a study shares them: the reference precomputed, the disturbance from oscillators.
+  const SharedInputs shared{make_shared_inputs(scenario).reference, nullptr,
+                            make_shared_oscillators(scenario)};
   for (auto _ : state) {
     std::vector<std::unique_ptr<SimulationLoop>> sims;
     std::vector<SimulationLoop*> runs;
