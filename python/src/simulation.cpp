@@ -70,7 +70,7 @@ py::dict log_arrays(const RunResult& r) {
       {"nu", &LogRow::nu},       {"nu_d", &LogRow::nu_d},
       {"eta_e", &LogRow::eta_e}, {"omega_e", &LogRow::omega_e},
       {"tau", &LogRow::tau},     {"tau_cmd", &LogRow::tau_cmd},
-      {"delta", &LogRow::delta}, {"z1", &LogRow::z1},
+      {"delta", &LogRow::delta}, {"delta_true", &LogRow::delta_true}, {"z1", &LogRow::z1},
       {"s", &LogRow::s}};
   for (const auto& [name, member] : fields) {
     py::array_t<double> a({n, static_cast<py::ssize_t>(width)});

@@ -217,3 +217,27 @@ def test_parse_formats_rejects_unknown_formats():
     with pytest.raises(ValueError, match="jpg"):
         plots.parse_formats("png,jpg")
 
+
+
+def test_disturbance_figure_draws_the_observers_truth_where_the_csv_has_it(tmp_path):
+    # A run whose fdo-ntsmc CSV has delta_true_* (a current, waves or a model other than the
+    # plant): the truth line is delta_true, not the scenario's delta.
+    folder = tmp_path / "truth"
+    metrics = synthetic_output.write_run_folder(folder, "truth", horizon=10.0, decimation=50)
+    csv = folder / metrics["controllers"]["fdo-ntsmc"]["csv"]
+    lines = csv.read_text().splitlines()
+    comments = [line for line in lines if line.startswith("#")]
+    header, *rows = [line for line in lines if not line.startswith("#")]
+    names = header.split(",")
+    dofs = output_folder.dof_names(metrics)
+    table = np.array([[float(v) for v in row.split(",")] for row in rows])
+    truth = np.column_stack([0.5 + 2 * table[:, names.index(f"delta_{d}")] for d in dofs])
+    names += [f"delta_true_{d}" for d in dofs]
+    table = np.hstack([table, truth])
+    csv.write_text("\n".join(comments + [",".join(names)] +
+                             [",".join(repr(v) for v in row) for row in table]) + "\n")
+    figure = plots.make_figures(folder, ["fig-disturbance-observer"])["fig-disturbance-observer"]
+    for i, axes in enumerate(figure.axes[:len(dofs)]):
+        (line,) = [l for l in axes.get_lines() if l.get_gid() == "delta"]
+        np.testing.assert_array_equal(line.get_ydata(), truth[:, i])
+        assert "true" in line.get_label()

@@ -53,7 +53,10 @@ LOG_ARRAYS = {
     "tau": "force applied to the plant (after the actuator limit), N and N m, (n, N)",
     "tau_cmd": "force the controller asked for (before the limit), (n, N)",
     "delta": "true disturbance (inertial acceleration), m/s^2 and rad/s^2, (n, N)",
-    "z1": "the FDO's estimate of delta (nan without an FDO), (n, N)",
+    "delta_true": "the observer's truth: the true inertial acceleration less what the "
+                  "controller's model predicts from the state and the applied force (delta "
+                  "itself in the paper's conditions), (n, N)",
+    "z1": "the FDO's estimate of delta_true (nan without an FDO), (n, N)",
     "s": "sliding variable (NTSMC) or backstepping z2 (BSMC), (n, N)",
 }
 

@@ -59,7 +59,9 @@ FIGURES = [
                "Body-frame velocity error nu - nu_d of every controller.",
                "Velocity tracking errors"),
     FigureSpec("fig-disturbance-observer", "Disturbance and observer estimate",
-               "True disturbance delta against the finite-time disturbance observer's "
+               "True disturbance delta (the observer's truth delta_true, where a current, "
+               "waves or a controller model other than the plant make them differ) against the "
+               "finite-time disturbance observer's "
                "estimate z1 (controllers with an FDO); shaded: step disturbance windows.",
                "Underwater disturbance and observed values"),
 ]

@@ -415,23 +415,37 @@ def velocity_errors(run: Run) -> Figure:
     return figure
 
 
+def _observer_truths(run: Run, observers: list) -> list:
+    """(controller, its column prefix, label) of each truth line: the observer's truth
+    delta_true of each observer whose CSV has it (a current, waves or a model that is not the
+    plant), else the scenario's delta once (the paper's conditions, where the two agree)."""
+    computed = [c for c in observers if f"delta_true_{run.dofs[0]}" in c.columns]
+    if not computed:
+        return [(run.reference, "delta_", r"true disturbance $\delta$")]
+    if len(computed) == 1:
+        return [(computed[0], "delta_true_", r"observer's truth $\delta_{true}$")]
+    return [(c, "delta_true_", rf"observer's truth $\delta_{{true}}$ ({run.label(c)})")
+            for c in computed]
+
+
 def disturbance_observer(run: Run) -> Figure:
-    """Paper Figs. 8/15/22: true disturbance delta and the FDO's estimate z1."""
+    """Paper Figs. 8/15/22: the disturbance the observer should see (delta_true, or delta in
+    the paper's conditions) and the FDO's estimate z1."""
     figure, panels = _dof_panels(run, "Disturbance and FDO estimate")
     observers = [c for c in run.controllers
                  if any(np.isfinite(c.column(f"z1_{d}")).any() for d in run.dofs)]
-    reference = run.reference
     truth = style.KNOWN[style.DESIRED]
     accelerations, names = units("acceleration", run.dofs), symbols(run.dofs)
+    truths = _observer_truths(run, observers)
     for i, (axes, dof) in enumerate(zip(panels, run.dofs)):
         for controller in observers:
             look = run.styles[controller.name]
             axes.plot(controller.column("t"), controller.column(f"z1_{dof}"),
                       label=f"{run.label(controller)} estimate $z_1$",
                       gid=f"controller:{controller.name}", **look.plot_kwargs())
-        axes.plot(reference.column("t"), reference.column(f"delta_{dof}"),
-                  label=r"true disturbance $\delta$", gid="delta", zorder=3,
-                  **truth.plot_kwargs())
+        for controller, prefix, label in truths:
+            axes.plot(controller.column("t"), controller.column(f"{prefix}{dof}"),
+                      label=label, gid="delta", zorder=3, **truth.plot_kwargs())
         _decorate(axes, run, rf"$\delta_{{{names[i]}}}$", accelerations[i])
     _figure_legend(figure, panels)
     return figure

@@ -266,14 +266,17 @@ struct PlantColumns {
         velocity_measured(!s.sensors.velocity.is_identity()) {}
 };
 
-void append_row(std::string& out, const LogRow& r, DofSet dofs, const PlantColumns& plant) {
+void append_row(std::string& out, const LogRow& r, DofSet dofs, const PlantColumns& plant,
+                bool delta_true) {
   append_number(out, r.t);
   for (const Vec6* v : {&r.eta, &r.eta_d, &r.nu, &r.nu_d, &r.eta_e, &r.omega_e, &r.tau, &r.tau_cmd,
-                        &r.delta, &r.z1, &r.s})
+                        &r.delta, &r.delta_true, &r.z1, &r.s}) {
+    if (v == &r.delta_true && !delta_true) continue;
     for (int i : dofs) {
       out += ',';
       append_number(out, (*v)[i]);
     }
+  }
   const auto add = [&](const Vec6& v) {
     for (int i : dofs) {
       out += ',';
@@ -319,11 +322,16 @@ std::string log_csv(const Scenario& scenario, const RunResult& result) {
         "# real plant: e_* and we_* are the true state's errors; f_* thruster forces N; res_* "
         "the allocation's residual tau_req - B f_cmd, N (x y z), N m (phi theta psi); vc_n vc_e "
         "vc_d the current's NED velocity m/s; *_m what the controller measured (pose, velocity)\n";
+  if (result.delta_true_computed)
+    out +=
+        "# delta_true_* the observer's truth, m/s^2, rad/s^2: the true inertial acceleration less "
+        "what the controller's model predicts from the state and the applied force\n";
   std::string header = "t";
-  const std::array<std::string, 11> groups{"",     "_d",       "",       "_d",  "e_", "we_",
-                                           "tau_", "tau_cmd_", "delta_", "z1_", "s_"};
+  const std::array<std::string, 12> groups{"",     "_d",       "",       "_d",          "e_",  "we_",
+                                           "tau_", "tau_cmd_", "delta_", "delta_true_", "z1_", "s_"};
   for (size_t g = 0; g < groups.size(); ++g)
     for (int i : result.dofs) {
+      if (g == 9 && !result.delta_true_computed) break;
       const std::string pose(kPoseNames[static_cast<size_t>(i)]);
       const std::string vel(kVelocityNames[static_cast<size_t>(i)]);
       if (g == 0 || g == 1)
@@ -355,7 +363,8 @@ std::string log_csv(const Scenario& scenario, const RunResult& result) {
     for (int i : result.dofs) column("", kVelocityNames[static_cast<size_t>(i)], "_m");
   out += header + '\n';
   out.reserve(out.size() + result.log.size() * 56 * 12);
-  for (const LogRow& r : result.log) append_row(out, r, result.dofs, plant);
+  for (const LogRow& r : result.log)
+    append_row(out, r, result.dofs, plant, result.delta_true_computed);
   return out;
 }
 

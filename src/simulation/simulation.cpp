@@ -9,6 +9,7 @@
 
 #include "core/cpu_features.h"
 #include "model/vehicle_rhs.h"
+#include "simulation/observer_truth.h"
 #include "simulation/loop_times.h"
 
 namespace uuvtrack {
@@ -53,6 +54,8 @@ SimulationLoop::SimulationLoop(const Scenario& scenario, const ControllerConfig&
                  scenario.dofs()),
       current_(scenario.environment.current, scenario.seed, run_index),
       has_current_(!scenario.environment.current.is_zero()),
+      observer_truth_is_delta_(!has_current_ &&
+                               detail::same_dynamics(scenario.vehicle, controller.model)),
       period_(scenario.simulation.control_period_s),
       h_(scenario.simulation.plant_step_s),
       substeps_(scenario.simulation.substeps()),
@@ -224,19 +227,22 @@ void SimulationLoop::actuate(ControlPeriod& p) {
     infeasible_count_ += a.feasible ? 0 : 1;
     saturated_count_ += a.saturated > 0 ? 1 : 0;
   }
-  if (k_ % decimation_ == 0) {
+  const bool logs = k_ % decimation_ == 0;
+  const Vec6* z1 = controller_->disturbance_estimate();
+  const Vec6 delta_true =
+      logs || z1 != nullptr ? delta_true_now(p.attitude, p.tau) : delta_now_;
+  if (logs) {
     const double t = time();
     if (sensors_identity_) {
-      log_row(t, p.e, p.tau_cmd, p.tau, delta_now_, p.eta_m, p.nu_m);
+      log_row(t, p.e, p.tau_cmd, p.tau, delta_now_, delta_true, p.eta_m, p.nu_m);
     } else {
       // The logged errors are the true state's (the controller's are from its measurement).
       TrackingError truth;
       error_now(truth, t, x_.head<6>(), p.attitude, x_.tail<6>(), p.attitude_d);
-      log_row(t, truth, p.tau_cmd, p.tau, delta_now_, p.eta_m, p.nu_m);
+      log_row(t, truth, p.tau_cmd, p.tau, delta_now_, delta_true, p.eta_m, p.nu_m);
     }
   }
-  if (const Vec6* z1 = controller_->disturbance_estimate())
-    metrics_.add_observer_error(*z1 - delta_now_);
+  if (z1 != nullptr) metrics_.add_observer_error(*z1 - delta_true);
   metrics_.add_control(p.tau_cmd, p.tau, period_);
   last_tau_cmd_ = p.tau_cmd;
   last_eta_m_ = p.eta_m;
@@ -255,6 +261,7 @@ bool SimulationLoop::finish_period(bool ok) {
     error_now(e_end, t_end, eta_end, Attitude(eta_end), nu_end,
               trajectory_ || shared_reference_ ? Attitude() : Attitude(x_d_.head<6>()));
     log_row(t_end, e_end, last_tau_cmd_, last_tau_, delta_now_,
+            delta_true_now(Attitude(eta_end), last_tau_),
             sensors_identity_ ? eta_end : last_eta_m_, sensors_identity_ ? nu_end : last_nu_m_);
     finished_ = true;
     return false;
@@ -302,6 +309,19 @@ bool SimulationLoop::integrate_period(const Vec6& tau0, Attitude attitude) {
   return true;
 }
 
+Vec6 SimulationLoop::plant_nu_dot(const Attitude& attitude, const Vec6& tau) const {
+  const Vec6 nu = x_.tail<6>();
+  if (!has_current_) return plant_.nu_dot(attitude, nu, tau, delta_now_);
+  const Vec6 nu_r = nu - plant_.J_inv_times(attitude, linear(current_.velocity_ned()));
+  return plant_.nu_dot(attitude, nu, nu_r, tau, delta_now_);
+}
+
+Vec6 SimulationLoop::delta_true_now(const Attitude& attitude, const Vec6& tau) const {
+  if (observer_truth_is_delta_) return delta_now_;  // the same, to rounding: the same bits
+  return detail::observer_truth(nominal_, attitude, x_.tail<6>(), tau,
+                                plant_nu_dot(attitude, tau));
+}
+
 void SimulationLoop::disturbance_over(long n, const detail::PlantStepTimes& times, Vec6& delta_mid,
                                   Vec6& delta_end) const {
   if (shared_disturbance_) {
@@ -328,7 +348,8 @@ bool SimulationLoop::after_plant_step(long n, const detail::PlantStepTimes& time
 }
 
 void SimulationLoop::log_row(double t, const TrackingError& e, const Vec6& tau_cmd, const Vec6& tau,
-                         const Vec6& delta, const Vec6& eta_m, const Vec6& nu_m) {
+                         const Vec6& delta, const Vec6& delta_true, const Vec6& eta_m,
+                         const Vec6& nu_m) {
   LogRow row;
   row.t = t;
   row.eta = x_.head<6>();
@@ -344,6 +365,7 @@ void SimulationLoop::log_row(double t, const TrackingError& e, const Vec6& tau_c
   row.tau = tau;
   row.tau_cmd = tau_cmd;
   row.delta = delta;
+  row.delta_true = delta_true;
   const Vec6* z1 = controller_->disturbance_estimate();
   row.z1 = z1 ? *z1 : kNan;
   row.s = controller_->s();
@@ -403,6 +425,7 @@ RunResult SimulationLoop::result() const {
   r.diverged_at_s = diverged_at_s_;
   r.divergence_cause = signal_cause_.empty() ? divergence_cause_ : signal_cause_;
   r.run_index = run_index_;
+  r.delta_true_computed = !observer_truth_is_delta_;
   r.metrics = metrics_.finish();
   r.thruster_metrics = thruster_metrics_;
   if (k_ > 0) {

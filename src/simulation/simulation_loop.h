@@ -103,7 +103,13 @@ class SimulationLoop {
 
  private:
   void log_row(double t, const TrackingError& e, const Vec6& tau_cmd, const Vec6& tau,
-               const Vec6& delta, const Vec6& eta_m, const Vec6& nu_m);
+               const Vec6& delta, const Vec6& delta_true, const Vec6& eta_m, const Vec6& nu_m);
+  /// The plant's body acceleration at the state x_ (attitude its), under the force tau and
+  /// delta_now_, in the current as the plant step sees it (m/s^2, rad/s^2).
+  Vec6 plant_nu_dot(const Attitude& attitude, const Vec6& tau) const;
+  /// The observer's truth at the state x_ under the applied force tau (observer_truth.h):
+  /// delta_now_ itself when the plant is the controller's model and nothing else acts.
+  Vec6 delta_true_now(const Attitude& attitude, const Vec6& tau) const;
   /// The reference at the current control instant k_ (time t; the final row at k_ = K).
   ReferenceSample reference_now(double t, const Attitude& attitude_d) const;
   /// The tracking error of the pose eta (attitude its sin and cos) and velocity nu at time t,
@@ -169,6 +175,8 @@ class SimulationLoop {
   Actuation actuation_;    ///< delay, box, allocation, thruster dynamics
   OceanCurrent current_;   ///< nu_c, stepped at every plant step
   bool has_current_;
+  /// The plant is the controller's model and only delta acts: delta_true is delta.
+  bool observer_truth_is_delta_;
   double period_;
   double h_;
   int substeps_;

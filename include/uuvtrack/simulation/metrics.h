@@ -20,7 +20,8 @@ struct Metrics {
   Vec6 tau_total_variation = Vec6::Zero();  ///< sum |tau(k) - tau(k-1)|, N and N m
   Vec6 max_abs_tau = Vec6::Zero();          ///< N and N m
   Vec6 fraction_at_limit = Vec6::Zero();    ///< share of control periods with |tau_cmd| >= limit
-  std::optional<Vec6> fdo_rms_error;        ///< RMS of z1 - delta at control instants
+  /// RMS of z1 - delta_true at control instants (the observer's truth, simulation.h's LogRow)
+  std::optional<Vec6> fdo_rms_error;
   /// int |p - p_d| dt, the Euclidean norm of the position error (x, y, z), m s
   double IAE_position_norm = 0;
   /// int |(e_phi, e_theta, e_psi)| dt, the norm of the (wrapped) attitude error, rad s
@@ -36,7 +37,7 @@ class MetricsAccumulator {
   void add_error(double t, const Vec6& eta_e);
   /// The control held for dt from one control instant.
   void add_control(const Vec6& tau_cmd, const Vec6& tau, double dt);
-  /// The observer error z1 - delta at a control instant.
+  /// The observer error z1 - delta_true at a control instant.
   void add_observer_error(const Vec6& z1_minus_delta);
 
   Metrics finish() const;

@@ -35,6 +35,10 @@ namespace uuvtrack {
 struct LogRow {
   double t = 0;
   Vec6 eta, eta_d, nu, nu_d, eta_e, omega_e, tau, tau_cmd, delta, z1, s;
+  /// The observer's truth: the true inertial acceleration less what the controller's model
+  /// predicts from the state and the applied force (m/s^2, rad/s^2). It is delta where the
+  /// plant is the controller's model and only delta acts (the paper's conditions).
+  Vec6 delta_true = Vec6::Zero();
   ThrustVector f;  ///< thruster forces over the next plant step, N (no thrusters: empty)
   Vec6 residual = Vec6::Zero();  ///< the allocation's tau_req - B f_cmd on the DOF set, N, N m
   Vec3 v_c = Vec3::Zero();       ///< the current's NED velocity, m/s
@@ -61,6 +65,9 @@ struct RunResult {
   std::string divergence_cause;  ///< when status is Diverged
   std::uint64_t run_index = 0;   ///< with the scenario's seed, seeds the random processes
   Metrics metrics;
+  /// Whether delta_true was computed (a current, waves, or a controller's model that is not
+  /// the plant): then it may differ from delta and the CSV has its columns.
+  bool delta_true_computed = false;
   ThrusterMetrics thruster_metrics;
   std::vector<LogRow> log;
   double wall_time_s = 0;
