@@ -21,6 +21,7 @@ enum class RandomStream : std::uint32_t {
   VelocityNoise = 4,  ///< velocity measurement noise
   Bootstrap = 5,      ///< bootstrap resampling of a study's statistics
   Tuning = 6,         ///< a tuner's own randomness
+  Waves = 7,          ///< the sea's component frequencies, phases and directions (waves.h)
 };
 
 inline std::mt19937_64 random_stream(std::uint64_t seed, std::uint64_t run_index,
