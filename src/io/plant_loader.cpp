@@ -250,10 +250,90 @@ std::vector<Thruster> thrusters(const Where& w, const YAML::Node& node) {
   return out;
 }
 
+/// One required positive number `name` of the map `node` (unit in the message).
+double required_positive(const Where& w, const YAML::Node& node, const std::string& name,
+                         const std::string& what) {
+  if (!node[name]) fail_missing(w, node, name, what);
+  return checked_number(w.child(name), node[name], kPositive, what);
+}
+
+/// environment.waves: one spectrum key, the main direction, the spreading, the components.
+WavesParams waves(const Where& w, const YAML::Node& node) {
+  const std::string spectra = "one of jonswap: {Hs, Tp, gamma}, pierson_moskowitz: {Hs, Tp} "
+                              "or {wind_speed}, ittc: {Hs, T1}";
+  if (!node.IsMap()) fail(w, node, "a map: " + spectra + ", direction, spreading, components, band");
+  check_keys(w, node, {"jonswap", "pierson_moskowitz", "ittc", "direction", "spreading",
+                       "components", "band"});
+  WavesParams p;
+  int found = 0;
+  for (const char* name : {"jonswap", "pierson_moskowitz", "ittc"}) {
+    const YAML::Node s = node[name];
+    if (!s) continue;
+    ++found;
+    const Where ws = w.child(name);
+    if (!s.IsMap()) fail(ws, s, "a map of the spectrum's parameters (" + spectra + ")");
+    const std::string height = "the significant wave height Hs, m (> 0)";
+    const std::string peak = "the peak period Tp, s (> 0)";
+    if (std::string(name) == "jonswap") {
+      check_keys(ws, s, {"Hs", "Tp", "gamma"});
+      p.spectrum.kind = WaveSpectrumKind::Jonswap;
+      p.spectrum.Hs = required_positive(ws, s, "Hs", height);
+      p.spectrum.Tp = required_positive(ws, s, "Tp", peak);
+      if (s["gamma"])
+        p.spectrum.gamma = checked_number(ws.child("gamma"), s["gamma"],
+                                          [](double g) { return g >= 1 && g <= 20; },
+                                          "the peak enhancement gamma, 1 to 20 (3.3: the mean)");
+    } else if (std::string(name) == "pierson_moskowitz") {
+      check_keys(ws, s, {"Hs", "Tp", "wind_speed"});
+      if (s["wind_speed"]) {
+        if (s["Hs"] || s["Tp"])
+          fail(ws, s, "either {Hs, Tp} or {wind_speed}, not both (the wind sets Hs and Tp)");
+        p.spectrum = pierson_moskowitz_from_wind(required_positive(
+            ws, s, "wind_speed", "the wind speed 19.5 m above the sea, m/s (> 0)"));
+      } else {
+        p.spectrum.kind = WaveSpectrumKind::PiersonMoskowitz;
+        p.spectrum.Hs = required_positive(ws, s, "Hs", height);
+        p.spectrum.Tp = required_positive(ws, s, "Tp", peak);
+      }
+    } else {
+      check_keys(ws, s, {"Hs", "T1"});
+      p.spectrum.kind = WaveSpectrumKind::Ittc;
+      p.spectrum.Hs = required_positive(ws, s, "Hs", height);
+      p.spectrum.T1 = required_positive(ws, s, "T1", "the mean period T1 = 2 pi m0 / m1, s (> 0)");
+    }
+  }
+  if (found != 1) fail(w, node, "exactly one spectrum: " + spectra);
+  if (node["direction"])
+    p.direction = checked_number(w.child("direction"), node["direction"], kAny,
+                                 "the direction the waves travel towards, rad (from north to east)");
+  if (node["spreading"] && !node["spreading"].IsNull())
+    p.spreading = checked_number(w.child("spreading"), node["spreading"],
+                                 [](double s) { return s >= 0.5 && s <= 100; },
+                                 "the exponent s of cos^(2s), 0.5 to 100 (1: cos^2), or absent "
+                                 "for a long-crested sea");
+  if (node["components"]) {
+    const double n = checked_number(
+        w.child("components"), node["components"],
+        [](double v) { return v >= 1 && v <= 5000 && v == std::floor(v); },
+        "a whole number of wave components, 1 to 5000");
+    p.components = static_cast<int>(n);
+  }
+  if (const YAML::Node b = node["band"]) {
+    const Where wb = w.child("band");
+    if (!b.IsSequence() || b.size() != 2)
+      fail(wb, b, "[omega_min, omega_max], rad/s, 0 < omega_min < omega_max");
+    p.omega_min = checked_number(wb.index(0), b[0], kPositive, "omega_min > 0, rad/s");
+    p.omega_max = checked_number(wb.index(1), b[1], [&](double v) { return v > p.omega_min; },
+                                 "omega_max > omega_min, rad/s");
+  }
+  return p;
+}
+
 EnvironmentParams environment(const Where& w, const YAML::Node& node) {
   EnvironmentParams e;
   if (!node || node.IsNull()) return e;
-  check_keys(w, node, {"current"});
+  check_keys(w, node, {"current", "waves"});
+  if (node["waves"] && !node["waves"].IsNull()) e.waves = waves(w.child("waves"), node["waves"]);
   const YAML::Node c = node["current"];
   if (!c || c.IsNull()) return e;
   const Where wc = w.child("current");

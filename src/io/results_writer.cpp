@@ -17,6 +17,7 @@
 #include "uuvtrack/core/names.h"
 #include "uuvtrack/io/output_folder.h"
 #include "uuvtrack/core/version.h"
+#include "uuvtrack/environment/waves.h"
 
 namespace uuvtrack {
 
@@ -132,7 +133,7 @@ ordered_json plant_json(const Scenario& s) {
                {"speed", process_json(c.speed)},
                {"direction", process_json(c.beta)},
                {"vertical_angle", process_json(c.alpha)}};
-  return ordered_json{
+  ordered_json plant = ordered_json{
       {"effects",
        {{"thrusters", !s.vehicle.thrusters.empty()},
         {"tau_max", s.tau_max.has_value()},
@@ -150,6 +151,21 @@ ordered_json plant_json(const Scenario& s) {
       {"sensors",
        {{"pose", channel_json(s.sensors.pose, period, dofs)},
         {"velocity", channel_json(s.sensors.velocity, period, dofs)}}}};
+  if (const std::optional<WavesParams>& w = s.environment.waves) {
+    // Only with waves: a calm sea's metrics.json stays as it was.
+    const WaveSpectrumParams& sp = w->spectrum;
+    const Waves sea(*w, s.seed, 0);
+    plant["waves"] = {{"spectrum", wave_spectrum_name(sp.kind)},
+                      {"Hs", sp.Hs},
+                      {"Tp", sp.kind == WaveSpectrumKind::Ittc ? ordered_json(nullptr) : ordered_json(sp.Tp)},
+                      {"T1", sp.kind == WaveSpectrumKind::Ittc ? ordered_json(sp.T1) : ordered_json(nullptr)},
+                      {"gamma", sp.kind == WaveSpectrumKind::Jonswap ? ordered_json(sp.gamma) : ordered_json(nullptr)},
+                      {"direction", w->direction},
+                      {"spreading", w->spreading ? ordered_json(*w->spreading) : ordered_json(nullptr)},
+                      {"components", w->components},
+                      {"band", {sea.omega_min(), sea.omega_max()}}};
+  }
+  return plant;
 }
 
 /// The desired pose and body velocity at t = 0: the scenario's initial.eta_d and nu_d for the
@@ -258,10 +274,11 @@ void append_number(std::string& out, double x) {
 
 /// Which of the real plant's optional column groups a scenario's CSVs have.
 struct PlantColumns {
-  bool thrusters, current, pose_measured, velocity_measured;
+  bool thrusters, current, waves, pose_measured, velocity_measured;
   explicit PlantColumns(const Scenario& s)
       : thrusters(!s.vehicle.thrusters.empty()),
         current(!s.environment.current.is_zero()),
+        waves(s.environment.waves.has_value()),
         pose_measured(!s.sensors.pose.is_identity()),
         velocity_measured(!s.sensors.velocity.is_identity()) {}
 };
@@ -297,6 +314,14 @@ void append_row(std::string& out, const LogRow& r, DofSet dofs, const PlantColum
     }
   if (plant.pose_measured) add(r.eta_m);
   if (plant.velocity_measured) add(r.nu_m);
+  if (plant.waves) {
+    out += ',';
+    append_number(out, r.wave_elevation);
+    for (int i = 0; i < 3; ++i) {
+      out += ',';
+      append_number(out, r.v_w[i]);
+    }
+  }
   out += '\n';
 }
 
@@ -322,6 +347,10 @@ std::string log_csv(const Scenario& scenario, const RunResult& result) {
         "# real plant: e_* and we_* are the true state's errors; f_* thruster forces N; res_* "
         "the allocation's residual tau_req - B f_cmd, N (x y z), N m (phi theta psi); vc_n vc_e "
         "vc_d the current's NED velocity m/s; *_m what the controller measured (pose, velocity)\n";
+  if (plant.waves)
+    out +=
+        "# waves: wave_elevation the sea surface above the vehicle m (up); vw_n vw_e vw_d the "
+        "waves' water velocity at the body, NED m/s (docs/waves.md)\n";
   if (result.delta_true_computed)
     out +=
         "# delta_true_* the observer's truth, m/s^2, rad/s^2: the true inertial acceleration less "
@@ -361,6 +390,7 @@ std::string log_csv(const Scenario& scenario, const RunResult& result) {
     for (int i : result.dofs) column("", kPoseNames[static_cast<size_t>(i)], "_m");
   if (plant.velocity_measured)
     for (int i : result.dofs) column("", kVelocityNames[static_cast<size_t>(i)], "_m");
+  if (plant.waves) header += ",wave_elevation,vw_n,vw_e,vw_d";
   out += header + '\n';
   out.reserve(out.size() + result.log.size() * 56 * 12);
   for (const LogRow& r : result.log)

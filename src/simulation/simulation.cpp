@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <optional>
 
+#include <Eigen/Geometry>
+
 #include "core/cpu_features.h"
 #include "model/vehicle_rhs.h"
 #include "simulation/observer_truth.h"
@@ -25,6 +27,7 @@ Vec6 linear(const Vec3& v) {
 }
 
 const Vec6 kNan = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
+constexpr double kGravity = 9.81;  // m/s^2, as the waves' dispersion relation
 
 }  // namespace
 
@@ -54,7 +57,7 @@ SimulationLoop::SimulationLoop(const Scenario& scenario, const ControllerConfig&
                  scenario.dofs()),
       current_(scenario.environment.current, scenario.seed, run_index),
       has_current_(!scenario.environment.current.is_zero()),
-      observer_truth_is_delta_(!has_current_ &&
+      observer_truth_is_delta_(!has_current_ && !scenario.environment.waves &&
                                detail::same_dynamics(scenario.vehicle, controller.model)),
       period_(scenario.simulation.control_period_s),
       h_(scenario.simulation.plant_step_s),
@@ -70,6 +73,7 @@ SimulationLoop::SimulationLoop(const Scenario& scenario, const ControllerConfig&
       metrics_(scenario.simulation.settling_time_s, scenario.tau_max,
                controller_ && controller_->disturbance_estimate() != nullptr) {
   if (!controller_) throw std::invalid_argument("Simulation: no controller");
+  if (scenario.environment.waves) waves_.emplace(*scenario.environment.waves, scenario.seed, run_index);
   controller_->reset();  // a caller's controller may have run before: every run starts afresh
   thruster_metrics_.max_abs_force = ThrustVector::Zero(actuation_.thrusters());
   log_.reserve(static_cast<size_t>(control_steps_ / decimation_ + 2));
@@ -151,7 +155,7 @@ bool SimulationLoop::step_beside_reference(ControlPeriod& p) {
 }
 
 bool SimulationLoop::plant_steps_in_lanes() const {
-  return substeps_ == 1 && plant_.paper_straight_line() && !has_current_ &&
+  return substeps_ == 1 && plant_.paper_straight_line() && !has_current_ && !waves_ &&
          !actuation_.has_thrusters();
 }
 
@@ -297,7 +301,24 @@ bool SimulationLoop::integrate_period(const Vec6& tau0, Attitude attitude) {
     const detail::PlantStepTimes times = detail::plant_step_times(k_, j, substeps_, period_, h_);
     Vec6 delta_mid, delta_end;
     disturbance_over(n, times, delta_mid, delta_end);
-    if (has_current_) {
+    if (waves_) {
+      // The sea at each RK stage's time and position (the current held over the step).
+      struct Stage {
+        Vec6 delta;
+        double t;
+      };
+      const auto plant_in_sea = [&](const Vec12& x, const Stage& s) {
+        const Attitude a(attitude, x_start.head<6>(), x.head<6>());
+        return detail::stack(plant_.J_times(a, x.tail<6>()),
+                             nu_dot_in_sea(a, x, tau, s.delta, s.t, v_c));
+      };
+      x_ = rk4_step_with_input(plant_in_sea, x_, h_, Stage{delta_now_, times.start},
+                               Stage{delta_mid, times.mid}, Stage{delta_end, times.end});
+      if (has_current_) {
+        current_.step(h_);
+        v_c = linear(current_.velocity_ned());
+      }
+    } else if (has_current_) {
       x_ = rk4_step_with_input(plant_in_current, x_, h_, delta_now_, delta_mid, delta_end);
       current_.step(h_);
       v_c = linear(current_.velocity_ned());
@@ -309,8 +330,27 @@ bool SimulationLoop::integrate_period(const Vec6& tau0, Attitude attitude) {
   return true;
 }
 
+Vec6 SimulationLoop::nu_dot_in_sea(const Attitude& attitude, const Vec12& x, const Vec6& tau,
+                                   const Vec6& delta, double t, const Vec6& v_c) const {
+  const WaveKinematics w = waves_->at(t, x.head<3>());
+  const Vec6 nu = x.tail<6>();
+  const Vec6 nu_r = nu - plant_.J_inv_times(attitude, v_c + linear(w.velocity));
+  // The water's acceleration in the body frame; the force that accelerates the displaced water
+  // (Froude-Krylov: rho V a = (B / g) a, acting at the centre of buoyancy) and the added mass.
+  const Vec6 a_body = plant_.J_inv_times(attitude, linear(w.acceleration));
+  const VehicleParameters& p = plant_.parameters();
+  const Vec3 froude_krylov = (p.B / kGravity) * a_body.head<3>();
+  Vec6 tau_waves = p.M_A * a_body;
+  tau_waves.head<3>() += froude_krylov;
+  tau_waves.tail<3>() += p.r_B.cross(froude_krylov);
+  return plant_.nu_dot(attitude, nu, nu_r, tau + tau_waves.cwiseProduct(mask_), delta);
+}
+
 Vec6 SimulationLoop::plant_nu_dot(const Attitude& attitude, const Vec6& tau) const {
   const Vec6 nu = x_.tail<6>();
+  if (waves_)
+    return nu_dot_in_sea(attitude, x_, tau, delta_now_, time(),
+                         has_current_ ? linear(current_.velocity_ned()) : Vec6::Zero());
   if (!has_current_) return plant_.nu_dot(attitude, nu, tau, delta_now_);
   const Vec6 nu_r = nu - plant_.J_inv_times(attitude, linear(current_.velocity_ned()));
   return plant_.nu_dot(attitude, nu, nu_r, tau, delta_now_);
@@ -372,6 +412,11 @@ void SimulationLoop::log_row(double t, const TrackingError& e, const Vec6& tau_c
   row.f = actuation_.force();
   if (actuation_.has_thrusters()) row.residual = actuation_.allocation().residual;
   row.v_c = current_.velocity_ned();
+  if (waves_) {
+    const WaveKinematics w = waves_->at(t, x_.head<3>());
+    row.wave_elevation = w.elevation;
+    row.v_w = w.velocity;
+  }
   row.eta_m = eta_m;
   row.nu_m = nu_m;
   if (log_.size() < log_.capacity()) log_.push_back(row);  // never reallocates in the loop

@@ -13,6 +13,7 @@
 #include "uuvtrack/control/tracking_error.h"
 #include "uuvtrack/core/rk4.h"
 #include "uuvtrack/environment/ocean_current.h"
+#include "uuvtrack/environment/waves.h"
 #include "uuvtrack/sensing/sensors.h"
 #include "uuvtrack/simulation/metrics.h"
 #include "uuvtrack/simulation/scenario.h"
@@ -105,8 +106,13 @@ class SimulationLoop {
   void log_row(double t, const TrackingError& e, const Vec6& tau_cmd, const Vec6& tau,
                const Vec6& delta, const Vec6& delta_true, const Vec6& eta_m, const Vec6& nu_m);
   /// The plant's body acceleration at the state x_ (attitude its), under the force tau and
-  /// delta_now_, in the current as the plant step sees it (m/s^2, rad/s^2).
+  /// delta_now_, in the current and the waves as the plant step sees them (m/s^2, rad/s^2).
   Vec6 plant_nu_dot(const Attitude& attitude, const Vec6& tau) const;
+  /// The plant's body acceleration in the sea at time t (s): the water's velocity, the
+  /// current's (NED, v_c) plus the waves' at the body, enters nu_r as the current does, and the
+  /// waves' acceleration a_w its inertial force (M_A + Froude-Krylov) [R^T a_w; 0].
+  Vec6 nu_dot_in_sea(const Attitude& attitude, const Vec12& x, const Vec6& tau,
+                     const Vec6& delta, double t, const Vec6& v_c) const;
   /// The observer's truth at the state x_ under the applied force tau (observer_truth.h):
   /// delta_now_ itself when the plant is the controller's model and nothing else acts.
   Vec6 delta_true_now(const Attitude& attitude, const Vec6& tau) const;
@@ -175,6 +181,7 @@ class SimulationLoop {
   Actuation actuation_;    ///< delay, box, allocation, thruster dynamics
   OceanCurrent current_;   ///< nu_c, stepped at every plant step
   bool has_current_;
+  std::optional<Waves> waves_;  ///< the sea, or none (a calm one)
   /// The plant is the controller's model and only delta acts: delta_true is delta.
   bool observer_truth_is_delta_;
   double period_;

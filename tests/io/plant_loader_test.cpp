@@ -114,6 +114,35 @@ environment:
   EXPECT_EQ(c.current.alpha.mean, 0.0);
 }
 
+TEST(PlantLoader, WavesSectionSpectraAndSea) {
+  EXPECT_FALSE(load_environment_text("name: x\n", "s.yaml").waves.has_value());
+  const EnvironmentParams j = load_environment_text(R"(
+environment:
+  waves:
+    jonswap: {Hs: 0.5, Tp: 6}
+    direction: pi/4
+    spreading: 2
+    components: 50
+    band: [0.4, 4]
+)",
+                                                    "s.yaml");
+  ASSERT_TRUE(j.waves.has_value());
+  EXPECT_EQ(j.waves->spectrum.kind, WaveSpectrumKind::Jonswap);
+  EXPECT_EQ(j.waves->spectrum.Hs, 0.5);
+  EXPECT_EQ(j.waves->spectrum.Tp, 6.0);
+  EXPECT_EQ(j.waves->spectrum.gamma, 3.3);  // the default
+  EXPECT_NEAR(j.waves->direction, kPi / 4, 1e-15);
+  EXPECT_EQ(j.waves->spreading, 2.0);
+  EXPECT_EQ(j.waves->components, 50);
+  EXPECT_EQ(j.waves->omega_min, 0.4);
+  EXPECT_EQ(j.waves->omega_max, 4.0);
+  const EnvironmentParams w =
+      load_environment_text("environment:\n  waves:\n    pierson_moskowitz: {wind_speed: 10}\n",
+                            "s.yaml");
+  EXPECT_NEAR(w.waves->spectrum.Hs, 0.209 * 100 / 9.81, 0.01);
+  EXPECT_FALSE(w.waves->spreading.has_value());  // long-crested
+}
+
 TEST(PlantLoader, SensorsInWholeControlPeriods) {
   const SensorParams s = load_sensors_text(R"(
 sensors:
@@ -238,6 +267,33 @@ INSTANTIATE_TEST_SUITE_P(
             "environment.current.speed.mean", "a mean <= max = 0.5"},
         Bad{"current_missing_speed", "environment:\n  current:\n    direction: 1\n", "f.yaml:3",
             "environment.current.speed", "is missing"},
+        Bad{"waves_no_spectrum", "environment:\n  waves:\n    direction: 1\n", "f.yaml:3",
+            "environment.waves", "exactly one spectrum: one of jonswap"},
+        Bad{"waves_two_spectra",
+            "environment:\n  waves:\n    jonswap: {Hs: 1, Tp: 6}\n    ittc: {Hs: 1, T1: 5}\n",
+            "f.yaml:3", "environment.waves", "exactly one spectrum"},
+        Bad{"waves_negative_hs", "environment:\n  waves:\n    jonswap: {Hs: -1, Tp: 6}\n",
+            "f.yaml:3", "environment.waves.jonswap.Hs", "the significant wave height Hs, m (> 0)"},
+        Bad{"waves_missing_tp", "environment:\n  waves:\n    pierson_moskowitz: {Hs: 1}\n",
+            "f.yaml:3", "environment.waves.pierson_moskowitz.Tp", "is missing"},
+        Bad{"waves_small_gamma",
+            "environment:\n  waves:\n    jonswap: {Hs: 1, Tp: 6, gamma: 0.5}\n", "f.yaml:3",
+            "environment.waves.jonswap.gamma", "1 to 20"},
+        Bad{"waves_wind_and_height",
+            "environment:\n  waves:\n    pierson_moskowitz: {Hs: 1, wind_speed: 10}\n",
+            "f.yaml:3", "environment.waves.pierson_moskowitz", "either {Hs, Tp} or {wind_speed}"},
+        Bad{"waves_fractional_components",
+            "environment:\n  waves:\n    ittc: {Hs: 1, T1: 5}\n    components: 2.5\n",
+            "f.yaml:4", "environment.waves.components", "a whole number of wave components"},
+        Bad{"waves_narrow_spreading",
+            "environment:\n  waves:\n    ittc: {Hs: 1, T1: 5}\n    spreading: 0.1\n",
+            "f.yaml:4", "environment.waves.spreading", "the exponent s of cos^(2s)"},
+        Bad{"waves_reversed_band",
+            "environment:\n  waves:\n    ittc: {Hs: 1, T1: 5}\n    band: [2, 1]\n",
+            "f.yaml:4", "environment.waves.band[1]", "omega_max > omega_min"},
+        Bad{"waves_unknown_key",
+            "environment:\n  waves:\n    ittc: {Hs: 1, T1: 5}\n    height: 2\n",
+            "f.yaml:4", "environment.waves.height", "expected one of: jonswap"},
         Bad{"current_negative_sigma",
             "environment:\n  current:\n    speed: {mean: 0.2, sigma: -1}\n", "f.yaml:3",
             "environment.current.speed.sigma", "a noise intensity >= 0"},

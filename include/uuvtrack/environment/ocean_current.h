@@ -30,9 +30,11 @@
 /// Nothing allocates after construction.
 
 #include <cstdint>
+#include <optional>
 #include <random>
 
 #include "uuvtrack/core/types.h"
+#include "uuvtrack/environment/waves.h"
 
 namespace uuvtrack {
 
@@ -109,7 +111,8 @@ class OceanCurrent {
 
 /// The scenario's `environment:` section.
 struct EnvironmentParams {
-  OceanCurrentParams current;  ///< zero when absent
+  OceanCurrentParams current;       ///< zero when absent
+  std::optional<WavesParams> waves;  ///< none: a calm sea (waves.h)
 };
 
 }  // namespace uuvtrack

@@ -42,6 +42,8 @@ struct LogRow {
   ThrustVector f;  ///< thruster forces over the next plant step, N (no thrusters: empty)
   Vec6 residual = Vec6::Zero();  ///< the allocation's tau_req - B f_cmd on the DOF set, N, N m
   Vec3 v_c = Vec3::Zero();       ///< the current's NED velocity, m/s
+  double wave_elevation = 0;     ///< the sea surface above the vehicle's (x, y), m (up)
+  Vec3 v_w = Vec3::Zero();       ///< the waves' water velocity at the body, NED, m/s
   Vec6 eta_m = Vec6::Zero();     ///< measured pose, m, rad
   Vec6 nu_m = Vec6::Zero();      ///< measured velocity, m/s, rad/s
 };
