@@ -18,6 +18,7 @@
 #include "uuvtrack/core/names.h"
 #include "uuvtrack/io/output_folder.h"
 #include "uuvtrack/core/version.h"
+#include "uuvtrack/environment/waves.h"
 
 namespace uuvtrack {
 
@@ -133,7 +134,7 @@ ordered_json plant_json(const Scenario& s) {
                {"speed", process_json(c.speed)},
                {"direction", process_json(c.beta)},
                {"vertical_angle", process_json(c.alpha)}};
-  return ordered_json{
+  ordered_json plant = ordered_json{
       {"effects",
        {{"thrusters", !s.vehicle.thrusters.empty()},
         {"tau_max", s.tau_max.has_value()},
@@ -151,6 +152,21 @@ ordered_json plant_json(const Scenario& s) {
       {"sensors",
        {{"pose", channel_json(s.sensors.pose, period, dofs)},
         {"velocity", channel_json(s.sensors.velocity, period, dofs)}}}};
+  if (const std::optional<WavesParams>& w = s.environment.waves) {
+    // Only with waves: a calm sea's metrics.json stays as it was.
+    const WaveSpectrumParams& sp = w->spectrum;
+    const Waves sea(*w, s.seed, 0);
+    plant["waves"] = {{"spectrum", wave_spectrum_name(sp.kind)},
+                      {"Hs", sp.Hs},
+                      {"Tp", sp.kind == WaveSpectrumKind::Ittc ? ordered_json(nullptr) : ordered_json(sp.Tp)},
+                      {"T1", sp.kind == WaveSpectrumKind::Ittc ? ordered_json(sp.T1) : ordered_json(nullptr)},
+                      {"gamma", sp.kind == WaveSpectrumKind::Jonswap ? ordered_json(sp.gamma) : ordered_json(nullptr)},
+                      {"direction", w->direction},
+                      {"spreading", w->spreading ? ordered_json(*w->spreading) : ordered_json(nullptr)},
+                      {"components", w->components},
+                      {"band", {sea.omega_min(), sea.omega_max()}}};
+  }
+  return plant;
 }
 
 /// The desired pose and body velocity at t = 0: the scenario's initial.eta_d and nu_d for the
@@ -268,11 +284,14 @@ LogColumns log_columns(const Scenario& scenario, const RunResult& result) {
   c.pose_measured = !scenario.sensors.pose.is_identity();
   c.velocity_measured = !scenario.sensors.velocity.is_identity();
   c.estimator = scenario.estimator.has_value();
+  c.waves = scenario.environment.waves.has_value();
+  c.delta_true = result.delta_true_computed;
   c.names.push_back("t");
-  const std::array<std::string, 11> groups{"",     "_d",       "",       "_d",  "e_", "we_",
-                                           "tau_", "tau_cmd_", "delta_", "z1_", "s_"};
+  const std::array<std::string, 12> groups{"",     "_d",       "",       "_d",          "e_",  "we_",
+                                           "tau_", "tau_cmd_", "delta_", "delta_true_", "z1_", "s_"};
   for (size_t g = 0; g < groups.size(); ++g)
     for (int i : result.dofs) {
+      if (g == 9 && !c.delta_true) break;
       const std::string pose(kPoseNames[static_cast<size_t>(i)]);
       const std::string vel(kVelocityNames[static_cast<size_t>(i)]);
       if (g == 0 || g == 1)
@@ -303,6 +322,8 @@ LogColumns log_columns(const Scenario& scenario, const RunResult& result) {
     for (int i : result.dofs) column("", kPoseNames[static_cast<size_t>(i)], "_m");
   if (c.velocity_measured)
     for (int i : result.dofs) column("", kVelocityNames[static_cast<size_t>(i)], "_m");
+  if (c.waves)
+    for (const char* name : {"wave_elevation", "vw_n", "vw_e", "vw_d"}) c.names.emplace_back(name);
   if (c.estimator) {
     for (int i : result.dofs) column("", kPoseNames[static_cast<size_t>(i)], "_hat");
     for (int i : result.dofs) column("", kVelocityNames[static_cast<size_t>(i)], "_hat");
@@ -320,8 +341,8 @@ void log_row_values(const LogRow& r, const LogColumns& columns, std::vector<doub
     for (int i : columns.dofs) out.push_back(v[i]);
   };
   for (const Vec6* v : {&r.eta, &r.eta_d, &r.nu, &r.nu_d, &r.eta_e, &r.omega_e, &r.tau, &r.tau_cmd,
-                        &r.delta, &r.z1, &r.s})
-    add(*v);
+                        &r.delta, &r.delta_true, &r.z1, &r.s})
+    if (v != &r.delta_true || columns.delta_true) add(*v);
   if (columns.thrusters) {
     for (Eigen::Index i = 0; i < r.f.size(); ++i) out.push_back(r.f[i]);
     add(r.residual);
@@ -330,6 +351,10 @@ void log_row_values(const LogRow& r, const LogColumns& columns, std::vector<doub
     for (int i = 0; i < 3; ++i) out.push_back(r.v_c[i]);
   if (columns.pose_measured) add(r.eta_m);
   if (columns.velocity_measured) add(r.nu_m);
+  if (columns.waves) {
+    out.push_back(r.wave_elevation);
+    for (int i = 0; i < 3; ++i) out.push_back(r.v_w[i]);
+  }
   if (columns.estimator) {
     add(r.eta_m);  // the estimate
     add(r.nu_m);
@@ -365,6 +390,14 @@ std::string log_csv(const Scenario& scenario, const RunResult& result) {
         "the error covariance's diagonal (position m^2, velocity (m/s)^2 NED, attitude rad^2, "
         "accelerometer bias (m/s^2)^2, gyro bias (rad/s)^2); inn_* the latest innovation of "
         "each aiding sensor (m/s, m, rad; nan before the first); nees of the 15 error states\n";
+  if (columns.waves)
+    out +=
+        "# waves: wave_elevation the sea surface above the vehicle m (up); vw_n vw_e vw_d the "
+        "waves' water velocity at the body, NED m/s (docs/waves.md)\n";
+  if (columns.delta_true)
+    out +=
+        "# delta_true_* the observer's truth, m/s^2, rad/s^2: the true inertial acceleration less "
+        "what the controller's model predicts from the state and the applied force\n";
   for (size_t i = 0; i < columns.names.size(); ++i) {
     if (i > 0) out += ',';
     out += columns.names[i];

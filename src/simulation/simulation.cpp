@@ -7,9 +7,12 @@
 #include <stdexcept>
 #include <optional>
 
+#include <Eigen/Geometry>
+
 #include "core/cpu_features.h"
 #include "model/vehicle_dynamics.h"
 #include "model/vehicle_rhs.h"
+#include "simulation/observer_truth.h"
 #include "simulation/loop_times.h"
 
 namespace uuvtrack {
@@ -25,6 +28,7 @@ Vec6 linear(const Vec3& v) {
 }
 
 const Vec6 kNan = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
+constexpr double kGravity = 9.81;  // m/s^2, as the waves' dispersion relation
 
 }  // namespace
 
@@ -54,6 +58,8 @@ SimulationLoop::SimulationLoop(const Scenario& scenario, const ControllerConfig&
                  scenario.dofs()),
       current_(scenario.environment.current, scenario.seed, run_index),
       has_current_(!scenario.environment.current.is_zero()),
+      observer_truth_is_delta_(!has_current_ && !scenario.environment.waves &&
+                               detail::same_dynamics(scenario.vehicle, controller.model)),
       period_(scenario.simulation.control_period_s),
       h_(scenario.simulation.plant_step_s),
       substeps_(scenario.simulation.substeps()),
@@ -68,6 +74,7 @@ SimulationLoop::SimulationLoop(const Scenario& scenario, const ControllerConfig&
       metrics_(scenario.simulation.settling_time_s, scenario.tau_max,
                controller_ && controller_->disturbance_estimate() != nullptr) {
   if (!controller_) throw std::invalid_argument("Simulation: no controller");
+  if (scenario.environment.waves) waves_.emplace(*scenario.environment.waves, scenario.seed, run_index);
   controller_->reset();  // a caller's controller may have run before: every run starts afresh
   if (scenario.estimator)
     navigation_ = std::make_unique<NavigationLoop>(
@@ -155,9 +162,10 @@ bool SimulationLoop::step_beside_reference(ControlPeriod& p) {
   return end_plant_step(x_next[0], true);
 }
 
-// A run with an estimator runs alone: its navigation sensors and filter step with its plant.
+// Runs alone: several plant steps per control period, a current or waves (their forces are not
+// in lanes), an estimator (its sensors and filter step with its plant).
 bool SimulationLoop::plant_steps_in_lanes() const {
-  return substeps_ == 1 && !has_current_ && !navigation_;
+  return substeps_ == 1 && !has_current_ && !navigation_ && !waves_;
 }
 
 void SimulationLoop::note_thrust() {
@@ -261,19 +269,22 @@ void SimulationLoop::actuate(ControlPeriod& p) {
     infeasible_count_ += a.feasible ? 0 : 1;
     saturated_count_ += a.saturated > 0 ? 1 : 0;
   }
-  if (k_ % decimation_ == 0) {
+  const bool logs = k_ % decimation_ == 0;
+  const Vec6* z1 = controller_->disturbance_estimate();
+  const Vec6 delta_true =
+      logs || z1 != nullptr ? delta_true_now(p.attitude, p.tau) : delta_now_;
+  if (logs) {
     const double t = time();
     if (sensors_identity_ && !navigation_) {
-      log_row(t, p.e, p.tau_cmd, p.tau, delta_now_, p.eta_m, p.nu_m);
+      log_row(t, p.e, p.tau_cmd, p.tau, delta_now_, delta_true, p.eta_m, p.nu_m);
     } else {
       // The logged errors are the true state's (the controller's are from its measurement).
       TrackingError truth;
       error_now(truth, t, x_.head<6>(), p.attitude, x_.tail<6>(), p.attitude_d);
-      log_row(t, truth, p.tau_cmd, p.tau, delta_now_, p.eta_m, p.nu_m);
+      log_row(t, truth, p.tau_cmd, p.tau, delta_now_, delta_true, p.eta_m, p.nu_m);
     }
   }
-  if (const Vec6* z1 = controller_->disturbance_estimate())
-    metrics_.add_observer_error(*z1 - delta_now_);
+  if (z1 != nullptr) metrics_.add_observer_error(*z1 - delta_true);
   metrics_.add_control(p.tau_cmd, p.tau, period_);
   last_tau_cmd_ = p.tau_cmd;
   last_eta_m_ = p.eta_m;
@@ -292,6 +303,7 @@ bool SimulationLoop::finish_period(bool ok) {
     error_now(e_end, t_end, eta_end, Attitude(eta_end), nu_end,
               trajectory_ || shared_reference_ ? Attitude() : Attitude(x_d_.head<6>()));
     log_row(t_end, e_end, last_tau_cmd_, last_tau_, delta_now_,
+            delta_true_now(Attitude(eta_end), last_tau_),
             sensors_identity_ && !navigation_ ? eta_end : last_eta_m_,
             sensors_identity_ && !navigation_ ? nu_end : last_nu_m_);
     finished_ = true;
@@ -323,7 +335,24 @@ bool SimulationLoop::integrate_period(const Vec6& tau0, Attitude attitude) {
     const detail::PlantStepTimes times = detail::plant_step_times(k_, j, substeps_, period_, h_);
     Vec6 delta_mid, delta_end;
     disturbance_over(n, times, delta_mid, delta_end);
-    if (has_current_) {
+    if (waves_) {
+      // The sea at each RK stage's time and position (the current held over the step).
+      struct Stage {
+        Vec6 delta;
+        double t;
+      };
+      const auto plant_in_sea = [&](const Vec12& x, const Stage& s) {
+        const Attitude a(attitude, x_start.head<6>(), x.head<6>());
+        return detail::stack(plant_.J_times(a, x.tail<6>()),
+                             nu_dot_in_sea(a, x, tau, s.delta, s.t, v_c));
+      };
+      x_ = rk4_step_with_input(plant_in_sea, x_, h_, Stage{delta_now_, times.start},
+                               Stage{delta_mid, times.mid}, Stage{delta_end, times.end});
+      if (has_current_) {
+        current_.step(h_);
+        v_c = linear(current_.velocity_ned());
+      }
+    } else if (has_current_) {
       x_ = rk4_step_with_input(plant_in_current, x_, h_, delta_now_, delta_mid, delta_end);
       current_.step(h_);
       v_c = linear(current_.velocity_ned());
@@ -333,6 +362,38 @@ bool SimulationLoop::integrate_period(const Vec6& tau0, Attitude attitude) {
     if (!after_plant_step(n, times, delta_end)) return false;
   }
   return true;
+}
+
+Vec6 SimulationLoop::nu_dot_in_sea(const Attitude& attitude, const Vec12& x, const Vec6& tau,
+                                   const Vec6& delta, double t, const Vec6& v_c) const {
+  const WaveKinematics w = waves_->at(t, x.head<3>());
+  const Vec6 nu = x.tail<6>();
+  const Vec6 nu_r = nu - plant_.J_inv_times(attitude, v_c + linear(w.velocity));
+  // The water's acceleration in the body frame; the force that accelerates the displaced water
+  // (Froude-Krylov: rho V a = (B / g) a, acting at the centre of buoyancy) and the added mass.
+  const Vec6 a_body = plant_.J_inv_times(attitude, linear(w.acceleration));
+  const VehicleParameters& p = plant_.parameters();
+  const Vec3 froude_krylov = (p.B / kGravity) * a_body.head<3>();
+  Vec6 tau_waves = p.M_A * a_body;
+  tau_waves.head<3>() += froude_krylov;
+  tau_waves.tail<3>() += p.r_B.cross(froude_krylov);
+  return plant_.nu_dot(attitude, nu, nu_r, tau + tau_waves.cwiseProduct(mask_), delta);
+}
+
+Vec6 SimulationLoop::plant_nu_dot(const Attitude& attitude, const Vec6& tau) const {
+  const Vec6 nu = x_.tail<6>();
+  if (waves_)
+    return nu_dot_in_sea(attitude, x_, tau, delta_now_, time(),
+                         has_current_ ? linear(current_.velocity_ned()) : Vec6::Zero());
+  if (!has_current_) return plant_.nu_dot(attitude, nu, tau, delta_now_);
+  const Vec6 nu_r = nu - plant_.J_inv_times(attitude, linear(current_.velocity_ned()));
+  return plant_.nu_dot(attitude, nu, nu_r, tau, delta_now_);
+}
+
+Vec6 SimulationLoop::delta_true_now(const Attitude& attitude, const Vec6& tau) const {
+  if (observer_truth_is_delta_) return delta_now_;  // the same, to rounding: the same bits
+  return detail::observer_truth(nominal_, attitude, x_.tail<6>(), tau,
+                                plant_nu_dot(attitude, tau));
 }
 
 void SimulationLoop::disturbance_over(long n, const detail::PlantStepTimes& times, Vec6& delta_mid,
@@ -361,7 +422,8 @@ bool SimulationLoop::after_plant_step(long n, const detail::PlantStepTimes& time
 }
 
 void SimulationLoop::log_row(double t, const TrackingError& e, const Vec6& tau_cmd, const Vec6& tau,
-                         const Vec6& delta, const Vec6& eta_m, const Vec6& nu_m) {
+                         const Vec6& delta, const Vec6& delta_true, const Vec6& eta_m,
+                         const Vec6& nu_m) {
   LogRow row;
   row.t = t;
   row.eta = x_.head<6>();
@@ -377,12 +439,18 @@ void SimulationLoop::log_row(double t, const TrackingError& e, const Vec6& tau_c
   row.tau = tau;
   row.tau_cmd = tau_cmd;
   row.delta = delta;
+  row.delta_true = delta_true;
   const Vec6* z1 = controller_->disturbance_estimate();
   row.z1 = z1 ? *z1 : kNan;
   row.s = controller_->s();
   row.f = actuation_.force();
   if (actuation_.has_thrusters()) row.residual = actuation_.allocation().residual;
   row.v_c = current_.velocity_ned();
+  if (waves_) {
+    const WaveKinematics w = waves_->at(t, x_.head<3>());
+    row.wave_elevation = w.elevation;
+    row.v_w = w.velocity;
+  }
   row.eta_m = eta_m;
   row.nu_m = nu_m;
   if (navigation_) navigation_->fill(row.estimation);
@@ -437,6 +505,7 @@ RunResult SimulationLoop::result() const {
   r.diverged_at_s = diverged_at_s_;
   r.divergence_cause = signal_cause_.empty() ? divergence_cause_ : signal_cause_;
   r.run_index = run_index_;
+  r.delta_true_computed = !observer_truth_is_delta_;
   r.metrics = metrics_.finish();
   r.thruster_metrics = thruster_metrics_;
   if (navigation_) r.estimation = navigation_->finish();

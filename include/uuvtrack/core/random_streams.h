@@ -27,6 +27,7 @@ enum class RandomStream : std::uint32_t {
   Depth = 18,         ///< depth sensor noise and bias walk
   Compass = 19,       ///< compass noise and bias walk
   Usbl = 20,          ///< USBL fix noise and outliers
+  Waves = 7,          ///< the sea's component frequencies, phases and directions (waves.h)
 };
 
 inline std::mt19937_64 random_stream(std::uint64_t seed, std::uint64_t run_index,

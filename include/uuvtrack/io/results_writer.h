@@ -21,7 +21,9 @@ struct LogColumns {
   std::vector<std::string> names;
   DofSet dofs = DofSet::all();
   bool thrusters = false, current = false, pose_measured = false, velocity_measured = false;
-  bool estimator = false;  ///< *_hat, var_*, inn_*, nees (docs/navigation.md)
+  bool estimator = false;   ///< *_hat, var_*, inn_*, nees (docs/navigation.md)
+  bool waves = false;       ///< wave_elevation, vw_n vw_e vw_d (docs/waves.md)
+  bool delta_true = false;  ///< delta_true_* after delta_* (where it is computed)
 };
 LogColumns log_columns(const Scenario& scenario, const RunResult& result);
 
