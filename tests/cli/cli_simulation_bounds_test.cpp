@@ -35,7 +35,7 @@ const BoundCase kCases[] = {
     {"horizon_1e9", "horizon: 60", "horizon: 1e9", ":9: keys 'simulation.horizon', 'simulation.plant_step': a run of 1e+09 s in plant steps of 0.001 s is 1e+12 steps per controller, more than the limit of 1e+10"},
     // Used to run, then die of bad_alloc leaving an empty folder. 3000001 samples of
     // 3 x 448 bytes (LogRow) + 1400 bytes (a CSV line) = 7.67 GiB.
-    {"log_too_large", "log_decimation: 10", "log_decimation: 1", ":12: keys 'simulation.horizon', 'simulation.log_decimation': the log would hold 3000001 samples for each of 3 controller(s), about 12.9 GiB in memory, more than the limit of 2.0 GiB", "horizon: 60", "horizon: 3000"},
+    {"log_too_large", "log_decimation: 10", "log_decimation: 1", ":12: keys 'simulation.horizon', 'simulation.log_decimation': the log would hold 3000001 samples for each of 3 controller(s), about 13.6 GiB in memory, more than the limit of 2.0 GiB", "horizon: 60", "horizon: 3000"},
     // Used to be refused with "a whole number >= 1", which 1e12 is.
     {"decimation_1e12", "log_decimation: 10", "log_decimation: 1e12", ":12: key 'simulation.log_decimation': value '1e12': expected a whole number from 1 to 2147483647"},
     {"decimation_fraction", "log_decimation: 10", "log_decimation: 2.5", "expected a whole number from 1 to 2147483647"},

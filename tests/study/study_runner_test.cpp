@@ -211,6 +211,8 @@ TEST(StudyRunner, ResumeAfterATornWriteGivesTheFullStudy) {
   for (size_t i = 0; i <= 10; ++i) text += lines[i] + "\n";
   text += lines[11].substr(0, lines[11].size() / 2);
   cli_test::write_text(cut / "runs.csv", text);
+  // A study killed mid-write has written no summary yet (a complete one is replaced whole).
+  for (const char* name : {"summary.json", "summary.md", "timing.json"}) fs::remove(cut / name);
   EXPECT_THROW(run_study(study, cut.path(), {}), InputError);  // not without --resume
   StudyOptions o;
   o.resume = true;
