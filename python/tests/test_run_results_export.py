@@ -47,7 +47,9 @@ def test_arrays_hold_every_csv_column_of_the_real_plant(real_plant):
     np.testing.assert_array_equal(stacked, values)
     assert set(arrays) == set(order)
     # The named columns: thruster forces, measured pose, current.
-    assert header.index("f_t1") == 1 + 11 * 6
+    # t, then 12 groups of six (delta_true_* beside delta_*: a current acts), then f_*.
+    assert header.index("delta_true_x") == header.index("delta_x") + 6
+    assert header.index("f_t1") == 1 + 12 * 6
     np.testing.assert_array_equal(result.f[:, 0], values[:, header.index("f_t1")])
     np.testing.assert_array_equal(result.eta_m[:, 2], values[:, header.index("z_m")])
     np.testing.assert_array_equal(result.v_c[:, 0], values[:, header.index("vc_n")])
