@@ -108,9 +108,10 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/src/simulation/plant_lanes.cpp P
                             -Wno-psabi)
 # The same for the laws in lanes (ntsmc_law.h's functions, always inlined), whose square roots
 # need not set errno either (as the observer's, above).
-set_source_files_properties(${CMAKE_SOURCE_DIR}/src/simulation/ntsmc_lanes.cpp PROPERTIES COMPILE_OPTIONS
-                            "-Wno-psabi;-fno-math-errno")
-# And for every other file that includes src/simulation/lane_moves.h.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/control/laws/ntsmc_batch.cpp
+                            ${CMAKE_SOURCE_DIR}/src/control/laws/fdo_batch.cpp PROPERTIES
+                            COMPILE_OPTIONS "-Wno-psabi;-fno-math-errno")
+# And for every other file that includes src/model/lane_moves.h.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/simulation/tracking_error_lanes.cpp
                             ${CMAKE_SOURCE_DIR}/src/simulation/oscillator_lanes.cpp
                             ${CMAKE_SOURCE_DIR}/src/simulation/simulation_lanes.cpp PROPERTIES

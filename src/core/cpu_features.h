@@ -1,6 +1,6 @@
 #pragma once
 /// What this processor runs, checked once: the vector code chooses its widest build by it
-/// (fractional_powers.h, plant_lanes.h, ntsmc_lanes.h).
+/// (fractional_powers.h, plant_lanes.h, ntsmc_batch.h).
 
 namespace uuvtrack {
 

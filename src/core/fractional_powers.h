@@ -44,7 +44,7 @@ Vec6 cube_roots(const Vec6& x);
 Vec6 cube_roots(const Vec6& x, VectorMath m);
 
 /// abs_powers and cube_roots of four components, for four runs' same DOF in lanes
-/// (ntsmc_lanes.h): each component gets exactly the bits abs_powers and cube_roots give it
+/// (control/laws/ntsmc_batch.h): each component gets exactly the bits abs_powers and cube_roots give it
 /// in a six-vector (the same library calls, lane by lane).
 void abs_powers_of_four(const double* x, const double* y, double* out);
 void cube_roots_of_four(const double* x, double* out);

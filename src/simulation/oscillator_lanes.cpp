@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "simulation/lane_moves.h"
+#include "model/lane_moves.h"
 
 namespace uuvtrack {
 

@@ -7,7 +7,7 @@
 
 #include "core/cpu_features.h"
 #include "model/vehicle_dynamics.h"
-#include "simulation/lane_moves.h"
+#include "model/lane_moves.h"
 
 namespace uuvtrack {
 

@@ -12,13 +12,10 @@
 #include <vector>
 
 #include "uuvtrack/model/vehicle_model.h"
+#include "model/run_lanes.h"
 #include "model/vehicle_dynamics.h"
 
 namespace uuvtrack {
-
-/// Four doubles, one per run (GCC's and Clang's vector extensions).
-using RunLanes = double __attribute__((vector_size(32)));
-inline constexpr int kRunLanes = 4;
 
 /// What one run's plant step takes: VehicleModel::rk4_step's arguments. A lane may instead
 /// step an Eq. 11 reference (vehicle_rhs.h's eq11_reference_step): its force tau_d varies over

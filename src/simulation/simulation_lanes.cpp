@@ -1,10 +1,10 @@
 #include "simulation/simulation_lanes.h"
 
 #include <map>
+#include <stdexcept>
 #include <utility>
 
-#include "simulation/lane_moves.h"
-#include "simulation/ntsmc_lanes.h"
+#include "model/lane_moves.h"
 #include "simulation/oscillator_lanes.h"
 #include "simulation/plant_lanes.h"
 #include "simulation/tracking_error_lanes.h"
@@ -21,13 +21,14 @@ void run_group(const std::vector<SimulationLoop*>& group, double h) {
   bool active[kRunLanes] = {};
   const int n = static_cast<int>(group.size());
   std::vector<Controller*> controllers;
-  bool same_period = true;
   for (int l = 0; l < kRunLanes; ++l) {
     SimulationLoop* s = group[static_cast<size_t>(l < n ? l : 0)];
     lanes.set_vehicle(l, s->plant());  // a spare lane computes a copy of lane 0
     active[l] = l < n && !s->finished();
     if (l < n) controllers.push_back(&s->controller());
-    same_period = same_period && s->control_period_s() == group[0]->control_period_s();
+    // In lanes a control period is one plant step, h for the whole group.
+    if (s->control_period_s() != group[0]->control_period_s())
+      throw std::logic_error("run_in_lanes: a group's runs of different control periods");
   }
   // The tracking errors in lanes when the controllers' models are all of the paper's kind.
   std::vector<const VehicleModel*> models;
@@ -37,21 +38,17 @@ void run_group(const std::vector<SimulationLoop*>& group, double h) {
   if (errors_in_lanes)
     for (int l = 0; l < kRunLanes; ++l)
       errors.set_model(l, *models[static_cast<size_t>(l < n ? l : 0)]);
-  // The controllers' laws in lanes too when they are all NTSMC's of one kind.
-  const bool law_in_lanes = same_period && errors_in_lanes && NtsmcLanes::can_share(controllers);
-  NtsmcLanes law;
-  if (law_in_lanes)
-    for (int l = 0; l < kRunLanes; ++l) {
-      const size_t i = static_cast<size_t>(l < n ? l : 0);
-      law.set_controller(l, static_cast<NtsmcController*>(controllers[i]), *models[i]);
-    }
+  // The controllers' laws in their batched form where the law has one (with the tracking
+  // errors in lanes), else one by one.
+  const std::unique_ptr<ControllerBatch> law =
+      errors_in_lanes ? controllers[0]->batch(controllers, models) : one_by_one(controllers);
   const double period_s = group[0]->control_period_s();
   // The disturbances in lanes when they come from the same oscillators with the same terms.
   std::vector<const OscillatorDisturbance*> disturbances;
   for (int l = 0; l < n; ++l)
     if (const OscillatorDisturbance* d = group[static_cast<size_t>(l)]->disturbance_oscillators())
       disturbances.push_back(d);
-  const bool disturbance_in_lanes = same_period && disturbances.size() == static_cast<size_t>(n) &&
+  const bool disturbance_in_lanes = disturbances.size() == static_cast<size_t>(n) &&
                                     OscillatorLanes::can_share(disturbances);
   OscillatorLanes oscillators;
   if (disturbance_in_lanes)
@@ -61,6 +58,17 @@ void run_group(const std::vector<SimulationLoop*>& group, double h) {
   ControlPeriod period[kRunLanes];
   PlantStepInputs in[kRunLanes];
   Vec12 x_next[kRunLanes];
+  // The law's slots: lane l's tracking error, commanded and applied forces.
+  const TrackingError* errors_of[kRunLanes];
+  Vec6* tau_cmd_of[kRunLanes];
+  const Vec6* tau_of[kRunLanes];
+  for (int l = 0; l < kRunLanes; ++l) {
+    errors_of[l] = &period[l].e;
+    tau_cmd_of[l] = &period[l].tau_cmd;
+    tau_of[l] = &period[l].tau;
+  }
+  const size_t slots = static_cast<size_t>(n);
+  const std::span<const bool> law_slots(active, slots);
   const auto each_active = [&](auto&& f) {
     for (int l = 0; l < kRunLanes; ++l)
       if (active[l]) f(*group[static_cast<size_t>(l)], period[l]);
@@ -70,17 +78,10 @@ void run_group(const std::vector<SimulationLoop*>& group, double h) {
     if (first < 0) return;
     each_active([&](SimulationLoop& s, ControlPeriod& p) { s.begin_control(p, errors_in_lanes); });
     if (errors_in_lanes) errors.compute(period, active);
-    if (law_in_lanes)
-      law.compute(period, active);
-    else
-      each_active([](SimulationLoop& s, ControlPeriod& p) { p.tau_cmd = s.controller().compute(p.e); });
+    law->compute(std::span(errors_of).first(slots), std::span(tau_cmd_of).first(slots), law_slots);
     each_active([](SimulationLoop& s, ControlPeriod& p) { s.actuate(p); });
-    if (law_in_lanes)
-      law.applied(period, active, period_s);
-    else
-      each_active([](SimulationLoop& s, ControlPeriod& p) {
-        s.controller().applied(p.e, p.tau, s.control_period_s());
-      });
+    law->applied(std::span(errors_of).first(slots), std::span(tau_of).first(slots), law_slots,
+                 period_s);
     // The plant step's delta at its middle and end: in lanes when every active run is at the
     // same instant (runs in lanes step together from their start), else by each run.
     bool deltas_given = disturbance_in_lanes;

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <stdexcept>
 
-#include "simulation/lane_moves.h"
+#include "model/lane_moves.h"
 #include "core/cpu_features.h"
 
 namespace uuvtrack {

@@ -131,7 +131,7 @@ namespace uuvtrack {
 namespace {
 
 TEST(FractionalPowers, FourRunsLanesGiveEachComponentItsSixVectorBits) {
-  // ntsmc_lanes.cpp computes one DOF of four runs in one call: each value must get the bits it
+  // ntsmc_batch.cpp computes one DOF of four runs in one call: each value must get the bits it
   // gets at any place of a six-vector, ordinary or not.
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> decade(-15, 3), power(0.05, 2.0);

@@ -19,7 +19,7 @@
 
 #include "support/test_support.h"
 #include "uuvtrack/paper/builtin.h"
-#include "simulation/ntsmc_lanes.h"
+#include "control/laws/ntsmc_batch.h"
 #include "simulation/shared_input_tables.h"
 
 namespace uuvtrack {
@@ -221,12 +221,31 @@ TEST(SimulationLanes, OnlyNtsmcLawsOfOneKindShareLanes) {
   const auto make = [&](const char* name) { return make_controller(*s.find_controller(name)); };
   const std::unique_ptr<Controller> a = make("fdo-ntsmc"), b = make("fdo-ntsmc"), c = make("ntsmc"),
                                     d = make("ntsmc"), e = make("bsmc");
-  EXPECT_TRUE(NtsmcLanes::can_share({a.get(), b.get()}));
-  EXPECT_TRUE(NtsmcLanes::can_share({c.get(), d.get()}));
-  EXPECT_FALSE(NtsmcLanes::can_share({a.get(), c.get()}));  // with and without an observer
-  EXPECT_FALSE(NtsmcLanes::can_share({c.get(), e.get()}));
-  EXPECT_FALSE(NtsmcLanes::can_share({}));
-  EXPECT_FALSE(NtsmcLanes::can_share({a.get(), b.get(), a.get(), b.get(), a.get()}));  // > 4
+  const VehicleModel paper(s.vehicle);
+  VehicleParameters off_centre_parameters = s.vehicle;
+  off_centre_parameters.r_G = Vec3(0.0, 0.0, 0.02);  // M_RB not diagonal: another shape
+  const VehicleModel off_centre(off_centre_parameters);
+  const auto can_take = [&](std::vector<Controller*> group,
+                            std::vector<const VehicleModel*> models = {}) {
+    if (models.empty()) models.assign(group.size(), &paper);
+    return NtsmcController::Batch::can_take(group, models);
+  };
+  EXPECT_TRUE(can_take({a.get(), b.get()}));
+  EXPECT_TRUE(can_take({c.get(), d.get()}));
+  EXPECT_FALSE(can_take({a.get(), c.get()}));  // with and without an observer
+  EXPECT_FALSE(can_take({c.get(), e.get()}));
+  EXPECT_FALSE(can_take({}));
+  EXPECT_FALSE(can_take({a.get(), b.get(), a.get(), b.get(), a.get()}));  // > 4
+  EXPECT_FALSE(can_take({a.get(), b.get()}, {&paper, &off_centre}));      // two shapes
+  // The registry's controllers give their batches: NTSMC's own for the groups it takes, the
+  // one-by-one loop for the others (BSMC has no batched form).
+  std::vector<Controller*> pair = {a.get(), b.get()}, mixed = {a.get(), c.get()},
+                           bsmc = {e.get()};
+  std::vector<const VehicleModel*> two(2, &paper), one(1, &paper);
+  EXPECT_NE(dynamic_cast<NtsmcController::Batch*>(a->batch(pair, two).get()), nullptr);
+  EXPECT_EQ(dynamic_cast<NtsmcController::Batch*>(a->batch(mixed, two).get()), nullptr);
+  EXPECT_EQ(dynamic_cast<NtsmcController::Batch*>(e->batch(bsmc, one).get()), nullptr);
+  EXPECT_THROW(NtsmcController::Batch(mixed, two), std::invalid_argument);
 }
 
 TEST(SimulationLanes, ARunThatDivergesOrEndsEarlyLeavesTheOthersUntouched) {
@@ -308,7 +327,7 @@ TEST(SimulationLanes, RunsThatCannotGoInLanesRunAloneAmongThem) {
 namespace uuvtrack {
 namespace {
 
-TEST(NtsmcLanes, BothBuildsGiveEachControllerItsOwnBits) {
+TEST(NtsmcBatch, BothBuildsGiveEachControllerItsOwnBits) {
   // Four runs stepped alone by their own controllers; beside each, a twin controller computed
   // in lanes on the same tracking errors, in the SSE2 build and in the widest: the forces, the
   // surfaces and the observer's estimates must be the same bits at every step.
@@ -320,15 +339,17 @@ TEST(NtsmcLanes, BothBuildsGiveEachControllerItsOwnBits) {
           with_varied_gains(varied_scenario(1 + l % 2, 1.0, rng), "fdo-ntsmc", rng));
     std::vector<std::unique_ptr<SimulationLoop>> sims;
     std::vector<std::unique_ptr<Controller>> twins;
-    NtsmcLanes lanes;
-    lanes.use_widest(widest);
+    std::vector<Controller*> group;
+    std::vector<const VehicleModel*> models;
     for (int l = 0; l < kRunLanes; ++l) {
       const ControllerConfig& config = *scenarios[l].find_controller("fdo-ntsmc");
       sims.push_back(std::make_unique<SimulationLoop>(scenarios[l], config));
       twins.push_back(make_controller(config));
-      lanes.set_controller(l, static_cast<NtsmcController*>(twins.back().get()),
-                           sims.back()->nominal());
+      group.push_back(twins.back().get());
+      models.push_back(&sims.back()->nominal());
     }
+    NtsmcController::Batch lanes(group, models);
+    lanes.use_widest(widest);
     const bool active[kRunLanes] = {true, true, false, true};  // a lane left out is untouched
     const auto plant_step = [](SimulationLoop& s, const ControlPeriod& p) {
       PlantStepInputs in;
@@ -338,11 +359,17 @@ TEST(NtsmcLanes, BothBuildsGiveEachControllerItsOwnBits) {
     };
     for (int step = 0; step < 300; ++step) {
       ControlPeriod p[kRunLanes], mine[kRunLanes];
+      const TrackingError* errors[kRunLanes];
+      Vec6* tau_cmd[kRunLanes];
+      const Vec6* tau[kRunLanes];
       for (int l = 0; l < kRunLanes; ++l) {
         sims[l]->begin_control(p[l]);
         mine[l] = p[l];
+        errors[l] = &mine[l].e;
+        tau_cmd[l] = &mine[l].tau_cmd;
+        tau[l] = &mine[l].tau;
       }
-      lanes.compute(mine, active);
+      lanes.compute(errors, tau_cmd, active);
       for (int l = 0; l < kRunLanes; ++l) {
         SimulationLoop& s = *sims[l];
         p[l].tau_cmd = s.controller().compute(p[l].e);
@@ -355,7 +382,7 @@ TEST(NtsmcLanes, BothBuildsGiveEachControllerItsOwnBits) {
         s.controller().applied(p[l].e, p[l].tau, s.control_period_s());
         mine[l].tau = p[l].tau;
       }
-      lanes.applied(mine, active, sims[0]->control_period_s());
+      lanes.applied(errors, tau, active, sims[0]->control_period_s());
       for (int l = 0; l < kRunLanes; ++l) {
         if (active[l]) {
           ASSERT_TRUE(same_vector(*twins[l]->disturbance_estimate(),

@@ -1,11 +1,11 @@
 #pragma once
 /// The arithmetic of NTSMC's law (Eqs. 19, 22, 23) and of the FDO's update (Eqs. 17-18) on a
 /// vector V of components: DoublePair (two DOFs of one run: ntsmc.cpp, fdo.cpp) or RunLanes
-/// (one DOF of four runs: ntsmc_lanes.cpp). The operations are the same in the same order for
+/// (one DOF of four runs: ntsmc_batch.cpp, fdo_batch.cpp). The operations are the same in the same order for
 /// both, so each lane gives exactly the bits of the other (no fused multiply-add: the portable
 /// build has none).
 ///
-/// Every function is always inlined, for the reason vehicle_dynamics.h gives: ntsmc_lanes.cpp calls
+/// Every function is always inlined, for the reason vehicle_dynamics.h gives: ntsmc_batch.cpp calls
 /// them from an AVX2 function and an SSE2 one, which pass vectors in different registers.
 
 #include <cmath>

@@ -33,8 +33,11 @@ class FiniteTimeDisturbanceObserver {
   const Vec6& z2() const { return z2_; }
   const FdoGains& gains() const { return gains_; }
 
+  /// The update for several observers at once, each given its own update's bits
+  /// (src/control/laws/fdo_batch.h: the library's, for NTSMC's batch).
+  struct Batch;
+
  private:
-  friend class NtsmcLanes;  // the same update for four runs at once (ntsmc_lanes.h)
   FdoGains gains_;
   Vec6 gain0_, gain1_, gain2_;  ///< beta1 L^(1/3), beta2 L^(1/2), beta3 L
   Vec6 z0_ = Vec6::Zero(), z1_ = Vec6::Zero(), z2_ = Vec6::Zero();

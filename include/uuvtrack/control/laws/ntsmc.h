@@ -31,8 +31,14 @@ class NtsmcController final : public Controller {
   void applied(const TrackingError& error, const Vec6& tau, double dt) override;
   const Vec6* disturbance_estimate() const override { return fdo_ ? &fdo_->z1() : nullptr; }
 
+  /// The law for up to four runs at once, one per lane of a vector (src/control/laws/
+  /// ntsmc_batch.h), for groups of NTSMC controllers all with an FDO or all without and their
+  /// models of one shape; any other group is one_by_one's.
+  std::unique_ptr<ControllerBatch> batch(std::span<Controller* const> group,
+                                         std::span<const VehicleModel* const> models) override;
+  class Batch;
+
  private:
-  friend class NtsmcLanes;  // the same law for four runs at once (ntsmc_lanes.h)
   NtsmcGains gains_;
   Vec6 q_over_p_;
   std::optional<FiniteTimeDisturbanceObserver> fdo_;

@@ -1,13 +1,14 @@
 #pragma once
-// Moving four runs' vectors in and out of lanes (plant_lanes.h, ntsmc_lanes.h): loads, stores
-// and the 4 x 4 transpose, moves only, so the values' bits are kept. Private to the library.
-// Always inlined: the callers are AVX2 and SSE2 functions (vehicle_dynamics.h says why).
+// Moving four runs' vectors in and out of the lanes of one vector (run_lanes.h):
+// (simulation/plant_lanes.h, control/laws/ntsmc_batch.cpp): loads, stores and the 4 x 4
+// transpose, moves only, so the values' bits are kept. Private to the library. Always inlined:
+// the callers are AVX2 and SSE2 functions (vehicle_dynamics.h says why).
 
 #include <cstddef>
 #include <cstring>
 
+#include "model/run_lanes.h"
 #include "model/vehicle_dynamics.h"
-#include "simulation/plant_lanes.h"
 
 namespace uuvtrack::lane_moves {
 
