@@ -318,6 +318,42 @@ def check_controllers(rows, summary, bootstrap_every=4):
                     check_interval(s[f"{key}_ci95_mc_se"], boot[key][1], rel=1e-7, abs_=1e-12)
 
 
+def runs_for_5pct(x):
+    """The smallest n >= 2 with t.ppf(0.975, n - 1) s / sqrt(n) <= 0.05 |mean|, by scanning
+    every n (None for a mean of 0 or fewer than 2 values)."""
+    if len(x) < 2 or x.mean() == 0:
+        return None
+    s = x.std(ddof=1)
+    if s == 0:
+        return 2
+    normal = math.ceil((Z * s / (0.05 * abs(x.mean()))) ** 2)
+    n = np.arange(2, 2 * normal + 100)
+    ok = scipy_stats.t.ppf(0.975, n - 1) * s / np.sqrt(n) <= 0.05 * abs(x.mean())
+    return int(n[np.argmax(ok)])
+
+
+def check_runs_needed(rows, summary, folder):
+    """Runs for +-5 % of the mean of every metric, and the headline table's column."""
+    group = summary["grid_points"][0]
+    md = (folder / "summary.md").read_text()
+    checked = 0
+    for name, c in group["controllers"].items():
+        for metric, dof, s in metric_names(c["metrics"]):
+            x = np.array([v for v in values(rows, name, column_of(metric, dof)).values()
+                          if not math.isnan(v)])
+            if len(x) >= 2 and x.std(ddof=1) > 1e5 * 0.05 * abs(x.mean()):
+                continue  # more than 4e10 runs: too many to scan
+            assert s["runs_for_5pct_of_mean"] == runs_for_5pct(x), (name, metric, dof)
+            checked += s["runs_for_5pct_of_mean"] is not None
+        headline = c["metrics"]["IAE_sum"]
+        row = next(line for line in md.splitlines() if line.startswith(f"| {name} |"))
+        cells = [cell.strip() for cell in row.strip("|").split("|")]
+        for dof, cell in zip(("position", "attitude"), (cells[4], cells[6])):
+            expected = headline[dof]["runs_for_5pct_of_mean"] if dof in headline else None
+            assert cell == (str(expected) if expected is not None else "-"), (name, dof, cell)
+    assert checked > 0
+
+
 def check_comparisons(rows, summary, bootstrap_every=6):
     seed = summary["bootstrap_seed"]
     group = summary["grid_points"][0]
@@ -394,6 +430,7 @@ def test_every_statistic_of_a_study_with_some_divergences(partial):
     assert summary["rows_diverged"] == sum(r["status"] != "ok" for r in rows) > 0
     assert "rows diverged: exit code 3" in result.stderr
     check_controllers(rows, summary)
+    check_runs_needed(rows, summary, folder)
     check_comparisons(rows, summary)
     methods = {c["all_runs"]["wilcoxon_method"] for c in summary["grid_points"][0]["comparisons"]}
     assert {"exact", "normal"} <= methods  # both paths are checked
@@ -430,6 +467,7 @@ def test_a_three_run_study_warns(three):
     folder, _ = three
     rows, summary = load(folder)
     check_controllers(rows, summary, bootstrap_every=1)
+    check_runs_needed(rows, summary, folder)
     check_comparisons(rows, summary, bootstrap_every=1)
     warnings = summary["warnings"]
     assert any("fdo-ntsmc: 3 finished runs (< 20)" in w for w in warnings)

@@ -100,6 +100,11 @@ const char* kind_name(Variation::Kind k) {
 }
 
 ordered_json number_json(double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(); }
+/// A whole number held in a double: an integer in JSON while it fits one.
+ordered_json count_json(double x) {
+  return std::isfinite(x) && std::abs(x) < 9e18 ? ordered_json(static_cast<long long>(x))
+                                                : number_json(x);
+}
 
 // The headline metrics: IAE summed over the position and over the attitude DOFs present.
 constexpr const char* kHeadlineMetric = "IAE_sum";
@@ -125,8 +130,9 @@ constexpr const char* kDefinitionsText =
     "the two-sided signed-rank p-value, zeros dropped (wilcoxon_method: exact by enumeration of "
     "the midranks' sign patterns up to 50 non-zero differences, normal above); p_holm is "
     "Holm-adjusted over holm_family; rank_biserial is (W+ - W-) / (W+ + W-), negative when a is "
-    "lower; mcnemar_p is McNemar's exact test of the pairs where one controller diverged "
-    "(docs/studies.md)";
+    "lower; mcnemar_p is McNemar's exact test of the pairs where one controller diverged; "
+    "runs_for_5pct_of_mean is the smallest n >= 2 with t(0.975, n - 1) std / sqrt(n) <= 0.05 "
+    "|mean| (null for a mean of 0 or n < 2) (docs/studies.md)";
 constexpr const char* kDetailHeading = "## Detail";
 // Warn below these sizes (docs/studies.md).
 constexpr size_t kWarnCiBelow = 20;
@@ -265,16 +271,27 @@ std::string headline_tables(const GridPointSummary& gp) {
   };
   std::string md =
       "\n| controller | runs | diverged [95 % CI] | position IAE_sum: mean [95 % CI] (finished) | "
-      "attitude IAE_sum: mean [95 % CI] (finished) |\n|---|---:|---|---|---|\n";
+      "runs for +-5 % | attitude IAE_sum: mean [95 % CI] (finished) | runs for +-5 % |\n"
+      "|---|---:|---|---|---:|---|---:|\n";
   const auto mean_text = [](const Summary* s) {
     if (!s) return std::string("-");
     return fmt::format("{} {} (n = {})", sig(s->mean, 4), interval(s->mean_ci.ci), s->n);
   };
-  for (const ControllerSummary& c : gp.controllers)
-    md +=
-        fmt::format("| {} | {} | {:.1f} % [{:.1f}, {:.1f}] | {} | {} |\n", c.controller, c.runs,
-                    100 * divergence_rate(c), 100 * c.divergence_ci.low, 100 * c.divergence_ci.high,
-                    mean_text(headline(c, "position")), mean_text(headline(c, "attitude")));
+  const auto runs_needed = [](const Summary* s) {
+    return !s || std::isnan(s->runs_for_5pct) ? std::string("-")
+                                              : fmt::format("{:.0f}", s->runs_for_5pct);
+  };
+  for (const ControllerSummary& c : gp.controllers) {
+    const Summary *position = headline(c, "position"), *attitude = headline(c, "attitude");
+    md += fmt::format("| {} | {} | {:.1f} % [{:.1f}, {:.1f}] | {} | {} | {} | {} |\n",
+                      c.controller, c.runs, 100 * divergence_rate(c), 100 * c.divergence_ci.low,
+                      100 * c.divergence_ci.high, mean_text(position), runs_needed(position),
+                      mean_text(attitude), runs_needed(attitude));
+  }
+  md +=
+      "\nRuns for +-5 %: the runs whose 95 % t interval of the mean would be within 5 % of the "
+      "mean, at the observed std: the smallest n with t(0.975, n - 1) std / sqrt(n) <= 0.05 "
+      "|mean|.\n";
   if (gp.pairs.empty()) return md;
   md +=
       "\nPairwise, over all runs (a divergence is worse than any value). Verdict: the lower "
@@ -695,7 +712,8 @@ std::string summary_json(const StudySummary& s) {
                                     {"p95_ci95", pair_json(st.p95_ci.ci)},
                                     {"p95_ci95_mc_se", pair_json(st.p95_ci.mc_se)},
                                     {"min", number_json(st.min)},
-                                    {"max", number_json(st.max)}};
+                                    {"max", number_json(st.max)},
+                                    {"runs_for_5pct_of_mean", count_json(st.runs_for_5pct)}};
       }
       controllers[c.controller] = {{"runs", c.runs},
                                    {"diverged", c.diverged},

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -238,7 +239,63 @@ std::uint64_t walsh_at_most(std::span<const double> sorted, double t) {
   return count;
 }
 
+/// P(|T| <= t) for Student's t with a whole number nu >= 1 of degrees of freedom: the finite
+/// series in theta = atan(t / sqrt(nu)) (Abramowitz & Stegun 26.7.3): for odd nu,
+/// (2/pi) (theta + sin cos (1 + 2/3 c + 2.4/(3.5) c^2 + ...)), for even nu,
+/// sin (1 + 1/2 c + 1.3/(2.4) c^2 + ...), c = cos^2 theta, up to the power (nu - 3)/2 or
+/// (nu - 2)/2.
+double student_t_central(double t, size_t nu) {
+  const double theta = std::atan(t / std::sqrt(static_cast<double>(nu)));
+  const double sin_t = std::sin(theta), cos_t = std::cos(theta), c = cos_t * cos_t;
+  double term = 1, sum = 1;
+  if (nu % 2 == 1) {
+    if (nu == 1) return 2 * theta / std::numbers::pi;
+    for (size_t k = 1; 2 * k + 1 < nu; ++k) {  // powers c^1 .. c^((nu - 3) / 2)
+      term *= c * static_cast<double>(2 * k) / static_cast<double>(2 * k + 1);
+      sum += term;
+    }
+    return 2 / std::numbers::pi * (theta + sin_t * cos_t * sum);
+  }
+  for (size_t k = 1; 2 * k < nu; ++k) {  // powers c^1 .. c^((nu - 2) / 2)
+    term *= c * static_cast<double>(2 * k - 1) / static_cast<double>(2 * k);
+    sum += term;
+  }
+  return sin_t * sum;
+}
+
 }  // namespace
+
+double student_t_975(size_t dof) {
+  if (dof == 0) return kNan;
+  if (dof > 200) {
+    // Cornish-Fisher (A&S 26.7.5): t = z + g1/nu + g2/nu^2 + g3/nu^3 + g4/nu^4.
+    const double z = kZ975, z2 = z * z, nu = static_cast<double>(dof);
+    const double g1 = (z2 + 1) * z / 4;
+    const double g2 = ((5 * z2 + 16) * z2 + 3) * z / 96;
+    const double g3 = (((3 * z2 + 19) * z2 + 17) * z2 - 15) * z / 384;
+    const double g4 = ((((79 * z2 + 776) * z2 + 1482) * z2 - 1920) * z2 - 945) * z / 92160;
+    return z + (g1 + (g2 + (g3 + g4 / nu) / nu) / nu) / nu;
+  }
+  double lo = 0, hi = 100;  // t_{0.975, 1} = 12.71
+  for (int i = 0; i < 200 && hi - lo > 0; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
+    (student_t_central(mid, dof) < 0.95 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+double runs_for_relative_precision(double mean, double std, size_t n, double relative) {
+  if (n < 2 || !std::isfinite(mean) || mean == 0 || !std::isfinite(std)) return kNan;
+  if (std == 0) return 2;
+  const double ratio = relative * std::abs(mean) / std;  // the half-width allowed, in stds
+  const double normal = std::ceil(kZ975 * kZ975 / (ratio * ratio));
+  if (!(normal < 1e15)) return normal;  // t = z to double precision there
+  // t_{0.975, n-1} / sqrt(n) falls as n grows; t > z, so the answer is at least `normal`.
+  double runs = std::max(2.0, normal);
+  while (student_t_975(static_cast<size_t>(runs) - 1) / std::sqrt(runs) > ratio) ++runs;
+  return runs;
+}
 
 double mean(std::span<const double> x) {
   if (x.empty()) return kNan;
@@ -299,7 +356,7 @@ Summary summarize(std::span<const double> x, int resamples, std::uint64_t seed) 
   Summary s;
   s.n = x.size();
   if (x.empty()) {
-    s.mean = s.std = s.median = s.p5 = s.p95 = s.min = s.max = kNan;
+    s.mean = s.std = s.median = s.p5 = s.p95 = s.min = s.max = s.runs_for_5pct = kNan;
     s.mean_ci = s.median_ci = s.p95_ci = kNoInterval;
     return s;
   }
@@ -312,6 +369,7 @@ Summary summarize(std::span<const double> x, int resamples, std::uint64_t seed) 
   s.p95 = percentile_sorted(sorted, 0.95);
   s.min = sorted.front();
   s.max = sorted.back();
+  s.runs_for_5pct = runs_for_relative_precision(s.mean, s.std, s.n);
   if (resamples < 1) {
     s.mean_ci = s.median_ci = s.p95_ci = kNoInterval;
     return s;

@@ -203,6 +203,35 @@ TEST(StudyStatistics, ClopperPearsonIntervals) {
   EXPECT_TRUE(std::isnan(clopper_pearson_interval(0, 0).low));
 }
 
+TEST(StudyStatistics, StudentQuantileAgainstScipy) {
+  // scipy.stats.t.ppf(0.975, dof): the exact series up to 200, the expansion above.
+  const std::pair<size_t, double> table[] = {
+      {1, 12.706204736432095},   {2, 4.302652729911275},    {3, 3.182446305284263},
+      {4, 2.7764451051977987},   {5, 2.5705818366147395},   {10, 2.2281388519649385},
+      {30, 2.0422724563012373},  {199, 1.971956544249395},  {200, 1.9718962236316089},
+      {201, 1.9718365067776153}, {1000, 1.9623390808264074}, {1000000, 1.9599663568141066}};
+  for (const auto& [dof, t] : table) EXPECT_NEAR(student_t_975(dof), t, 1e-12 * t) << dof;
+  EXPECT_TRUE(std::isnan(student_t_975(0)));
+}
+
+TEST(StudyStatistics, RunsForFivePercentOfTheMean) {
+  // Mean 10, std 2: the normal formula says ceil((1.96 x 2 / 0.5)^2) = 62; with t, 62 and 63
+  // runs still give a half-width above 0.5 (t(61) 2 / sqrt(62) = 0.508), 64 do not.
+  EXPECT_EQ(runs_for_relative_precision(10, 2, 30), 64);
+  EXPECT_EQ(runs_for_relative_precision(-10, 2, 30), 64);  // |mean|
+  // std = mean: normal 1537, t 1540 (scipy: the first n with t.ppf(.975, n-1)/sqrt(n) <= 0.05).
+  EXPECT_EQ(runs_for_relative_precision(1, 1, 5), 1540);
+  EXPECT_EQ(runs_for_relative_precision(3, 1, 5), 174);
+  EXPECT_EQ(runs_for_relative_precision(3, 0, 5), 2);  // no spread: two runs show it
+  EXPECT_TRUE(std::isnan(runs_for_relative_precision(0, 1, 5)));  // no relative precision at 0
+  EXPECT_TRUE(std::isnan(runs_for_relative_precision(3, 0, 1)));  // one run: no std
+  // A mean near 0 asks for ever more runs: 1e-6 in std units, about 1.5e15 runs.
+  EXPECT_GT(runs_for_relative_precision(1e-6, 1, 5), 1e15);
+  const std::vector<double> x{3.1, 0.4, 2.2, 5.9, 1.7, 2.2, 4.8, 0.9};
+  const Summary s = summarize(x, 200, 1);
+  EXPECT_EQ(s.runs_for_5pct, runs_for_relative_precision(s.mean, s.std, 8));
+}
+
 TEST(StudyStatistics, WilsonIntervals) {
   // Share 0 of n: [0, z^2 / (n + z^2)]; share 1: the mirror image.
   const double z2 = kZ975 * kZ975;

@@ -31,6 +31,11 @@
 /// - Clopper-Pearson (exact binomial) 95 % CI for a count, Wilson score 95 % CI for a share.
 /// - McNemar's exact test: two-sided binomial test of b against b + c at 1/2.
 /// - Holm's step-down adjustment of a family of p-values.
+/// - Runs needed for +-5 % of the mean: the smallest n >= 2 whose 95 % t interval of the mean,
+///   with the observed std s, has a half-width of at most 5 % of |mean|:
+///   t_{0.975, n-1} s / sqrt(n) <= 0.05 |mean| (a t-based iteration from the normal formula's
+///   n = (z s / (0.05 mean))^2 upward). Undefined (NaN) for a mean of 0 or fewer than 2 values:
+///   a mean near 0 makes a relative precision meaningless, and n grows without bound.
 
 #include <cstddef>
 #include <cstdint>
@@ -71,10 +76,23 @@ Interval bootstrap_mean_ci(std::span<const double> x, int resamples, std::uint64
 BootstrapInterval bootstrap_median(std::span<const double> x, int resamples, std::uint64_t seed);
 Interval bootstrap_median_ci(std::span<const double> x, int resamples, std::uint64_t seed);
 
+/// The two-sided 95 % quantile of Student's t with `dof` >= 1 degrees of freedom, t_{0.975, dof}:
+/// exact (the finite series of P(|T| <= t) for whole dof, solved by bisection) up to 200, the
+/// Cornish-Fisher expansion in 1/dof to the fourth order above (error below 1e-12).
+double student_t_975(size_t dof);
+
+/// The fraction of |mean| a precision target asks for: +-5 %.
+constexpr double kRelativePrecision = 0.05;
+/// Runs needed for a 95 % t interval of the mean within +-`relative` |mean| (see the header),
+/// from a sample's mean and std over n values; NaN when mean is 0 or not finite, or n < 2.
+double runs_for_relative_precision(double mean, double std, size_t n,
+                                   double relative = kRelativePrecision);
+
 /// One metric of one controller over the runs. Empty input gives n = 0 and NaN elsewhere.
 struct Summary {
   size_t n = 0;
   double mean = 0, std = 0, median = 0, p5 = 0, p95 = 0, min = 0, max = 0;
+  double runs_for_5pct = 0;  ///< runs_for_relative_precision(mean, std, n)
   BootstrapInterval mean_ci, median_ci, p95_ci;  ///< bootstrap 95 % CIs, one set of resamples
 };
 
