@@ -98,7 +98,7 @@ class ProgressLine {
   std::chrono::steady_clock::time_point last_{};
 };
 
-/// Prints the summary's headline tables (summary.md up to its detail). For a study, returns 3
+/// Prints the summary's headline tables (summary.md). For a study, returns 3
 /// when runs diverged (their results are written), as `run` does; 0 otherwise.
 int print_summary_headline(const fs::path& dir, bool divergence_exits) {
   const SummaryHeadline h = read_summary_headline(dir);
@@ -288,7 +288,7 @@ std::shared_ptr<StudyCommands> add_study_commands(CLI::App& app) {
   c->study = app.add_subcommand(
       "study",
       "Run a study (Monte Carlo draws and grids over a scenario); write runs.csv, "
-      "summary.json, summary.md, timing.json");
+      "summary.json, summary.md, summary-detail.md, timing.json");
   CLI::App* s = c->study;
   s->add_option("study", c->study_file, "Study YAML file (see docs/studies.md)")->required();
   s->add_option("--out", c->out, "Output folder (created if missing)")->required();

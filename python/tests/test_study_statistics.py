@@ -459,8 +459,12 @@ def test_a_controller_that_always_diverges_loses_every_run(always):
     assert "| ntsmc | 8 | 100.0 % [63.1, 100.0]" in md
     assert "divergence: fdo-ntsmc only 0, ntsmc only 8" in md
     assert "ntsmc: no run finished" in md
-    # The console shows the headline, not the detail.
-    assert "position IAE_sum" in result.stdout and "## Detail" not in result.stdout
+    # summary.md and the console show the headline; the detail is in summary-detail.md.
+    detail_header = "| metric | DOF | n | mean |"
+    assert "position IAE_sum" in result.stdout and detail_header not in result.stdout
+    assert detail_header not in md
+    detail = (folder / "summary-detail.md").read_text()
+    assert detail_header in detail and "### fdo-ntsmc vs ntsmc (paired" in detail
 
 
 def test_a_three_run_study_warns(three):
@@ -473,7 +477,8 @@ def test_a_three_run_study_warns(three):
     assert any("fdo-ntsmc: 3 finished runs (< 20)" in w for w in warnings)
     assert any("fewer than 6 non-zero differences" in w for w in warnings)
     md = (folder / "summary.md").read_text()
-    assert md.index("Warnings:") < md.index("## Detail")
+    assert md.startswith("# Study summary\n") and md.index("| controller |") < md.index("Warnings:")
+    assert "| metric | DOF |" not in md
     for w in warnings:
         assert f"- {w}\n" in md
 

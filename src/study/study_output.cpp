@@ -133,7 +133,7 @@ constexpr const char* kDefinitionsText =
     "lower; mcnemar_p is McNemar's exact test of the pairs where one controller diverged; "
     "runs_for_5pct_of_mean is the smallest n >= 2 with t(0.975, n - 1) std / sqrt(n) <= 0.05 "
     "|mean| (null for a mean of 0 or n < 2) (docs/studies.md)";
-constexpr const char* kDetailHeading = "## Detail";
+constexpr const char* kDetailFile = "summary-detail.md";
 // Warn below these sizes (docs/studies.md).
 constexpr size_t kWarnCiBelow = 20;
 constexpr size_t kWarnTestBelow = 6;
@@ -149,6 +149,8 @@ std::string sig(double x, int digits = 4) {
 std::string interval(Interval i, int digits = 4) {
   return std::isnan(i.low) ? "-" : fmt::format("[{}, {}]", sig(i.low, digits), sig(i.high, digits));
 }
+/// A count held in a double ("-" for NaN).
+std::string runs_text(double x) { return std::isnan(x) ? "-" : fmt::format("{:.0f}", x); }
 std::string share(double x) { return std::isnan(x) ? "-" : fmt::format("{:.3f}", x); }
 std::string p_value(double p) { return std::isnan(p) ? "-" : fmt::format("{:.3g}", p); }
 /// A test's p and how it was computed: "0.0391 (exact)".
@@ -278,8 +280,7 @@ std::string headline_tables(const GridPointSummary& gp) {
     return fmt::format("{} {} (n = {})", sig(s->mean, 4), interval(s->mean_ci.ci), s->n);
   };
   const auto runs_needed = [](const Summary* s) {
-    return !s || std::isnan(s->runs_for_5pct) ? std::string("-")
-                                              : fmt::format("{:.0f}", s->runs_for_5pct);
+    return s ? runs_text(s->runs_for_5pct) : std::string("-");
   };
   for (const ControllerSummary& c : gp.controllers) {
     const Summary *position = headline(c, "position"), *attitude = headline(c, "attitude");
@@ -801,30 +802,44 @@ std::string summary_markdown(const StudySummary& s) {
       for (const std::string& w : gp.warnings) md += "- " + w + "\n";
     }
   }
-  md += fmt::format("\n{}\n\n", kDetailHeading);
+  md += fmt::format(
+      "\nThe detail per metric and DOF: {} (every statistic: summary.json; definitions: "
+      "docs/studies.md).\n",
+      kDetailFile);
+  return md;
+}
+
+std::string summary_detail_markdown(const StudySummary& s) {
+  std::string md = "# Study summary: detail\n\n";
+  md += fmt::format(
+      "{} rows of {} expected{}; {} diverged. Lower is better for every metric. The headline "
+      "tables and the warnings are in summary.md.\n\n",
+      s.rows, s.rows_expected, s.rows == s.rows_expected ? "" : " (INCOMPLETE)", s.rows_diverged);
   md += fmt::format(
       "Per metric and DOF. Controllers' statistics over their finished runs (not diverged). "
       "95 % CIs by percentile bootstrap ({} resamples, seed {}; the Monte Carlo errors of "
       "their endpoints are in summary.json); percentiles by linear interpolation; divergence "
       "rate CIs by Clopper-Pearson. Comparisons: {} Holm: {} (docs/studies.md).\n",
       s.resamples, s.seed, kDivergenceRuleText, kFamilyText);
+  const bool several = s.grid_points.size() > 1;
   for (const GridPointSummary& gp : s.grid_points) {
-    if (several || !gp.grid_values.empty()) md += "\n### " + grid_point_title(gp) + "\n";
+    if (several || !gp.grid_values.empty()) md += "\n## " + grid_point_title(gp) + "\n";
     for (const ControllerSummary& c : gp.controllers) {
       md +=
-          fmt::format("\n#### {}: {} runs, {} diverged ({:.1f} %, 95 % CI [{:.1f}, {:.1f}] %)\n\n",
+          fmt::format("\n### {}: {} runs, {} diverged ({:.1f} %, 95 % CI [{:.1f}, {:.1f}] %)\n\n",
                       c.controller, c.runs, c.diverged, 100 * divergence_rate(c),
                       100 * c.divergence_ci.low, 100 * c.divergence_ci.high);
       md +=
           "| metric | DOF | n | mean | 95 % CI | std | median | 95 % CI | p5 | p95 | 95 % CI | "
-          "min | max |\n";
-      md += "|---|---|---:|---:|---|---:|---:|---|---:|---:|---|---:|---:|\n";
+          "min | max | runs for +-5 % of the mean |\n";
+      md += "|---|---|---:|---:|---|---:|---:|---|---:|---:|---|---:|---:|---:|\n";
       for (const MetricSummary& m : c.metrics) {
         const Summary& st = m.stats;
-        md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-                          m.metric, m.dof, st.n, sig(st.mean), interval(st.mean_ci.ci), sig(st.std),
-                          sig(st.median), interval(st.median_ci.ci), sig(st.p5), sig(st.p95),
-                          interval(st.p95_ci.ci), sig(st.min), sig(st.max));
+        md += fmt::format(
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", m.metric,
+            m.dof, st.n, sig(st.mean), interval(st.mean_ci.ci), sig(st.std), sig(st.median),
+            interval(st.median_ci.ci), sig(st.p5), sig(st.p95), interval(st.p95_ci.ci),
+            sig(st.min), sig(st.max), runs_text(st.runs_for_5pct));
       }
     }
     std::string last_pair;
@@ -832,7 +847,7 @@ std::string summary_markdown(const StudySummary& s) {
       const std::string pair = c.a + " vs " + c.b;
       if (pair != last_pair) {
         md += fmt::format(
-            "\n#### {} (paired, same draws; win rate: share of runs where {} is lower, ties "
+            "\n### {} (paired, same draws; win rate: share of runs where {} is lower, ties "
             "1/2; r: rank-biserial, negative when {} is lower; zeros: zero differences; HL: "
             "Hodges-Lehmann estimate of {} - {})\n\n"
             "| metric | DOF | all runs: n | win rate [95 % CI] | zeros | p | p Holm | r | "
@@ -863,11 +878,7 @@ SummaryHeadline read_summary_headline(const std::filesystem::path& dir) {
   const std::optional<std::string> json = read_text_file(dir / "summary.json");
   if (!md || !json)
     throw InputError(fmt::format("{}: no summary.md or summary.json", dir.string()));
-  std::string marker = "\n";  // piece by piece: GCC 12 warns falsely (-Wrestrict) on "\n" + s
-  marker += kDetailHeading;
-  marker += '\n';
-  const size_t detail = md->find(marker);
-  h.text = md->substr(0, detail == std::string::npos ? md->size() : detail + 1);
+  h.text = *md;
   try {
     const nlohmann::json j = nlohmann::json::parse(*json);
     h.rows = j.at("rows").get<long>();

@@ -371,7 +371,7 @@ long keep_logs_of(const Study& study, const fs::path& dir, const RunsTable& tabl
   return static_cast<long>(kept.size());
 }
 
-/// summary.md and summary.json of the study described by `json` (its study.json) with the rows
+/// summary.md, summary-detail.md and summary.json of the study described by `json` (its study.json) with the rows
 /// of `table` (its runs.csv), checked against it.
 void write_summaries(const fs::path& dir, const std::string& json, const RunsTable& table,
                      int resamples, int jobs) {
@@ -380,6 +380,7 @@ void write_summaries(const fs::path& dir, const std::string& json, const RunsTab
                    (dir / "runs.csv").string());
   const StudySummary summary = summarize_study(table, info, resamples, jobs);
   write_file_atomic(dir / "summary.md", summary_markdown(summary));
+  write_file_atomic(dir / "summary-detail.md", summary_detail_markdown(summary));
   write_file_atomic(dir / "summary.json", summary_json(summary));
 }
 
@@ -430,7 +431,7 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
   std::string csv_text;
   std::error_code ec;
   for (const char* name : {"study.json", "study.yaml", "timing.json", "summary.json",
-                           "summary.md"})
+                           "summary.md", "summary-detail.md"})
     file_in_folder(out / name);
   if (file_in_folder(csv)) {
     if (!options.resume && !file_in_folder(out / "summary.json"))

@@ -67,7 +67,8 @@ TEST(StudyRunner, RowsAreTheDirectSimulationsAndSorted) {
   EXPECT_EQ(o.rows_written, 36);
   EXPECT_EQ(o.rows_total, 36);
   for (const char* f :
-       {"runs.csv", "study.json", "study.yaml", "summary.json", "summary.md", "timing.json"})
+       {"runs.csv", "study.json", "study.yaml", "summary.json", "summary.md", "summary-detail.md",
+        "timing.json"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   const RunsTable table = parse_runs_csv(read_text(dir / "runs.csv"), "runs.csv");
   ASSERT_EQ(table.rows.size(), 36u);
@@ -111,6 +112,7 @@ TEST(StudyRunner, SameRowsWhateverTheJobs) {
   EXPECT_EQ(read_text(one / "runs.csv"), read_text(two / "runs.csv"));
   EXPECT_EQ(read_text(one / "summary.json"), read_text(two / "summary.json"));
   EXPECT_EQ(read_text(one / "summary.md"), read_text(two / "summary.md"));
+  EXPECT_EQ(read_text(one / "summary-detail.md"), read_text(two / "summary-detail.md"));
   // Another seed draws other values.
   TempDir other;
   run_study(small_study(2), other.path(), {});
@@ -212,7 +214,8 @@ TEST(StudyRunner, ResumeAfterATornWriteGivesTheFullStudy) {
   text += lines[11].substr(0, lines[11].size() / 2);
   cli_test::write_text(cut / "runs.csv", text);
   // A study killed mid-write has written no summary yet (a complete one is replaced whole).
-  for (const char* name : {"summary.json", "summary.md", "timing.json"}) fs::remove(cut / name);
+  for (const char* name : {"summary.json", "summary.md", "summary-detail.md", "timing.json"})
+    fs::remove(cut / name);
   EXPECT_THROW(run_study(study, cut.path(), {}), InputError);  // not without --resume
   StudyOptions o;
   o.resume = true;
@@ -275,6 +278,13 @@ TEST(StudyRunner, SummaryIsTheRowsStatistics) {
   const std::string md = read_text(dir / "summary.md");
   EXPECT_NE(md.find("fdo-ntsmc vs bsmc"), std::string::npos);
   EXPECT_NE(md.find("## Grid point 1: controllers.fdo-ntsmc.fdo.L = 30"), std::string::npos);
+  // summary.md holds the headline; the per-DOF tables are in summary-detail.md.
+  EXPECT_EQ(md.find("| metric | DOF | n | mean |"), std::string::npos);
+  EXPECT_NE(md.find("summary-detail.md"), std::string::npos);
+  const std::string detail = read_text(dir / "summary-detail.md");
+  EXPECT_NE(detail.find("## Grid point 1: controllers.fdo-ntsmc.fdo.L = 30"), std::string::npos);
+  EXPECT_NE(detail.find("### fdo-ntsmc vs bsmc (paired"), std::string::npos);
+  EXPECT_NE(detail.find("| ITAE | theta | 6 |"), std::string::npos);
 }
 
 TEST(StudyRunner, KeepsTheLogsOfTheBestAndWorstRuns) {

@@ -5,9 +5,9 @@
 /// - runs.csv: one row per (run index, controller): index, grid_point, the value of each
 ///   `vary:` key, controller, status, diverged_at_s, every metric per DOF; numbers in
 ///   shortest round-trip form, empty where a metric does not apply;
-/// - summary.json, summary.md: statistics per grid point, controller, metric and DOF, and
-///   paired comparisons between controllers (study_statistics.h); summary.md opens with the
-///   headline tables;
+/// - summary.json: statistics per grid point, controller, metric and DOF, and paired
+///   comparisons between controllers (study_statistics.h); summary.md: the headline tables and
+///   the warnings; summary-detail.md: the per-DOF detail;
 /// - timing.json: wall times, apart from the results.
 
 #include <cstdint>
@@ -140,11 +140,14 @@ StudySummary summarize_study(const RunsTable& table, const StudyInfo& info, int 
                              int jobs = 1);
 
 std::string summary_json(const StudySummary& summary);
-/// summary.md: the headline tables, the warnings, then the detail per metric and DOF.
+/// summary.md: the headline tables and the warnings of each grid point.
 std::string summary_markdown(const StudySummary& summary);
+/// summary-detail.md: per grid point, each controller's statistics per metric and DOF, and
+/// each pair's comparisons per metric and DOF.
+std::string summary_detail_markdown(const StudySummary& summary);
 
-/// What a study's command prints at its end: summary.md up to its detail, and the rows that
-/// diverged (from summary.json), read from the study folder `dir`.
+/// What a study's command prints at its end: summary.md (the headline tables), and the rows
+/// that diverged (from summary.json), read from the study folder `dir`.
 struct SummaryHeadline {
   std::string text;
   long rows = 0;
