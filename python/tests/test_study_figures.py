@@ -86,3 +86,55 @@ def test_cli_draws_unless_no_plots(tmp_path):
     assert done.returncode == 0, done.stderr
     assert (tmp_path / "drawn" / "report.html").is_file()
     assert (tmp_path / "drawn" / "fig-study-ecdf-ITAE.svg").is_file()
+
+
+def test_paired_figure_shows_each_pairs_differences_and_divergences(study_dir):
+    """fig-study-paired: per pair a row of two panels; the markers are summary.json's median
+    differences (finished runs) in % of B's median, the error bars their CIs, the bars the
+    divergence counts."""
+    summary = json.loads((study_dir / "summary.json").read_text())
+    group = summary["grid_points"][0]
+    figure = study_figures.make_figures(study_dir)["fig-study-paired"]
+    pairs = [(p["a"], p["b"]) for p in group["divergence_pairs"]]
+    assert pairs == [("fdo-ntsmc", "ntsmc"), ("fdo-ntsmc", "bsmc"), ("ntsmc", "bsmc")]
+    assert len(figure.axes) == 2 * len(pairs)
+    for k, (a, b) in enumerate(pairs):
+        left, right = figure.axes[2 * k], figure.axes[2 * k + 1]
+        labels = [t.get_text() for t in left.get_yticklabels()]
+        assert labels[:2] == ["IAE_sum position", "IAE_sum attitude"]
+        assert labels[2:] == [f"IAE {d}" for d in ("x", "y", "z", "theta", "psi")]
+        comparisons = {(c["metric"], c["dof"]): c for c in group["comparisons"]
+                       if (c["a"], c["b"]) == (a, b)}
+        expected, lows, highs = [], [], []
+        for label in labels:
+            metric, dof = label.split()
+            done = comparisons[(metric, dof)]["finished_runs"]
+            base = group["controllers"][b]["metrics"][metric][dof]["median"]
+            expected.append(100 * done["median_difference"] / base)
+            lows.append(100 * done["median_difference_ci95"][0] / base)
+            highs.append(100 * done["median_difference_ci95"][1] / base)
+        medians = next(line for line in left.get_lines()
+                       if line.get_gid() == f"paired-median-{a}-{b}")
+        np.testing.assert_allclose(medians.get_xdata(), expected, rtol=1e-12)
+        # The error bars' segments span each CI.
+        bars = next(c for c in left.collections if c.get_gid() == f"paired-ci-{a}-{b}")
+        spans = np.array([[seg[0][0], seg[1][0]] for seg in bars.get_segments()])
+        np.testing.assert_allclose(spans[:, 0], lows, rtol=1e-9)
+        np.testing.assert_allclose(spans[:, 1], highs, rtol=1e-9)
+        pair = next(p for p in group["divergence_pairs"] if (p["a"], p["b"]) == (a, b))
+        heights = [patch.get_height() for patch in right.patches]
+        assert heights == [pair["a_only_diverged"], pair["b_only_diverged"],
+                           pair["both_diverged"]]
+
+
+def test_paired_figure_in_every_format_asked_and_none_for_one_controller(tmp_path):
+    out = tmp_path / "one"
+    done = run_study(out, "--controller", "ntsmc", "--formats", "png,pdf")
+    assert done.returncode == 0, done.stderr
+    assert (out / "fig-study-box-ITAE.pdf").is_file()
+    assert not list(out.glob("fig-study-paired.*"))  # no pair
+    two = tmp_path / "two"
+    done = run_study(two, "--controller", "ntsmc", "--controller", "bsmc", "--formats", "png,pdf")
+    assert done.returncode == 0, done.stderr
+    assert (two / "fig-study-paired.pdf").is_file() and (two / "fig-study-paired.png").is_file()
+    assert not (two / "fig-study-paired.svg").exists()  # --formats respected

@@ -10,7 +10,11 @@ runs that did not diverge (every grid point together):
 - ``fig-study-ecdf-ITAE``: one panel per DOF, the empirical CDF of ITAE per controller;
 - ``fig-study-sensitivity``: one panel per varied key, each run's ITAE summed over the DOFs
   against the key's value, one colour per controller (the sum mixes m s^2 and rad s^2: it
-  ranks runs, it is not a physical quantity).
+  ranks runs, it is not a physical quantity);
+- ``fig-study-paired`` (two or more controllers): per pair, the median paired difference and
+  its 95 % CI (summary.json's finished runs) of the headline sums and IAE per DOF, as a
+  percentage of the second controller's median; beside it, apart, the runs where only one or
+  both diverged.
 
 Then ``report.html``: the figures and the summary's IAE/ITAE tables and paired comparisons.
 ``make_figures(folder)`` returns the matplotlib Figures for inspection.
@@ -29,6 +33,7 @@ from uuvtrack.dependencies import exit_for_missing_dependency
 try:
     import numpy as np
     from matplotlib import rc_context
+    from matplotlib.ticker import MaxNLocator
 
     from uuvtrack import atomic, html_parts, plots, style
     from uuvtrack.html_parts import esc
@@ -158,19 +163,129 @@ def sensitivity(runs: StudyRuns, metric: str = "ITAE"):
     return figure
 
 
+# The paired figure's rows: the headline sums, then IAE per DOF.
+PAIRED_METRICS = [("IAE_sum", "position"), ("IAE_sum", "attitude")]
+
+
+def paired_rows(summary: dict, group: dict, a: str, b: str) -> list:
+    """The paired figure's data of pair (a, b) in one grid point of summary.json: per metric
+    and DOF (PAIRED_METRICS, then IAE per DOF), the finished runs' median difference a - b and
+    its 95 % CI as a percentage of b's median (None where b's median is 0 or missing), and
+    the all-runs comparison's divergence counts (of that metric's runs)."""
+    rows = []
+    wanted = PAIRED_METRICS + [("IAE", d) for d in group["controllers"][b]["metrics"].get("IAE",
+                                                                                          {})]
+    by_key = {(c["metric"], c["dof"]): c for c in group["comparisons"]
+              if c["a"] == a and c["b"] == b}
+    for metric, dof in wanted:
+        c = by_key.get((metric, dof))
+        if c is None:
+            continue
+        base = group["controllers"][b]["metrics"].get(metric, {}).get(dof, {}).get("median")
+        done = c["finished_runs"]
+        scale = 100.0 / base if base else None
+        median = done["median_difference"]
+        ci = done["median_difference_ci95"]
+        rows.append({
+            "metric": metric, "dof": dof, "n": done["n"],
+            "median_pct": median * scale if scale and median is not None else None,
+            "ci_pct": [v * scale for v in ci] if scale and None not in ci else None,
+            "a_only_diverged": c["all_runs"]["a_only_diverged"],
+            "b_only_diverged": c["all_runs"]["b_only_diverged"],
+            "both_diverged": c["all_runs"]["both_diverged"],
+        })
+    return rows
+
+
+def paired(runs: StudyRuns):
+    """Per pair of controllers (one row of panels), the paired differences over the runs both
+    finished: the median of a - b with its bootstrap 95 % CI, as a percentage of b's median, per
+    headline sum and IAE per DOF; beside them, apart, the runs where only a, only b or both
+    diverged. One marker per grid point. None for a study of one controller."""
+    summary = json.loads(atomic.read_text(runs.folder / "summary.json"))
+    groups = summary["grid_points"]
+    pairs = []
+    for group in groups:
+        for p in group["divergence_pairs"]:
+            if (p["a"], p["b"]) not in pairs:
+                pairs.append((p["a"], p["b"]))
+    if not pairs:
+        return None
+    styles = style.styles_for(runs.controllers)
+    figure = plots._new_figure((10.0, 0.6 + 2.6 * len(pairs)))
+    grid = figure.add_gridspec(len(pairs), 2, width_ratios=[3, 1])
+    markers = "osD^v<>ph*"
+    for k, (a, b) in enumerate(pairs):
+        left = figure.add_subplot(grid[k, 0])
+        right = figure.add_subplot(grid[k, 1])
+        labels = []
+        for g, group in enumerate(groups):
+            if a not in group["controllers"] or b not in group["controllers"]:
+                continue
+            rows = paired_rows(summary, group, a, b)
+            labels = labels or [f"{r['metric']} {r['dof']}" for r in rows]
+            offset = (g - (len(groups) - 1) / 2) * min(0.6 / len(groups), 0.2)
+            y = np.arange(len(rows)) + offset
+            shown = [i for i, r in enumerate(rows) if r["median_pct"] is not None]
+            median = np.array([rows[i]["median_pct"] for i in shown])
+            have_ci = [i for i in shown if rows[i]["ci_pct"] is not None]
+            lo = np.array([rows[i]["median_pct"] - rows[i]["ci_pct"][0] for i in have_ci])
+            hi = np.array([rows[i]["ci_pct"][1] - rows[i]["median_pct"] for i in have_ci])
+            label = (f"grid point {group['grid_point']}" if len(groups) > 1 else
+                     f"n = {rows[0]['n'] if rows else 0} runs both finished")
+            left.errorbar([rows[i]["median_pct"] for i in have_ci], y[have_ci],
+                          xerr=[lo, hi] if have_ci else None, fmt="none",
+                          ecolor="#555555", elinewidth=1.2, capsize=3, gid=f"paired-ci-{a}-{b}")
+            left.plot(median, y[shown], linestyle="none", marker=markers[g % len(markers)],
+                      color=styles[a].color, label=label, gid=f"paired-median-{a}-{b}")
+            counts = next(p for p in group["divergence_pairs"] if (p["a"], p["b"]) == (a, b))
+            heights = [counts["a_only_diverged"], counts["b_only_diverged"],
+                       counts["both_diverged"]]
+            width = 0.8 / len(groups)
+            x = np.arange(3) + (g - (len(groups) - 1) / 2) * width
+            right.bar(x, heights, width=width,
+                      color=[styles[a].color, styles[b].color, "#999999"],
+                      gid=f"paired-diverged-{a}-{b}")
+            for xi, h in zip(x, heights):
+                right.annotate(str(h), (xi, h), ha="center", va="bottom", fontsize=7)
+        left.axvline(0, color="black", linewidth=0.8)
+        left.set_yticks(range(len(labels)))
+        left.set_yticklabels(labels, fontsize=8)
+        left.invert_yaxis()
+        left.set_xlabel(f"median of {styles[a].label} - {styles[b].label}, % of "
+                        f"{styles[b].label}'s median (< 0: {styles[a].label} lower)", fontsize=8)
+        left.set_title(f"{styles[a].label} vs {styles[b].label}: paired differences, runs both "
+                       "finished (95 % CI)", fontsize=9)
+        left.legend(fontsize=7, loc="best")
+        right.set_xticks(range(3))
+        right.set_xticklabels([f"only {styles[a].label}", f"only {styles[b].label}", "both"],
+                              fontsize=7, rotation=20)
+        right.set_title("runs diverged (apart)", fontsize=9)
+        right.set_ylabel("runs", fontsize=8)
+        top = max([1] + [bar.get_height() for bar in right.patches])
+        right.set_ylim(0, 1.2 * top)
+        right.yaxis.set_major_locator(MaxNLocator(integer=True))
+    figure.suptitle("Paired differences per pair (from summary.json)")
+    figure.tight_layout()
+    return figure
+
+
 FIGURES = {
     "fig-study-box-ITAE": lambda r: box(r, "ITAE"),
     "fig-study-box-IAE": lambda r: box(r, "IAE"),
     "fig-study-ecdf-ITAE": lambda r: ecdf(r, "ITAE"),
     "fig-study-sensitivity": lambda r: sensitivity(r, "ITAE"),
+    "fig-study-paired": paired,
 }
 
 
 def make_figures(folder: Path) -> dict:
-    """Every study figure of ``folder``, by file stem."""
+    """Every study figure of ``folder`` that applies (no paired one for one controller), by
+    file stem."""
     runs = StudyRuns(folder)
     with rc_context(plots.RC):
-        return {name: build(runs) for name, build in FIGURES.items()}
+        figures = {name: build(runs) for name, build in FIGURES.items()}
+    return {name: f for name, f in figures.items() if f is not None}
 
 
 def _p(p) -> str:
@@ -268,7 +383,8 @@ def main(argv=None) -> int:
     except (OSError, ValueError, KeyError) as error:
         print(f"uuvtrack.study_figures: error: {error}", file=sys.stderr)
         return 1
-    print(f"study figures: {len(FIGURES)}, report: 1 ({len(written)} files), "
+    drawn = sum(1 for path in written if Path(path).suffix == ".png")
+    print(f"study figures: {drawn}, report: 1 ({len(written)} files), "
           f"{time.perf_counter() - started:.1f} s")
     return 0
 
