@@ -119,7 +119,7 @@ target_compile_options(uuvtrack PRIVATE ${UUVTRACK_WARNINGS})
 
 set(uuvtrack_cli_sources apps/uuvtrack.cpp apps/progress.cpp apps/figures.cpp
                          apps/study_command.cpp apps/interrupt.cpp apps/tune_command.cpp
-                         apps/compare_command.cpp)
+                         apps/compare_command.cpp apps/console_messages.cpp)
 add_executable(uuvtrack_cli ${uuvtrack_cli_sources})
 set_target_properties(uuvtrack_cli PROPERTIES OUTPUT_NAME uuvtrack)
 target_link_libraries(uuvtrack_cli PRIVATE uuvtrack fmt::fmt CLI11::CLI11)

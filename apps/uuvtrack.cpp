@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "compare_command.h"
+#include "console_messages.h"
 #include "figures.h"
 #include "interrupt.h"
 #include "progress.h"
@@ -261,7 +262,7 @@ int command_validate(const std::vector<fs::path>& files) {
                    file.string(), s.name, s.vehicle.name, s.simulation.horizon_s, names);
       }
     } catch (const InputError& e) {
-      fmt::print(stderr, "error: {}\n", e.what());
+      cli::print_lines("error", e.what());
       status = kExitBadInput;
     }
   }
@@ -368,7 +369,7 @@ int main(int argc, char** argv) {
     if (*compare->app) return cli::claim_exit(compare->run());
   } catch (const InputError& e) {
     cli::claim_exit(0);
-    fmt::print(stderr, "error: {}\n", e.what());
+    cli::print_lines("error", e.what());
     return kExitBadInput;
   } catch (const FolderBusy& e) {
     cli::claim_exit(0);

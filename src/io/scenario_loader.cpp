@@ -213,14 +213,17 @@ void gain_section(const Where& w, const YAML::Node& node, DofSet dofs,
   if (!node || node.IsNull()) return;
   std::vector<std::string> keys;
   for (const GainSpec& spec : section.gains) keys.push_back(spec.key);
-  check_keys(w, node, keys);
-  for (const GainSpec& spec : section.gains) {
-    Vec6 v = values.at(section.name, spec.key);
-    optional_gain(
-        w, node, spec.key, dofs, v, [&spec](double x) { return spec.allows(x); },
-        spec.expected_text());
-    values.set(section.name, spec.key, v);
-  }
+  ErrorList errors;  // each gain is checked on its own: all their errors at once
+  errors.check([&] { check_keys(w, node, keys); });
+  for (const GainSpec& spec : section.gains)
+    errors.check([&] {
+      Vec6 v = values.at(section.name, spec.key);
+      optional_gain(
+          w, node, spec.key, dofs, v, [&spec](double x) { return spec.allows(x); },
+          spec.expected_text());
+      values.set(section.name, spec.key, v);
+    });
+  errors.throw_if_any();
 }
 
 std::string known_types() {
@@ -349,10 +352,14 @@ std::vector<ControllerConfig> controllers(const Where& w, const YAML::Node& node
                  "a map of controllers to compare, e.g. fdo-ntsmc, ntsmc, bsmc");
   if (!node.IsMap() || node.size() == 0) fail(w, node, "a map of controller names to their gains");
   std::vector<ControllerConfig> out;
-  for (const auto& item : node) {
-    const std::string name = identifier(w, item.first, key_name(w, item.first), "controller name");
-    out.push_back(controller_config(w.child(name), name, item.first, item.second, ctx));
-  }
+  ErrorList errors;  // each controller's errors, then the next one's
+  for (const auto& item : node)
+    errors.check([&] {
+      const std::string name =
+          identifier(w, item.first, key_name(w, item.first), "controller name");
+      out.push_back(controller_config(w.child(name), name, item.first, item.second, ctx));
+    });
+  errors.throw_if_any();
   return out;
 }
 
@@ -386,7 +393,7 @@ VehicleParameters vehicle_at(const Where& w, const YAML::Node& node,
     try {
       return vehicle_from_node(parse_yaml(read_or_fail(path, reader, "vehicle file"), file), file);
     } catch (const InputError& e) {
-      throw InputError(fmt::format("{} (vehicle of {})", e.what(), location(w, node)));
+      throw InputError(each_line_with(e.what(), fmt::format(" (vehicle of {})", location(w, node))));
     }
   }
   if (node.IsMap()) {
@@ -444,67 +451,109 @@ Scenario scenario_from_root(const YAML::Node& root, const std::string& text,
                             const std::string& origin, const std::filesystem::path& base_dir,
                             const FileReader& reader, bool lines) {
   const Where w{origin, "", lines};
-  check_keys(w, root,
-             {"name", "description", "vehicle", "simulation", "initial", "reference", "disturbance",
-              "actuator", "environment", "sensors", "estimator", "seed", "controllers"});
+  // The sections are read one by one, each one's errors kept (ErrorList) and reported
+  // together; a section that needs another (the vehicle's DOF set, the control period) is read
+  // only when that one was, and the checks across sections only when all were.
+  ErrorList errors;
+  errors.check([&] {
+    check_keys(w, root,
+               {"name", "description", "vehicle", "simulation", "initial", "reference",
+                "disturbance", "actuator", "environment", "sensors", "estimator", "seed",
+                "controllers"});
+  });
   Scenario s;
   s.file = origin;
   s.source_text = text;
-  s.name = scenario_name(w, root, origin);
-  s.description =
-      root["description"] ? text_value(w.child("description"), root["description"]) : "";
+  errors.check([&] { s.name = scenario_name(w, root, origin); });
+  errors.check([&] {
+    s.description =
+        root["description"] ? text_value(w.child("description"), root["description"]) : "";
+  });
 
   const YAML::Node vehicle = root["vehicle"];
-  if (!vehicle) fail_missing(w, root, "vehicle", "a vehicle file path, or a map of its parameters");
-  s.vehicle = vehicle_at(w.child("vehicle"), vehicle, base_dir, reader, s.vehicle_file);
-  // A torpedo AUV's plant (fins' and propeller's states, auv_plant.h) has no closed loop yet:
-  // its rigid body alone would run "ok" with tau applied directly (docs/auv.md).
-  if (s.vehicle.hull)
-    fail(w.child("vehicle"), vehicle,
-         fmt::format("a vehicle without a hull: '{}' is a torpedo AUV (hull, fins, propeller), whose "
-                     "plant the library has (AuvPlant) but whose closed loop (guidance, "
-                     "autopilots, fin and rpm commands) scenarios cannot run yet; see docs/auv.md",
-                     s.vehicle.name));
+  const bool vehicle_read = errors.check([&] {
+    if (!vehicle)
+      fail_missing(w, root, "vehicle", "a vehicle file path, or a map of its parameters");
+    s.vehicle = vehicle_at(w.child("vehicle"), vehicle, base_dir, reader, s.vehicle_file);
+    // A torpedo AUV's plant (fins' and propeller's states, auv_plant.h) has no closed loop yet:
+    // its rigid body alone would run "ok" with tau applied directly (docs/auv.md).
+    if (s.vehicle.hull)
+      fail(w.child("vehicle"), vehicle,
+           fmt::format("a vehicle without a hull: '{}' is a torpedo AUV (hull, fins, propeller), "
+                       "whose plant the library has (AuvPlant) but whose closed loop (guidance, "
+                       "autopilots, fin and rpm commands) scenarios cannot run yet; see "
+                       "docs/auv.md",
+                       s.vehicle.name));
+  });
+  if (!vehicle_read) errors.throw_if_any();  // every section below needs its DOF set
   const DofSet dofs = s.vehicle.dofs;
 
-  s.simulation = simulation_options(w.child("simulation"), root["simulation"]);
+  const bool simulation_read = errors.check(
+      [&] { s.simulation = simulation_options(w.child("simulation"), root["simulation"]); });
 
   const YAML::Node reference = root["reference"];
   const Where wr = w.child("reference");
-  if (!reference)
-    fail_missing(w, root, "reference", "a map with tau_d (the input of Eq. 11), or a trajectory");
-  s.reference.trajectory = load_trajectory(wr, reference, base_dir, reader);
-  if (!s.reference.trajectory) {
-    check_keys(wr, reference, {"tau_d", "vehicle"});
-    if (!reference["tau_d"])
-      fail_missing(wr, reference, "tau_d",
-                   fmt::format("a list of {} signals (N, N m): {}, or a trajectory (circle, "
-                               "helix, lemniscate, waypoints, csv)",
-                               dofs.size(), dof_list(dofs)));
-    s.reference.tau_d = vector_signal(wr.child("tau_d"), reference["tau_d"], dofs);
-  }
+  const bool reference_read = errors.check([&] {
+    if (!reference)
+      fail_missing(w, root, "reference", "a map with tau_d (the input of Eq. 11), or a trajectory");
+    s.reference.trajectory = load_trajectory(wr, reference, base_dir, reader);
+    if (!s.reference.trajectory) {
+      check_keys(wr, reference, {"tau_d", "vehicle"});
+      if (!reference["tau_d"])
+        fail_missing(wr, reference, "tau_d",
+                     fmt::format("a list of {} signals (N, N m): {}, or a trajectory (circle, "
+                                 "helix, lemniscate, waypoints, csv)",
+                                 dofs.size(), dof_list(dofs)));
+      s.reference.tau_d = vector_signal(wr.child("tau_d"), reference["tau_d"], dofs);
+    }
+  });
   s.reference.model = s.vehicle;
   s.reference.model_file = s.vehicle_file;
-  if (reference["vehicle"]) {
+  errors.check([&] {
+    if (!reference || !reference.IsMap() || !reference["vehicle"]) return;
     s.reference.model = vehicle_at(wr.child("vehicle"), reference["vehicle"], base_dir, reader,
                                    s.reference.model_file);
     if (!(s.reference.model.dofs == dofs))
       fail(wr.child("vehicle"), reference["vehicle"],
            fmt::format("a vehicle with the plant's DOF set [{}]", dof_list(dofs)));
-  }
-  s.initial = initial_state(w, root["initial"], dofs, s.reference.trajectory == nullptr);
+  });
+  if (reference_read)
+    errors.check([&] {
+      s.initial = initial_state(w, root["initial"], dofs, s.reference.trajectory == nullptr);
+    });
 
-  s.disturbance = disturbance(w.child("disturbance"), root["disturbance"], dofs);
+  errors.check(
+      [&] { s.disturbance = disturbance(w.child("disturbance"), root["disturbance"], dofs); });
   const double period = s.simulation.control_period_s;
-  const ActuatorParams actuator =
-      plant_yaml::actuator(w.child("actuator"), root["actuator"], period, dofs);
-  s.tau_max = actuator.tau_max ? actuator.tau_max : s.vehicle.tau_max;
-  s.actuator_delay = actuator.delay;
-  s.environment = plant_yaml::environment(w.child("environment"), root["environment"]);
-  s.sensors = plant_yaml::sensors(w.child("sensors"), root["sensors"], period, true);
-  s.navigation = navigation_yaml::sensors(w.child("sensors"), root["sensors"], period,
-                                          s.simulation.horizon_s);
-  s.estimator = navigation_yaml::estimator(w, root, s.navigation);
+  errors.check([&] {
+    s.environment = plant_yaml::environment(w.child("environment"), root["environment"]);
+  });
+  if (simulation_read) {  // the actuator's and the sensors' timing are counted in periods
+    errors.check([&] {
+      const ActuatorParams actuator =
+          plant_yaml::actuator(w.child("actuator"), root["actuator"], period, dofs);
+      s.tau_max = actuator.tau_max ? actuator.tau_max : s.vehicle.tau_max;
+      s.actuator_delay = actuator.delay;
+    });
+    errors.check([&] {
+      s.sensors = plant_yaml::sensors(w.child("sensors"), root["sensors"], period, true);
+      s.navigation = navigation_yaml::sensors(w.child("sensors"), root["sensors"], period,
+                                              s.simulation.horizon_s);
+      s.estimator = navigation_yaml::estimator(w, root, s.navigation);
+    });
+  }
+  errors.check([&] {
+    if (!root["seed"]) return;
+    const double seed = checked_number(
+        w.child("seed"), root["seed"],
+        [](double v) { return v >= 0 && v == std::floor(v) && v < 9007199254740992.0; },
+        "a whole number >= 0 (the seed of every random process of the run)");
+    s.seed = static_cast<std::uint64_t>(seed);
+  });
+  const ControllerContext ctx{&s.vehicle, base_dir, &reader};
+  errors.check([&] { s.controllers = controllers(w.child("controllers"), root["controllers"], ctx); });
+  errors.throw_if_any();  // the checks below look across the sections
+
   // A delay longer than the run delivers nothing in it, and would hold its samples for nothing.
   const double run_periods = std::ceil(s.simulation.horizon_s / period - 1e-9);
   const auto delay_within_horizon = [&](const Where& wd, const YAML::Node& node, int periods) {
@@ -522,15 +571,6 @@ Scenario scenario_from_root(const YAML::Node& root, const std::string& text,
       if (const YAML::Node channel = sensors[name]; channel && channel.IsMap())
         delay_within_horizon(w.child("sensors").child(name).child("delay"), channel["delay"],
                              m->delay);
-  if (root["seed"]) {
-    const double seed = checked_number(
-        w.child("seed"), root["seed"],
-        [](double v) { return v >= 0 && v == std::floor(v) && v < 9007199254740992.0; },
-        "a whole number >= 0 (the seed of every random process of the run)");
-    s.seed = static_cast<std::uint64_t>(seed);
-  }
-  const ControllerContext ctx{&s.vehicle, base_dir, &reader};
-  s.controllers = controllers(w.child("controllers"), root["controllers"], ctx);
   check_log_memory(w.child("simulation"), root["simulation"], s.simulation, s.controllers.size(),
                    sizeof(LogRow));
   check_magnitudes(w, root, s);  // value_checks.h: nothing that overflows the model

@@ -4,6 +4,7 @@
 
 #include "uuvtrack/core/input_error.h"
 #include "uuvtrack/io/key_path.h"
+#include "io/yaml_reading.h"
 
 namespace uuvtrack {
 
@@ -45,7 +46,7 @@ void inline_vehicle_file(YAML::Node& tree, const std::string& origin,
     load_vehicle_text(vehicle_text, path.string());  // its own messages, naming its file
   } catch (const InputError& e) {
     throw InputError(
-        fmt::format("{} (vehicle of {}:{})", e.what(), origin, vehicle.Mark().line + 1));
+        yaml_reading::each_line_with(e.what(), fmt::format(" (vehicle of {}:{})", origin, vehicle.Mark().line + 1)));
   }
   YAML::Node inlined = parse(vehicle_text, path.string());
   if (!inlined["name"]) inlined["name"] = path.stem().string();

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <tuple>
 
 #include "io/auv_vehicle_loader.h"
 #include "io/plant_yaml.h"
@@ -162,46 +163,77 @@ VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& o
   for (const auto* list : {&kAddedMass, &kLinearDamping, &kQuadraticDamping})
     allowed.insert(allowed.end(), list->begin(), list->end());
   allowed.insert(allowed.end(), kInertia.begin(), kInertia.end());
-  check_keys(w, root, allowed);
+  // Every independent check (unknown keys, each key's type and range) runs, and their errors
+  // are reported together at the end (ErrorList); a check that needs earlier values (the
+  // inertia tensor, M positive definite) runs only when those values were read.
+  ErrorList errors;
+  errors.check([&] { check_keys(w, root, allowed); });
 
   VehicleParameters p;
-  p.name = root["name"] ? text_value(w.child("name"), root["name"])
-                        : std::filesystem::path(origin).stem().string();
-  p.source = root["source"] ? text_value(w.child("source"), root["source"]) : "";
-  p.dofs = vehicle_dof_set(root, origin);
+  errors.check([&] {
+    p.name = root["name"] ? text_value(w.child("name"), root["name"])
+                          : std::filesystem::path(origin).stem().string();
+  });
+  errors.check([&] { p.source = root["source"] ? text_value(w.child("source"), root["source"]) : ""; });
+  if (!errors.check([&] { p.dofs = vehicle_dof_set(root, origin); })) errors.throw_if_any();
   const DofSet dofs = p.dofs;
   const std::string for_dofs = fmt::format("for the DOF set [{}]", dof_list(dofs));
 
   const auto required = [&](const std::string& k, const Check& ok, const std::string& expected) {
-    if (!root[k]) fail_missing(w, root, k, expected + " " + kSee);
-    return checked_number(w.child(k), root[k], ok, expected);
+    double v = 0;
+    errors.check([&] {
+      if (!root[k]) fail_missing(w, root, k, expected + " " + kSee);
+      v = checked_number(w.child(k), root[k], ok, expected);
+    });
+    return v;
   };
   const auto optional = [&](const std::string& k, const Check& ok, const std::string& expected) {
-    return root[k] ? checked_number(w.child(k), root[k], ok, expected) : 0.0;
+    double v = 0;
+    errors.check([&] { v = root[k] ? checked_number(w.child(k), root[k], ok, expected) : 0.0; });
+    return v;
   };
-  p.m = required("m", kPositive, "a positive mass in kg");
-  p.W = required("W", kNonNegative, "a weight >= 0 in N");
-  p.B = required("B", kNonNegative, "a buoyancy >= 0 in N");
+  // Whether the key was read without an error (so that checks between keys can use it).
+  const auto read = [&](double& out, const std::string& k, const Check& ok,
+                        const std::string& expected) {
+    const size_t before = errors.size();
+    out = required(k, ok, expected);
+    return errors.size() == before;
+  };
+  const bool m_read = read(p.m, "m", kPositive, "a positive mass in kg");
+  const bool W_read = read(p.W, "W", kNonNegative, "a weight >= 0 in N");
+  const bool B_read = read(p.B, "B", kNonNegative, "a buoyancy >= 0 in N");
   // A force within 5 % of the mass's number is a mass in kg written where newtons are due
   // (W = 11.5 for a 11.5 kg vehicle whose weight is 112.8 N).
-  for (const auto& [key, force] : {std::pair{"W", p.W}, std::pair{"B", p.B}})
-    if (std::abs(force - p.m) <= 0.05 * p.m)
-      fail(w.child(key), root[key],
-           fmt::format("a force in N, not a mass: {} = {:g} is within 5 % of m = {:g} kg; the "
-                       "weight m g is {:.4g} N (g = 9.81 m/s^2)",
-                       key, force, p.m, p.m * 9.81));
-  if (root["r_G"]) p.r_G = vec3(w.child("r_G"), root["r_G"]);
-  if (root["r_B"] && root["z_B"])
-    fail(w.child("z_B"), root["z_B"], "either r_B [x, y, z] or z_B (the older form), not both");
-  if (root["r_B"]) p.r_B = vec3(w.child("r_B"), root["r_B"]);
-  if (root["z_B"]) p.r_B = Vec3(0, 0, number(w.child("z_B"), root["z_B"]));
+  for (const auto& [key, force, force_read] :
+       {std::tuple{"W", p.W, W_read}, std::tuple{"B", p.B, B_read}})
+      if (m_read && force_read && std::abs(force - p.m) <= 0.05 * p.m)
+        errors.check([&] {
+          fail(w.child(key), root[key],
+               fmt::format("a force in N, not a mass: {} = {:g} is within 5 % of m = {:g} kg; the "
+                           "weight m g is {:.4g} N (g = 9.81 m/s^2)",
+                           key, force, p.m, p.m * 9.81));
+        });
+  errors.check([&] {
+    if (root["r_G"]) p.r_G = vec3(w.child("r_G"), root["r_G"]);
+  });
+  errors.check([&] {
+    if (root["r_B"] && root["z_B"])
+      fail(w.child("z_B"), root["z_B"], "either r_B [x, y, z] or z_B (the older form), not both");
+    if (root["r_B"]) p.r_B = vec3(w.child("r_B"), root["r_B"]);
+    if (root["z_B"]) p.r_B = Vec3(0, 0, number(w.child("z_B"), root["z_B"]));
+  });
 
   // Inertia about the origin: a matrix, or the moments (and optional products) of inertia.
+  const size_t before_inertia = errors.size();
   if (root["inertia"]) {
     for (const char* k : {"I_x", "I_y", "I_z", "I_xy", "I_xz", "I_yz"})
       if (root[k])
-        fail(w.child(k), root[k], "either the inertia matrix or I_x, I_y, I_z, not both");
-    p.I_o = matrix<3>(w.child("inertia"), root["inertia"], "kg m^2, about the body origin");
+        errors.check([&] {
+          fail(w.child(k), root[k], "either the inertia matrix or I_x, I_y, I_z, not both");
+        });
+    errors.check([&] {
+      p.I_o = matrix<3>(w.child("inertia"), root["inertia"], "kg m^2, about the body origin");
+    });
   } else {
     for (int i = 0; i < 3; ++i) {
       const std::string k = kInertia[static_cast<size_t>(i)];
@@ -217,7 +249,8 @@ VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& o
     p.I_o(0, 2) = p.I_o(2, 0) = -ixz;
     p.I_o(1, 2) = p.I_o(2, 1) = -iyz;
   }
-  check_inertia(w, root, p.I_o, static_cast<bool>(root["inertia"]));
+  if (errors.size() == before_inertia)
+    errors.check([&] { check_inertia(w, root, p.I_o, static_cast<bool>(root["inertia"])); });
 
   // Added mass and linear damping: a full matrix, or the diagonal derivatives.
   const Check non_positive = [](double v) { return v <= 0; };
@@ -227,14 +260,16 @@ VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& o
           const std::string& expected, const std::string& unit) {
         Mat6 out = Mat6::Zero();
         if (root[matrix_key]) {
-          for (const char* k : keys)
-            if (root[k])
-              fail(w.child(k), root[k],
-                   fmt::format("either the matrix {} or the derivatives {}, ..., not both",
-                               matrix_key, keys[0]));
-          out = matrix<6>(w.child(matrix_key), root[matrix_key], unit);
-          if (!out.isApprox(out.transpose(), 1e-9) && std::string(matrix_key) == "M_A")
-            fail(w.child(matrix_key), root[matrix_key], "a symmetric matrix");
+          errors.check([&] {
+            for (const char* k : keys)
+              if (root[k])
+                fail(w.child(k), root[k],
+                     fmt::format("either the matrix {} or the derivatives {}, ..., not both",
+                                 matrix_key, keys[0]));
+            out = matrix<6>(w.child(matrix_key), root[matrix_key], unit);
+            if (!out.isApprox(out.transpose(), 1e-9) && std::string(matrix_key) == "M_A")
+              fail(w.child(matrix_key), root[matrix_key], "a symmetric matrix");
+          });
           return out;
         }
         for (int i = 0; i < kMaxDofs; ++i) {
@@ -254,14 +289,16 @@ VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& o
                                           : optional(k, non_positive, derivative));
   }
 
-  if (root["tau_max"]) {
+  errors.check([&] {
+    if (!root["tau_max"]) return;
     Vec6 limits = dof_vector(w.child("tau_max"), root["tau_max"], dofs, kPositive,
                              "positive limits (N, N m)");
     for (int i = 0; i < kMaxDofs; ++i)
       if (!dofs.contains(i)) limits[i] = std::numeric_limits<double>::infinity();
     p.tau_max = limits;
-  }
-  p.thrusters = plant_yaml::thrusters(w.child("thrusters"), root["thrusters"]);
+  });
+  errors.check([&] { p.thrusters = plant_yaml::thrusters(w.child("thrusters"), root["thrusters"]); });
+  errors.throw_if_any();  // the checks below need every value
 
   // M must be symmetric positive definite and the damping dissipative, on the DOF set.
   const VehicleModel model(p);

@@ -110,18 +110,19 @@ std::string nearest_key(const std::string& key, const std::vector<std::string>& 
 /// allowed key when there is one.
 void check_keys(const Where& w, const YAML::Node& node, const std::vector<std::string>& allowed) {
   require_map(w, node);
+  ErrorList errors;  // every unknown key of the map, not the first only
   for (const auto& item : node) {
     const std::string key = item.first.IsScalar() ? item.first.Scalar() : shown(item.first);
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string list;
       for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
       const std::string near = item.first.IsScalar() ? nearest_key(key, allowed) : "";
-      throw InputError(fmt::format("{}: unknown key '{}': {}expected one of: {}",
-                                   location(w, item.first), w.child(key).key,
-                                   near.empty() ? "" : fmt::format("did you mean '{}'? ", near),
-                                   list));
+      errors.add(fmt::format("{}: unknown key '{}': {}expected one of: {}",
+                             location(w, item.first), w.child(key).key,
+                             near.empty() ? "" : fmt::format("did you mean '{}'? ", near), list));
     }
   }
+  errors.throw_if_any();
 }
 
 /// A finite number, written as a number or a constant expression such as "0.2*pi".
@@ -145,6 +146,87 @@ double number(const Where& w, const YAML::Node& node) {
   }
   if (!std::isfinite(value)) fail(w, node, "a finite number");
   return value;
+}
+
+bool ErrorList::check(const std::function<void()>& f) {
+  try {
+    f();
+    return true;
+  } catch (const InputError& e) {
+    add(e.what());
+    return false;
+  }
+}
+
+void ErrorList::add(const std::string& message) {
+  size_t start = 0;
+  while (start <= message.size()) {
+    size_t end = message.find('\n', start);
+    if (end == std::string::npos) end = message.size();
+    const std::string line = message.substr(start, end - start);
+    start = end + 1;
+    if (line.empty() || std::find(messages_.begin(), messages_.end(), line) != messages_.end())
+      continue;
+    if (line.starts_with("... and ") && line.ends_with(" more errors")) {  // a nested list's count
+      more_ += std::strtoul(line.c_str() + 8, nullptr, 10);
+      continue;
+    }
+    if (messages_.size() < kMaxErrors)
+      messages_.push_back(line);
+    else
+      ++more_;
+  }
+}
+
+namespace {
+
+/// The "file" and line of a message "file:line: ...", or (message, 0) without a line.
+std::pair<std::string, long> file_and_line(const std::string& message) {
+  for (size_t colon = message.find(':'); colon != std::string::npos;
+       colon = message.find(':', colon + 1)) {
+    size_t end = colon + 1;
+    while (end < message.size() && std::isdigit(static_cast<unsigned char>(message[end]))) ++end;
+    if (end > colon + 1 && end < message.size() && message[end] == ':')
+      return {message.substr(0, colon), std::strtol(message.c_str() + colon + 1, nullptr, 10)};
+  }
+  return {message, 0};
+}
+
+}  // namespace
+
+void ErrorList::throw_if_any() const {
+  if (messages_.empty()) return;
+  // In the order of the file's lines, each file where it first appears (checks run key by key,
+  // not line by line); messages without a line keep their place after their file's.
+  std::vector<std::string> ordered = messages_;
+  std::vector<std::string> files;
+  for (const std::string& m : ordered) {
+    const std::string file = file_and_line(m).first;
+    if (std::find(files.begin(), files.end(), file) == files.end()) files.push_back(file);
+  }
+  const auto rank = [&](const std::string& m) {
+    const auto [file, line] = file_and_line(m);
+    return std::pair{std::find(files.begin(), files.end(), file) - files.begin(), line};
+  };
+  std::stable_sort(ordered.begin(), ordered.end(),
+                   [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+  std::string text;
+  for (const std::string& m : ordered) text += (text.empty() ? "" : "\n") + m;
+  if (more_ > 0) text += fmt::format("\n... and {} more errors", more_);
+  throw InputError(text);
+}
+
+std::string each_line_with(const std::string& message, const std::string& suffix) {
+  std::string out;
+  size_t start = 0;
+  while (start <= message.size()) {
+    size_t end = message.find('\n', start);
+    if (end == std::string::npos) end = message.size();
+    const std::string line = message.substr(start, end - start);
+    out += (out.empty() ? "" : "\n") + line + (line.starts_with("... and ") ? "" : suffix);
+    start = end + 1;
+  }
+  return out;
 }
 
 const Check kAny = [](double) { return true; };

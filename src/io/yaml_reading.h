@@ -40,6 +40,35 @@ void check_keys(const Where& w, const YAML::Node& node, const std::vector<std::s
 /// A finite number, written as a number or a constant expression such as "0.2*pi".
 double number(const Where& w, const YAML::Node& node);
 
+/// The errors of one file, gathered so that one run reports them all (up to kMaxErrors), not
+/// the first one per run. A loader runs each independent check (a key's type and range, an
+/// unknown key) through `check`, keeps going, and calls throw_if_any at the end: one
+/// InputError whose message holds one "file:line: key ..." line per error.
+class ErrorList {
+ public:
+  /// The most errors one message lists; the rest are counted ("... and 3 more errors").
+  static constexpr size_t kMaxErrors = 20;
+
+  /// Runs `f`; an InputError it throws is kept (each line of its message an error) and false
+  /// returned. Other exceptions pass.
+  bool check(const std::function<void()>& f);
+  /// Keeps an error (each line of `message` one error; a repeated line is kept once).
+  void add(const std::string& message);
+  bool empty() const { return messages_.empty(); }
+  /// How many errors are kept (at most kMaxErrors).
+  size_t size() const { return messages_.size() + more_; }
+  /// Throws InputError with every error, one per line, when there is any.
+  void throw_if_any() const;
+
+ private:
+  std::vector<std::string> messages_;
+  size_t more_ = 0;  // errors beyond kMaxErrors
+};
+
+/// `message` with `suffix` appended to each of its lines (a message of an ErrorList holds one
+/// error per line): "(vehicle of scenario.yaml:3)" names where each error's file was used.
+std::string each_line_with(const std::string& message, const std::string& suffix);
+
 using Check = std::function<bool(double)>;
 extern const Check kAny;
 extern const Check kPositive;

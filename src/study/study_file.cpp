@@ -373,7 +373,7 @@ Scenario study_run_scenario(const Study& study, const StudyRun& run, YAML::Node 
     std::string values;  // what this run set, to find the value the scenario refuses
     for (size_t k = 0; k < study.vary.size(); ++k)
       values += fmt::format("{}{} = {}", k ? ", " : "", study.vary[k].key, run.values[k]);
-    throw InputError(fmt::format("{} (the run's values: {})", e.what(), values));
+    throw InputError(each_line_with(e.what(), fmt::format(" (the run's values: {})", values)));
   }
   std::vector<ControllerConfig> selected;  // (a name not in the scenario is an extra controller)
   for (const std::string& name : study.controllers)

@@ -1,13 +1,15 @@
-// Careless input a new user makes: a mass written where a force is due, and a mistyped key
-// (the message suggests the nearest one).
+// Careless input a new user makes: a mass written where a force is due, a mistyped key (the
+// message suggests the nearest one), and a file with several mistakes (all are reported).
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "uuvtrack/core/input_error.h"
 #include "uuvtrack/io/scenario_loader.h"
@@ -63,6 +65,80 @@ TEST(CarelessInput, AnUnknownKeySuggestsTheNearestKnownOne) {
   const std::string far = error_of(paper_vehicle() + "colour: yellow\n");
   EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
   EXPECT_NE(far.find("unknown key 'colour': expected one of:"), std::string::npos) << far;
+}
+
+/// The lines of a message.
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+/// The paper's vehicle with five independent mistakes, on lines 13, 31, 32, and two more.
+std::string five_mistakes() {
+  std::string text = with_line("W", "W: 185");      // a mass where a force is due
+  text = std::regex_replace(text, std::regex("\nB:[^\n]*"), "\nB: -4",
+                            std::regex_constants::format_first_only);  // a negative force
+  text = std::regex_replace(text, std::regex("\nI_z:[^\n]*"), "\nI_z: heavy",
+                            std::regex_constants::format_first_only);  // not a number
+  text = std::regex_replace(text, std::regex("\nX_u:[^\n]*"), "\nX_u: 70",
+                            std::regex_constants::format_first_only);  // the wrong sign
+  return text + "X_uuu: -3\n";                                        // a typo
+}
+
+TEST(CarelessInput, AFileWithFiveMistakesGetsFiveMessagesInOneLoad) {
+  const std::vector<std::string> lines = lines_of(error_of(five_mistakes()));
+  ASSERT_EQ(lines.size(), 5u) << error_of(five_mistakes());
+  const std::vector<std::string> keys{"key 'W'", "key 'B'", "key 'I_z'", "key 'X_u'",
+                                      "unknown key 'X_uuu'"};
+  for (const std::string& key : keys) {
+    const auto it = std::find_if(lines.begin(), lines.end(), [&](const std::string& l) {
+      return l.find(key) != std::string::npos;
+    });
+    ASSERT_NE(it, lines.end()) << key;
+    EXPECT_TRUE(std::regex_search(*it, std::regex("^v\\.yaml:[0-9]+: "))) << *it;
+  }
+  // In the file's order of lines.
+  long last = 0;
+  for (const std::string& l : lines) {
+    const long line = std::stol(l.substr(std::string("v.yaml:").size()));
+    EXPECT_GT(line, last) << l;
+    last = line;
+  }
+}
+
+TEST(CarelessInput, AtMostTwentyErrorsAreListedAndTheRestCounted) {
+  std::string text = paper_vehicle();
+  for (int i = 0; i < 25; ++i) text += "colour" + std::to_string(i) + ": red\n";
+  const std::vector<std::string> lines = lines_of(error_of(text));
+  ASSERT_EQ(lines.size(), 21u);
+  EXPECT_EQ(lines.back(), "... and 5 more errors");
+  EXPECT_NE(lines[0].find("unknown key 'colour0'"), std::string::npos) << lines[0];
+}
+
+TEST(CarelessInput, AScenarioReportsTheMistakesOfEverySection) {
+  const std::string scenario =
+      "vehicle: " + (std::filesystem::path(UUVTRACK_SOURCE_DIR) / "vehicles/paper-auv.yaml").string() +
+      "\n"
+      "simulation: {horizon: -1}\n"
+      "initial: {eta: [0, 0, 0, 0, 0], eta_d: [0, 0, 0, 0, 0]}\n"
+      "reference: {tau_d: [0, 0, 0, 0, 0]}\n"
+      "seed: -3\n"
+      "controllers:\n"
+      "  ntsmc: {ntsmc: {kappa: -1, kapa: 2}}\n"
+      "  bsmc: {bsmc: {c1: -1}}\n";
+  std::string message;
+  try {
+    load_scenario_text(scenario, "s.yaml", ".");
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  const std::vector<std::string> lines = lines_of(message);
+  ASSERT_EQ(lines.size(), 5u) << message;
+  for (const std::string key : {"simulation.horizon", "'seed'", "ntsmc.ntsmc.kappa'",
+                                "ntsmc.ntsmc.kapa'", "bsmc.bsmc.c1"})
+    EXPECT_NE(message.find(key), std::string::npos) << key << "\n" << message;
 }
 
 }  // namespace
