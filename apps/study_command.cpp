@@ -1,4 +1,5 @@
 #include "study_command.h"
+#include "console_messages.h"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -223,6 +224,7 @@ int command_study(const StudyCommands& c) {
   options.keep_logs = c.keep_logs;
   check_study_options(options);  // before the study loads: its first run's scenario is built
   const Study study = load_study_file(c.study_file, overrides);
+  cli::print_warnings(study.warnings);
   bool first_process = true;  // messages once, not once per MPI rank
 #ifdef UUVTRACK_MPI
   first_process = mpi.rank() == 0;

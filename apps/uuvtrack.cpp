@@ -179,6 +179,7 @@ int command_run(const fs::path& scenario_file, const fs::path& out,
                 const std::vector<std::string>& sets, int jobs,
                 const cli::FigureOptions& figures) {
   Scenario s = load_scenario_file_with(scenario_file, sets);
+  cli::print_warnings(s.warnings);
   const std::vector<ControllerConfig> controllers = selected_controllers(s, names);
   Staging staging(out);  // everything is written there, then swapped in as a whole
   cli::Progress progress;
@@ -237,7 +238,9 @@ int command_validate(const std::vector<fs::path>& files) {
     try {
       const std::string kind = detect_file_kind(file);
       if (kind == "vehicle") {
-        const VehicleParameters v = load_vehicle_file(file);
+        std::vector<std::string> warnings;
+        const VehicleParameters v = load_vehicle_file(file, &warnings);
+        cli::print_warnings(warnings);
         std::string dofs;
         for (int i : v.dofs) dofs += fmt::format("{}{}", dofs.empty() ? "" : ", ", kPoseNames[static_cast<size_t>(i)]);
         std::string actuators;  // a torpedo AUV's fins and propeller (docs/auv.md)
@@ -247,6 +250,7 @@ int command_validate(const std::vector<fs::path>& files) {
                    v.name, v.m, dofs, v.hull ? ", torpedo hull" : "", actuators);
       } else if (kind == "study") {
         const Study st = load_study_file(file);  // its scenario is loaded and checked too
+        cli::print_warnings(st.warnings);
         std::string names;
         for (const std::string& c : st.controllers) names += (names.empty() ? "" : ", ") + c;
         fmt::print("{}: ok (study file: scenario {}, {} runs ({} grid point(s) x {} draw(s)), "
@@ -255,6 +259,7 @@ int command_validate(const std::vector<fs::path>& files) {
                    st.runs, names);
       } else {
         const Scenario s = load_scenario_file(file);
+        cli::print_warnings(s.warnings);
         std::string names;
         for (const ControllerConfig& c : s.controllers)
           names += (names.empty() ? "" : ", ") + c.name;

@@ -450,6 +450,7 @@ std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>&
   root["created_utc"] = utc_now();
   root["scenario"] = scenario_json(scenario);
   root["dofs"] = dof_names_json(scenario.dofs());
+  if (!scenario.warnings.empty()) root["warnings"] = scenario.warnings;  // only when there are
   ordered_json controllers = ordered_json::object();
   for (const RunResult& r : results) {
     ordered_json c;

@@ -17,6 +17,7 @@
 #include "uuvtrack/io/trajectory_loader.h"
 #include "io/vehicle_loader.h"
 #include "io/simulation_checks.h"
+#include "io/thruster_reach.h"
 #include "uuvtrack/io/input_file.h"
 #include "uuvtrack/core/names.h"
 #include "uuvtrack/simulation/simulation.h"
@@ -243,7 +244,7 @@ struct ControllerContext {
 /// A vehicle given as a file path (relative to base_dir) or as a map; `file` says which.
 VehicleParameters vehicle_at(const Where& w, const YAML::Node& node,
                              const std::filesystem::path& base_dir, const FileReader& reader,
-                             std::string& file);
+                             std::string& file, std::vector<std::string>* warnings = nullptr);
 
 /// The controller's own model: `model: {vehicle: FILE or map, scale: {mass: 0.8, ...}}`.
 void controller_model(const Where& w, const YAML::Node& node, const ControllerContext& ctx,
@@ -364,6 +365,31 @@ std::vector<ControllerConfig> controllers(const Where& w, const YAML::Node& node
 }
 
 
+/// The trap of issue 21: controllers asked for DOFs that the vehicle's thrusters cannot reach
+/// (one stern thruster under an [x, y, z, psi] controller) would run with the allocation
+/// infeasible in every period. An InputError at `controllers` naming those DOFs and what would
+/// reach them. The controllers close the vehicle's DOF set (thruster_reach.h: the check).
+void check_thrusters_reach(const Where& w, const YAML::Node& root, const Scenario& s) {
+  const std::vector<int> unreachable = unreachable_dofs(s.vehicle.thrusters, s.vehicle.dofs);
+  if (unreachable.empty()) return;
+  const auto names = [](const std::vector<int>& dofs) {
+    std::string out;
+    for (int i : dofs) out += (out.empty() ? "" : ", ") + std::string(kPoseNames[static_cast<size_t>(i)]);
+    return out.empty() ? std::string("none") : out;
+  };
+  const std::vector<int> pushed = pushed_dofs(s.vehicle.thrusters, s.vehicle.dofs);
+  const YAML::Node at = root["controllers"] ? root["controllers"] : root;
+  throw InputError(fmt::format(
+      "{}: key 'controllers': the controllers close the DOFs [{}] (the vehicle's DOF set), but "
+      "the {} thruster(s) of vehicle '{}' ({}) cannot reach {}: their configuration matrix, on "
+      "those DOFs, does not produce a generalized force in {} alone (its thrusters act in: {}). "
+      "Expected thrusters whose forces or moments reach {} (a thruster with a direction or lever "
+      "arm in them), or a vehicle whose `dofs:` list leaves them out",
+      location(w.child("controllers"), at), dof_list(s.vehicle.dofs), s.vehicle.thrusters.size(),
+      s.vehicle.name, s.vehicle_file, names(unreachable),
+      unreachable.size() == 1 ? "that DOF" : "each of them", names(pushed), names(unreachable)));
+}
+
 YAML::Node parse_yaml(const std::string& text, const std::string& origin) {
   YAML::Node root = parse_yaml_node(text, origin);
   if (!root.IsMap())
@@ -386,19 +412,20 @@ std::string read_or_fail(const std::filesystem::path& path, const FileReader& re
 
 VehicleParameters vehicle_at(const Where& w, const YAML::Node& node,
                              const std::filesystem::path& base_dir, const FileReader& reader,
-                             std::string& file) {
+                             std::string& file, std::vector<std::string>* warnings) {
   if (node.IsScalar()) {
     const std::filesystem::path path = (base_dir / node.Scalar()).lexically_normal();
     file = path.string();
     try {
-      return vehicle_from_node(parse_yaml(read_or_fail(path, reader, "vehicle file"), file), file);
+      return vehicle_from_node(parse_yaml(read_or_fail(path, reader, "vehicle file"), file), file,
+                               warnings);
     } catch (const InputError& e) {
       throw InputError(each_line_with(e.what(), fmt::format(" (vehicle of {})", location(w, node))));
     }
   }
   if (node.IsMap()) {
     file = w.file;
-    return vehicle_from_node(node, w.file);
+    return vehicle_from_node(node, w.file, warnings);
   }
   fail(w, node, "a vehicle file path, or a map of its parameters");
 }
@@ -436,12 +463,15 @@ std::optional<std::string> read_text_file(const std::filesystem::path& path) {
   return read_regular_file(path, "file");
 }
 
-VehicleParameters load_vehicle_text(const std::string& text, const std::string& origin) {
-  return vehicle_from_node(parse_yaml(text, origin), origin);
+VehicleParameters load_vehicle_text(const std::string& text, const std::string& origin,
+                                    std::vector<std::string>* warnings) {
+  return vehicle_from_node(parse_yaml(text, origin), origin, warnings);
 }
 
-VehicleParameters load_vehicle_file(const std::filesystem::path& path) {
-  return load_vehicle_text(read_or_fail(path, read_text_file, "vehicle file"), path.string());
+VehicleParameters load_vehicle_file(const std::filesystem::path& path,
+                                    std::vector<std::string>* warnings) {
+  return load_vehicle_text(read_or_fail(path, read_text_file, "vehicle file"), path.string(),
+                           warnings);
 }
 
 namespace {
@@ -474,7 +504,8 @@ Scenario scenario_from_root(const YAML::Node& root, const std::string& text,
   const bool vehicle_read = errors.check([&] {
     if (!vehicle)
       fail_missing(w, root, "vehicle", "a vehicle file path, or a map of its parameters");
-    s.vehicle = vehicle_at(w.child("vehicle"), vehicle, base_dir, reader, s.vehicle_file);
+    s.vehicle =
+        vehicle_at(w.child("vehicle"), vehicle, base_dir, reader, s.vehicle_file, &s.warnings);
     // A torpedo AUV's plant (fins' and propeller's states, auv_plant.h) has no closed loop yet:
     // its rigid body alone would run "ok" with tau applied directly (docs/auv.md).
     if (s.vehicle.hull)
@@ -512,7 +543,7 @@ Scenario scenario_from_root(const YAML::Node& root, const std::string& text,
   errors.check([&] {
     if (!reference || !reference.IsMap() || !reference["vehicle"]) return;
     s.reference.model = vehicle_at(wr.child("vehicle"), reference["vehicle"], base_dir, reader,
-                                   s.reference.model_file);
+                                   s.reference.model_file, &s.warnings);
     if (!(s.reference.model.dofs == dofs))
       fail(wr.child("vehicle"), reference["vehicle"],
            fmt::format("a vehicle with the plant's DOF set [{}]", dof_list(dofs)));
@@ -552,6 +583,7 @@ Scenario scenario_from_root(const YAML::Node& root, const std::string& text,
   });
   const ControllerContext ctx{&s.vehicle, base_dir, &reader};
   errors.check([&] { s.controllers = controllers(w.child("controllers"), root["controllers"], ctx); });
+  errors.check([&] { check_thrusters_reach(w, root, s); });
   errors.throw_if_any();  // the checks below look across the sections
 
   // A delay longer than the run delivers nothing in it, and would hold its samples for nothing.

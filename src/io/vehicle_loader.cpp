@@ -32,6 +32,9 @@ const std::array<const char*, 3> kInertia{"I_x", "I_y", "I_z"};
 
 const std::string kSee = "(see README, Vehicle files)";
 
+/// Standard gravity for the checks of W against m g, m/s^2.
+constexpr double kGravity = 9.81;
+
 /// A square matrix of n x n numbers, row by row.
 template <int N>
 Eigen::Matrix<double, N, N> matrix(const Where& w, const YAML::Node& node,
@@ -154,12 +157,14 @@ DofSet vehicle_dof_set(const YAML::Node& root, const std::string& origin) {
                       : (mentions_roll(root) ? DofSet::all() : DofSet::paper());
 }
 
-VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& origin) {
+VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& origin,
+                                    std::vector<std::string>* warnings) {
   if (is_auv_vehicle(root)) return auv_vehicle_from_node(root, origin);  // docs/auv.md
   const Where w{origin, ""};
   std::vector<std::string> allowed{"name", "source", "dofs", "m",       "W",        "B",
                                    "r_G",  "r_B",    "z_B",  "inertia", "I_xy",     "I_xz",
-                                   "I_yz", "M_A",    "D_L",  "tau_max", "thrusters"};
+                                   "I_yz", "M_A",    "D_L",  "tau_max", "thrusters",
+                                   "W_differs_from_mg"};
   for (const auto* list : {&kAddedMass, &kLinearDamping, &kQuadraticDamping})
     allowed.insert(allowed.end(), list->begin(), list->end());
   allowed.insert(allowed.end(), kInertia.begin(), kInertia.end());
@@ -213,6 +218,26 @@ VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& o
                            "weight m g is {:.4g} N (g = 9.81 m/s^2)",
                            key, force, p.m, p.m * 9.81));
         });
+  // W is m g; a W far from it (a typo, another vehicle's weight, a g of 1) changes the
+  // restoring forces silently, so it is a warning unless the file says why.
+  std::string weight_reason;
+  errors.check([&] {
+    if (!root["W_differs_from_mg"]) return;
+    weight_reason = text_value(w.child("W_differs_from_mg"), root["W_differs_from_mg"]);
+    if (weight_reason.find_first_not_of(" \t") == std::string::npos)
+      fail(w.child("W_differs_from_mg"), root["W_differs_from_mg"],
+           "a text saying why W is not m g (e.g. \"m includes the entrained water\")");
+  });
+  if (m_read && W_read && warnings && weight_reason.empty()) {
+    const double mg = p.m * kGravity;
+    const double ratio = p.W / mg;
+    if (std::abs(ratio - 1) > kWeightTolerance)
+      warnings->push_back(fmt::format(
+          "{}: key 'W': W = {:g} N is {:.3g} times m g = {:.4g} N (m = {:g} kg, g = {} m/s^2), "
+          "more than {:g} % away: check W, or state the reason with W_differs_from_mg: \"...\"",
+          location(w.child("W"), root["W"]), p.W, ratio, mg, p.m, kGravity,
+          100 * kWeightTolerance));
+  }
   errors.check([&] {
     if (root["r_G"]) p.r_G = vec3(w.child("r_G"), root["r_G"]);
   });

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <vector>
 
 #include "uuvtrack/model/vehicle_model.h"
 #include "io/yaml_reading.h"
@@ -13,7 +14,13 @@ namespace uuvtrack {
 
 /// The vehicle described by `root` (a map), from `origin`. Checks every key, that M is
 /// symmetric positive definite and that the damping is dissipative on the DOF set.
-VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& origin);
+/// Warnings (not errors) are appended to `warnings` when given: W far from m g without a
+/// stated reason (`W_differs_from_mg:`).
+VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& origin,
+                                    std::vector<std::string>* warnings = nullptr);
+
+/// The largest relative distance of W from m g that passes without a warning (5 %).
+inline constexpr double kWeightTolerance = 0.05;
 
 /// The DOF set of the vehicle described by `root` (a map): its `dofs:` list, else all six when
 /// it mentions roll, else the paper's five. An InputError for a bad `dofs:` list.

@@ -222,6 +222,7 @@ Study load_study_text(const std::string& text, const std::string& origin,
   const Scenario base = load_scenario_text(*scenario_text, s.scenario_file.string(),
                                            s.scenario_file.parent_path(), reader);
   s.dofs = base.dofs();
+  s.warnings = base.warnings;
   s.base_tree = self_contained_scenario_tree(*scenario_text, s.scenario_file.string(),
                                              s.scenario_file.parent_path(), reader);
   if (!s.assignments.empty()) {

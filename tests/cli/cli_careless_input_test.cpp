@@ -71,4 +71,54 @@ TEST(CliCarelessInput, AStudyWhoseRunsAllFailSaysSoOnce) {
   EXPECT_THAT(r.err, HasSubstr("kappa"));
 }
 
+TEST(CliCarelessInput, AWeightFarFromMgIsAWarningOnStderrAndInMetricsJson) {
+  TempDir dir;
+  const fs::path vehicle = dir / "light.yaml";
+  write_text(vehicle, replaced(read_text(kVehicle), "\nW: 1813", "\nW: 1500"));
+  const fs::path scenario = dir / "s.yaml";
+  write_text(scenario, replaced(replaced(condition1_text(), "vehicle: " + kVehicle.string(),
+                                         "vehicle: " + vehicle.string()),
+                                "horizon: 60", "horizon: 0.2"));
+  const CliResult r = run_cli({"run", scenario.string(), "--out", (dir / "out").string(),
+                               "--no-plots", "--controller", "bsmc"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("warning: " + vehicle.string() + ":"));
+  EXPECT_THAT(r.err, HasSubstr("key 'W'"));
+  const std::string metrics = read_text(dir / "out" / "metrics.json");
+  EXPECT_THAT(metrics, HasSubstr("\"warnings\": ["));
+  EXPECT_THAT(metrics, HasSubstr("W_differs_from_mg"));
+  // With the reason stated: no warning, and metrics.json has no `warnings` key.
+  write_text(vehicle, replaced(read_text(kVehicle), "\nW: 1813",
+                               "\nW: 1500\nW_differs_from_mg: \"a test\""));
+  const CliResult quiet = run_cli({"run", scenario.string(), "--out", (dir / "out").string(),
+                                   "--no-plots", "--controller", "bsmc"});
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("warning"), std::string::npos) << quiet.err;
+  EXPECT_EQ(read_text(dir / "out" / "metrics.json").find("warnings"), std::string::npos);
+}
+
+TEST(CliCarelessInput, AControllerTheThrustersCannotServeExitsTwoNamingTheDofs) {
+  TempDir dir;
+  const fs::path vehicle = dir / "one-thruster.yaml";
+  write_text(vehicle,
+             "name: one-thruster\ndofs: [x, y, z, psi]\nm: 30\nW: 294.3\nB: 294.3\nI_z: 3.5\n"
+             "X_udot: -1\nY_vdot: -35\nZ_wdot: -35\nN_rdot: -4\nX_u: -2\nY_v: -20\nZ_w: -20\n"
+             "N_r: -3\nX_uu: -3\nY_vv: -130\nZ_ww: -130\nN_rr: -10\nthrusters:\n"
+             "  - {name: stern, r: [-0.8, 0, 0], direction: [1, 0, 0], f_min: -50, f_max: 50}\n");
+  const fs::path scenario = dir / "s.yaml";
+  write_text(scenario, "vehicle: " + vehicle.string() +
+                           "\nsimulation: {horizon: 1}\n"
+                           "initial: {eta: [0, 0, 0, 0], eta_d: [0, 0, 0, 0]}\n"
+                           "reference: {tau_d: [1, 0, 0, 0]}\ncontrollers: {ntsmc: {}}\n");
+  for (const std::string command : {"validate", "run"}) {
+    std::vector<std::string> args{command, scenario.string()};
+    if (command == "run") args.insert(args.end(), {"--out", (dir / "out").string()});
+    const CliResult r = run_cli(args);
+    EXPECT_EQ(r.exit_code, kBadInput) << command << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr("cannot reach y, z, psi")) << command;
+    EXPECT_THAT(r.err, HasSubstr("act in: x")) << command;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 }  // namespace

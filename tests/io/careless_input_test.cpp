@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "uuvtrack/core/input_error.h"
+#include "support/cli_helpers.h"
 #include "uuvtrack/io/scenario_loader.h"
 
 namespace uuvtrack {
@@ -139,6 +140,87 @@ TEST(CarelessInput, AScenarioReportsTheMistakesOfEverySection) {
   for (const std::string key : {"simulation.horizon", "'seed'", "ntsmc.ntsmc.kappa'",
                                 "ntsmc.ntsmc.kapa'", "bsmc.bsmc.c1"})
     EXPECT_NE(message.find(key), std::string::npos) << key << "\n" << message;
+}
+
+TEST(CarelessInput, AWeightFarFromMgWarnsUnlessTheFileSaysWhy) {
+  std::vector<std::string> warnings;
+  load_vehicle_text(paper_vehicle(), "v.yaml", &warnings);  // W = 1813 N, m g = 1815 N
+  EXPECT_TRUE(warnings.empty());
+  load_vehicle_text(with_line("W", "W: 1500"), "v.yaml", &warnings);  // 0.83 m g
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_TRUE(std::regex_search(warnings[0], std::regex("^v\\.yaml:[0-9]+: key 'W': ")))
+      << warnings[0];
+  EXPECT_NE(warnings[0].find("W_differs_from_mg"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("1815"), std::string::npos) << warnings[0];
+  warnings.clear();
+  load_vehicle_text(with_line("W", "W: 1500\nW_differs_from_mg: \"a test of the reason\""),
+                    "v.yaml", &warnings);
+  EXPECT_TRUE(warnings.empty()) << warnings[0];
+  // An empty reason is no reason.
+  EXPECT_NE(error_of(with_line("W", "W: 1500\nW_differs_from_mg: \" \"")).find("W_differs_from_mg"),
+            std::string::npos);
+}
+
+TEST(CarelessInput, AScenarioCarriesItsVehiclesWarnings) {
+  cli_test::TempDir dir;
+  const std::string vehicle = (dir / "v.yaml").string();
+  cli_test::write_text(vehicle, with_line("W", "W: 2500"));
+  const Scenario s = load_scenario_text(
+      "vehicle: " + vehicle + "\ninitial: {eta: [0, 0, 0, 0, 0], eta_d: [0, 0, 0, 0, 0]}\n"
+      "reference: {tau_d: [0, 0, 0, 0, 0]}\ncontrollers: {ntsmc: {}}\n",
+      "s.yaml", ".");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("key 'W'"), std::string::npos) << s.warnings[0];
+}
+
+/// A small REMUS-like vehicle, 4-DOF [x, y, z, psi], with `thrusters` (YAML list items).
+std::string four_dof_vehicle(const std::string& thrusters) {
+  return "name: one-thruster\ndofs: [x, y, z, psi]\nm: 30\nW: 294.3\nB: 294.3\nI_z: 3.5\n"
+         "X_udot: -1\nY_vdot: -35\nZ_wdot: -35\nN_rdot: -4\n"
+         "X_u: -2\nY_v: -20\nZ_w: -20\nN_r: -3\nX_uu: -3\nY_vv: -130\nZ_ww: -130\nN_rr: -10\n"
+         "thrusters:\n" + thrusters;
+}
+
+std::string reach_error(const std::string& vehicle_text) {
+  cli_test::TempDir dir;
+  const std::string vehicle = (dir / "v.yaml").string();
+  cli_test::write_text(vehicle, vehicle_text);
+  try {
+    load_scenario_text("vehicle: " + vehicle +
+                           "\ninitial: {eta: [0, 0, 0, 0], eta_d: [0, 0, 0, 0]}\n"
+                           "reference: {tau_d: [0, 0, 0, 0]}\ncontrollers: {ntsmc: {}}\n",
+                       "s.yaml", ".");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CarelessInput, ControllerDofsTheThrustersCannotReachAreRefused) {
+  // One stern thruster along x: y, z and psi are out of reach.
+  const std::string stern = reach_error(four_dof_vehicle(
+      "  - {name: stern, r: [-0.8, 0, 0], direction: [1, 0, 0], f_min: -50, f_max: 50}\n"));
+  EXPECT_NE(stern.find("s.yaml:4: key 'controllers'"), std::string::npos) << stern;
+  EXPECT_NE(stern.find("cannot reach y, z, psi"), std::string::npos) << stern;
+  EXPECT_NE(stern.find("act in: x"), std::string::npos) << stern;
+  // Two thrusters reach x and psi (a differential pair) but not y or z.
+  const std::string pair = reach_error(four_dof_vehicle(
+      "  - {name: port, r: [-0.8, -0.2, 0], direction: [1, 0, 0], f_min: -50, f_max: 50}\n"
+      "  - {name: starboard, r: [-0.8, 0.2, 0], direction: [1, 0, 0], f_min: -50, f_max: 50}\n"));
+  EXPECT_NE(pair.find("cannot reach y, z:"), std::string::npos) << pair;
+  // A lateral thruster off the centre gives y and psi together only (rank 1 in {y, psi}): both
+  // are named, and z; x is reached by the stern thruster.
+  const std::string coupled = reach_error(four_dof_vehicle(
+      "  - {name: stern, r: [-0.8, 0, 0], direction: [1, 0, 0], f_min: -50, f_max: 50}\n"
+      "  - {name: bow, r: [0.5, 0, 0], direction: [0, 1, 0], f_min: -50, f_max: 50}\n"));
+  EXPECT_NE(coupled.find("cannot reach y, z, psi"), std::string::npos) << coupled;
+  // A full layout reaches all four: it loads.
+  EXPECT_EQ(reach_error(four_dof_vehicle(
+                "  - {name: port, r: [-0.8, -0.2, 0], direction: [1, 0, 0], f_min: -50, f_max: 50}\n"
+                "  - {name: starboard, r: [-0.8, 0.2, 0], direction: [1, 0, 0], f_min: -50, f_max: 50}\n"
+                "  - {name: lateral, r: [0, 0, 0], direction: [0, 1, 0], f_min: -50, f_max: 50}\n"
+                "  - {name: vertical, r: [0, 0, 0], direction: [0, 0, 1], f_min: -50, f_max: 50}\n")),
+            "");
 }
 
 }  // namespace

@@ -61,8 +61,12 @@ struct ControllerGainSection {
 /// phi}. Empty for an unknown type.
 std::vector<ControllerGainSection> controller_gain_sections(const std::string& type);
 
-VehicleParameters load_vehicle_file(const std::filesystem::path& path);
-VehicleParameters load_vehicle_text(const std::string& text, const std::string& origin);
+/// A vehicle file; its warnings (W far from m g without `W_differs_from_mg:`) are appended to
+/// `warnings` when given.
+VehicleParameters load_vehicle_file(const std::filesystem::path& path,
+                                    std::vector<std::string>* warnings = nullptr);
+VehicleParameters load_vehicle_text(const std::string& text, const std::string& origin,
+                                    std::vector<std::string>* warnings = nullptr);
 
 /// What a YAML file holds, judged by its top-level keys: "vehicle", "scenario" or "study"
 /// (a study file names its scenario under `scenario:`).

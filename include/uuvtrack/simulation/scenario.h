@@ -76,6 +76,9 @@ struct Scenario {
   std::optional<EstimatorSpec> estimator;  ///< set: the controller sees the ESKF's estimate
   std::vector<ControllerConfig> controllers;
   std::string source_text;  ///< the file's text as loaded (copied into output folders)
+  /// What loading found suspicious but not wrong, one "file:line: key 'W': ..." each (W far
+  /// from m g without a stated reason): printed as "warning: ...", listed in metrics.json.
+  std::vector<std::string> warnings;
 
   DofSet dofs() const { return vehicle.dofs; }
 

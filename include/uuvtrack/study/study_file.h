@@ -73,6 +73,9 @@ struct Study {
   std::filesystem::path scenario_file;  ///< the scenario it names, resolved
   YAML::Node base_tree;  ///< the scenario, self-contained, with the study's --set applied
   DofSet dofs = DofSet::paper();  ///< the scenario vehicle's DOF set (the metrics' columns)
+  /// The base scenario's load warnings (Scenario::warnings), shown once for the study; a
+  /// run's own (its vary: moving m away from W) are not repeated per run (docs/studies.md).
+  std::vector<std::string> warnings;
   std::vector<std::string> controllers;  ///< the controllers to run, in order
   long runs = 1;                         ///< draws per grid point
   std::uint64_t seed = 1;
