@@ -6,6 +6,7 @@
 // runs in progress are written, the folder can be resumed) and raises KeyboardInterrupt; tuning
 // checks for signals between simulations.
 
+#include <fmt/format.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
@@ -14,6 +15,7 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <filesystem>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -26,12 +28,15 @@
 #include "scenario_objects.h"
 #include "uuvtrack/core/input_error.h"
 #include "uuvtrack/core/names.h"
+#include "uuvtrack/io/key_path.h"
+#include "uuvtrack/io/scenario_tree.h"
 #include "uuvtrack/study/study_file.h"
 #include "uuvtrack/study/study_output.h"
 #include "uuvtrack/study/study_runner.h"
 #include "uuvtrack/study/tuner.h"
 
 namespace py = pybind11;
+namespace fs = std::filesystem;
 using namespace pybind11::literals;
 
 namespace uuvtrack::python {
@@ -40,9 +45,42 @@ namespace {
 
 /// tune(): one controller of the scenario tuned as `uuvtrack tune` tunes it; the result as a
 /// dict (see uuvtrack.tune).
+py::dict tune_scenario_checked(const PyScenario& s, const std::string& name,
+                               const std::string& objective,
+                               std::optional<std::vector<double>> weights, double effort,
+                               double chattering, int budget, unsigned seed, bool per_dof);
+
+/// tune(): with `horizon`, on the scenario with that horizon (see tune_scenario_checked).
 py::dict tune_scenario(const PyScenario& s, const std::string& name, const std::string& objective,
                        std::optional<std::vector<double>> weights, double effort, double chattering,
-                       int budget, unsigned seed, bool per_dof) {
+                       int budget, unsigned seed, bool per_dof, std::optional<double> horizon) {
+  // As the CLI's --horizon: the scenario again with `simulation.horizon` set, so that its own
+  // checks of a horizon (steps, log size) apply. Its vehicle is inlined in the tree already.
+  std::optional<PyScenario> with_horizon;
+  if (horizon) {
+    const Scenario& base = *s.scenario;
+    const std::string value = fmt::format("{:.17g}", *horizon);
+    const std::string origin = fmt::format("{} (with horizon={})", base.file, value);
+    const fs::path file = base.file;
+    std::error_code ec;
+    const fs::path base_dir =
+        fs::is_regular_file(file, ec) ? file.parent_path() : fs::current_path();
+    YAML::Node tree = self_contained_scenario_tree(base.source_text, base.file, base_dir);
+    try {
+      apply_assignments(tree, {"simulation.horizon=" + value}, "tune(horizon)");
+      with_horizon.emplace(scenario_from_tree(tree, origin));
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("tune(horizon={}): {}", value, e.what()));
+    }
+  }
+  return tune_scenario_checked(with_horizon ? *with_horizon : s, name, objective, weights, effort,
+                               chattering, budget, seed, per_dof);
+}
+
+py::dict tune_scenario_checked(const PyScenario& s, const std::string& name,
+                               const std::string& objective,
+                               std::optional<std::vector<double>> weights, double effort,
+                               double chattering, int budget, unsigned seed, bool per_dof) {
   TuneOptions options;
   options.objective.metric = parse_metric(objective);
   const DofSet dofs = s.scenario->dofs();
@@ -206,7 +244,7 @@ void bind_study(py::module_& m) {
       "progress: None or a callable progress(done, total, elapsed_s), called on this thread.");
   m.def("tune", &tune_scenario, "scenario"_a, "controller"_a, "objective"_a = "ITAE",
         "weights"_a = py::none(), "effort"_a = 0.0, "chattering"_a = 0.0, "budget"_a = 100,
-        "seed"_a = 1, "per_dof"_a = false,
+        "seed"_a = 1, "per_dof"_a = false, "horizon"_a = py::none(),
         "Tunes one controller's gains as `uuvtrack tune` does (NLopt GN_ISRES then LN_BOBYQA); "
         "returns a dict (see uuvtrack.tune). The GIL is released while it runs; Ctrl-C stops it "
         "between simulations.");

@@ -55,3 +55,17 @@ def test_tune_refuses_bad_arguments(short_condition1):
         uuvtrack.tune(short_condition1, "bsmc", budget=1)
     with pytest.raises(ValueError, match="ITAEX|objective|metric"):
         uuvtrack.tune(short_condition1, "bsmc", objective="ITAEX", budget=4)
+
+
+def test_tune_horizon_replaces_the_scenarios_as_the_clis_option_does(short_condition1, tuned_bsmc):
+    # horizon=1.5 on the 3 s scenario tunes exactly as the scenario written with 1.5 s does.
+    shorter = uuvtrack.tune(short_condition1, "bsmc", objective="ITAE", budget=4, seed=3,
+                            horizon=1.5)
+    written = uuvtrack.tune(uuvtrack.load_scenario(bindings_support.paper_dict(1, horizon=1.5)),
+                            "bsmc", objective="ITAE", budget=4, seed=3)
+    assert [h["objective"] for h in shorter.history] == [h["objective"] for h in written.history]
+    assert shorter.start_objective < tuned_bsmc.start_objective  # ITAE over half the time
+    assert short_condition1.horizon_s == 3.0  # the scenario itself is unchanged
+    for bad in (0, -1.0, float("nan"), "5", True):
+        with pytest.raises(ValueError, match=r"tune\(horizon="):
+            uuvtrack.tune(short_condition1, "bsmc", budget=4, horizon=bad)

@@ -94,9 +94,12 @@ def study_arguments(runs, seed, jobs, controllers, sets, bootstrap, resume, keep
     return checked
 
 
-def tune_arguments(objective, weights, effort, chattering, budget, seed, per_dof):
+def tune_arguments(objective, weights, effort, chattering, budget, seed, per_dof, horizon=None):
     """The checked arguments of tune() (weights as a list of floats or None)."""
     f = "tune"
+    if horizon is not None and (isinstance(horizon, bool) or not isinstance(horizon, numbers.Real)
+                                or not math.isfinite(horizon) or horizon <= 0):
+        _fail(f, "horizon", horizon, "None or a positive time in s")
     if not isinstance(objective, str):
         _fail(f, "objective", objective, "'IAE', 'ITAE' or 'ISE'")
     if weights is not None:
@@ -112,4 +115,5 @@ def tune_arguments(objective, weights, effort, chattering, budget, seed, per_dof
                         f"a number of simulations from 2 to {LIMITS['tune_budget_max']}"),
         "seed": whole(f, "seed", seed, 0, 2**32 - 1),
         "per_dof": flag(f, "per_dof", per_dof),
+        "horizon": None if horizon is None else float(horizon),
     }

@@ -45,7 +45,7 @@ class Tuned:
 
 
 def tune(scenario, controller, objective="ITAE", weights=None, effort=0.0, chattering=0.0,
-         budget=100, seed=1, per_dof=False):
+         budget=100, seed=1, per_dof=False, horizon=None):
     """Tunes the gains of the scenario's controller named ``controller`` for a tracking
     objective, as ``uuvtrack tune`` does, and returns a Tuned.
 
@@ -54,6 +54,9 @@ def tune(scenario, controller, objective="ITAE", weights=None, effort=0.0, chatt
     ``chattering`` times the total variation of tau. budget: simulations in all (the
     scenario's own gains are the first). Deterministic by ``seed``. A run that diverges is a
     penalised evaluation, not an error. Integer gains (NTSMC's p and q) are fixed.
+    horizon: None (the scenario's) or a time in s that replaces the scenario's horizon for the
+    tuning, as the CLI's ``--horizon`` does (``--set simulation.horizon=...``: the scenario's
+    own checks of a horizon apply, and the result's runs have it too).
 
     The GIL is released while it runs; Ctrl-C stops it between simulations
     (KeyboardInterrupt). Every argument is checked as its CLI flag is (budget 2 to 10^6,
@@ -64,7 +67,7 @@ def tune(scenario, controller, objective="ITAE", weights=None, effort=0.0, chatt
         raise _ext.InputError(f"tune(controller={controller!r}): expected the name of one of the "
                               "scenario's controllers (a str)")
     checked = arguments.tune_arguments(objective, weights, effort, chattering, budget, seed,
-                                       per_dof)
+                                       per_dof, horizon)
     s = load_scenario(scenario)
     result = _ext.tune(s, controller, **checked)
     return Tuned(result)
