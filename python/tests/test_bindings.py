@@ -245,7 +245,12 @@ def test_dict_with_a_typo_is_rejected_like_the_file(tmp_path):
         uuvtrack.run(bad)
     message = str(from_dict.value)
     assert message.startswith("<dict>:") and "unknown key 'simulaton'" in message
-    assert message.split("unknown key", 1)[1] == str(from_file.value).split("unknown key", 1)[1]
+    # The same line for the typo. (The copy in tmp_path also names a vehicle path that does not
+    # resolve there: a second mistake, reported on a line of its own.)
+    def typo_line(text):
+        return next(line for line in text.splitlines() if "unknown key" in line)
+    assert typo_line(message).split("unknown key", 1)[1] == \
+        typo_line(str(from_file.value)).split("unknown key", 1)[1]
 
 
 def test_dict_typo_in_a_nested_key_and_in_the_vehicle():
