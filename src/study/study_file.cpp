@@ -222,6 +222,7 @@ Study load_study_text(const std::string& text, const std::string& origin,
   const Scenario base = load_scenario_text(*scenario_text, s.scenario_file.string(),
                                            s.scenario_file.parent_path(), reader);
   s.dofs = base.dofs();
+  s.warnings = base.warnings;
   s.base_tree = self_contained_scenario_tree(*scenario_text, s.scenario_file.string(),
                                              s.scenario_file.parent_path(), reader);
   if (!s.assignments.empty()) {
@@ -373,7 +374,7 @@ Scenario study_run_scenario(const Study& study, const StudyRun& run, YAML::Node 
     std::string values;  // what this run set, to find the value the scenario refuses
     for (size_t k = 0; k < study.vary.size(); ++k)
       values += fmt::format("{}{} = {}", k ? ", " : "", study.vary[k].key, run.values[k]);
-    throw InputError(fmt::format("{} (the run's values: {})", e.what(), values));
+    throw InputError(each_line_with(e.what(), fmt::format(" (the run's values: {})", values)));
   }
   std::vector<ControllerConfig> selected;  // (a name not in the scenario is an extra controller)
   for (const std::string& name : study.controllers)
