@@ -193,32 +193,35 @@ void NavigationSensors::sample_usbl(double t, const NavigationTruth& truth) {
   usbl_clock_.push(m);
 }
 
+AidingMeasurement NavigationSensors::sample_scalar(double t, double true_value,
+                                                  AidingMeasurement::Kind kind, double noise,
+                                                  double delay_s, std::mt19937_64& rng,
+                                                  RandomWalkBias& bias, double& last_t) {
+  const double dt = t - last_t;
+  last_t = t;
+  const double n = normal_(rng);
+  bias.step(dt, rng, normal_);
+  AidingMeasurement m;
+  m.kind = kind;
+  m.t_valid = t;
+  m.t_arrival = t + delay_s;
+  m.value.x() = true_value + bias.value().x() + noise * n;
+  return m;
+}
+
 void NavigationSensors::sample_aiding(double t, const NavigationTruth& truth,
                                       std::vector<AidingMeasurement>& out) {
   out.clear();
   if (p_.dvl.enabled && dvl_clock_.due(t)) sample_dvl(t, truth);
-  if (p_.depth.enabled && depth_clock_.due(t)) {
-    const double dt = t - last_depth_t_;
-    last_depth_t_ = t;
-    const double n = normal_(depth_rng_);
-    depth_bias_.step(dt, depth_rng_, normal_);
-    AidingMeasurement m;
-    m.kind = AidingMeasurement::Kind::Depth;
-    m.t_valid = t;
-    m.t_arrival = t + p_.depth.delay_s;
-    m.value.x() = truth.eta[kZ] + depth_bias_.value().x() + p_.depth.noise * n;
-    depth_clock_.push(m);
-  }
+  if (p_.depth.enabled && depth_clock_.due(t))
+    depth_clock_.push(sample_scalar(t, truth.eta[kZ], AidingMeasurement::Kind::Depth,
+                                    p_.depth.noise, p_.depth.delay_s, depth_rng_, depth_bias_,
+                                    last_depth_t_));
   if (p_.compass.enabled && compass_clock_.due(t)) {
-    const double dt = t - last_compass_t_;
-    last_compass_t_ = t;
-    const double n = normal_(compass_rng_);
-    compass_bias_.step(dt, compass_rng_, normal_);
-    AidingMeasurement m;
-    m.kind = AidingMeasurement::Kind::Compass;
-    m.t_valid = t;
-    m.t_arrival = t + p_.compass.delay_s;
-    m.value.x() = wrap_to_pi(truth.eta[kPsi] + compass_bias_.value().x() + p_.compass.noise * n);
+    AidingMeasurement m = sample_scalar(t, truth.eta[kPsi], AidingMeasurement::Kind::Compass,
+                                        p_.compass.noise, p_.compass.delay_s, compass_rng_,
+                                        compass_bias_, last_compass_t_);
+    m.value.x() = wrap_to_pi(m.value.x());
     compass_clock_.push(m);
   }
   if (p_.usbl.enabled && usbl_clock_.due(t)) sample_usbl(t, truth);

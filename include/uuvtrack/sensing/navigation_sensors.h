@@ -174,6 +174,11 @@ class NavigationSensors {
  private:
   void sample_dvl(double t, const NavigationTruth& truth);
   void sample_usbl(double t, const NavigationTruth& truth);
+  /// A scalar sensor's sample of `true_value` (depth m, heading rad): its noise drawn first,
+  /// then its bias (x component) stepped over the time since `last_t`, which becomes t.
+  AidingMeasurement sample_scalar(double t, double true_value, AidingMeasurement::Kind kind,
+                                  double noise, double delay_s, std::mt19937_64& rng,
+                                  RandomWalkBias& bias, double& last_t);
 
   NavigationSensorParams p_;
   std::normal_distribution<double> normal_{0.0, 1.0};
