@@ -22,3 +22,5 @@ target_compile_options(plant_bench PRIVATE ${UUVTRACK_WARNINGS})
 add_executable(navigation_bench navigation_bench.cpp)
 target_link_libraries(navigation_bench PRIVATE uuvtrack::uuvtrack benchmark::benchmark)
 target_compile_options(navigation_bench PRIVATE ${UUVTRACK_WARNINGS})
+# The sensor set it shares with the ESKF's tests (tests/support/navigation_sensor_set.h).
+target_include_directories(navigation_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests)

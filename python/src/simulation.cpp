@@ -423,6 +423,13 @@ void bind_run_data(py::module_& m) {
            "tau, tau_cmd, delta, z1, s (n, N), N the DOF set's size (columns as in dofs); with a "
            "real plant also f (n, thrusters), residual (n, N), v_c (n, 3), eta_m, nu_m (n, N), "
            "as its CSV has them.")
+      .def(
+          "measurements_csv",
+          [](const PyRun& r) -> py::object {
+            if (!r.scenario->estimator) return py::none();
+            return py::str(measurements_csv(*r.scenario, r.result));
+          },
+          "The text of the run's NAME.measurements.csv (with an estimator), else None.")
       .def("table", &log_table,
            "(names, values): the run's CSV columns and an (n, columns) float64 array of them.")
       .def_property_readonly("thruster_names", &thruster_names,

@@ -247,6 +247,16 @@ class RunResult:
         write_bytes(path, buffer.getvalue())
         return path
 
+    def measurements(self):
+        """With an estimator, every aiding measurement of the run in arrival order, as its
+        NAME.measurements.csv has them (uuvtrack.output_folder.parse_measurements: t_arrival,
+        t_valid, sensor, decision, y, innovation, nis, outlier); None without an estimator."""
+        text = self._data.measurements_csv()
+        if text is None:
+            return None
+        from uuvtrack.output_folder import parse_measurements
+        return parse_measurements(text, f"{self.controller}.measurements.csv")
+
     def raise_if_diverged(self):
         """Raises DivergedError if this run diverged; returns self otherwise."""
         if not self.ok:

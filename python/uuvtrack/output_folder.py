@@ -125,6 +125,43 @@ def read_csv(path: Path) -> dict:
     return {name: values[:, i] for i, name in enumerate(names)}
 
 
+#: NAME.measurements.csv's columns (a run with an estimator; docs/output-format.md).
+MEASUREMENT_COLUMNS = ["t_arrival", "t_valid", "sensor", "decision", "y1", "y2", "y3",
+                       "inn1", "inn2", "inn3", "nis", "outlier"]
+
+
+def parse_measurements(text: str, source: str = "measurements") -> dict:
+    """The aiding measurements of a run, from the text of its NAME.measurements.csv: a dict of
+    numpy arrays, one row per measurement in arrival order: ``t_arrival``, ``t_valid`` (n,)
+    s; ``sensor`` and ``decision`` (n,) text (dvl, depth, compass, usbl; accepted, rejected,
+    too_late); ``y`` and ``innovation`` (n, 3) (nan past a sensor's components); ``nis``
+    (n,); ``outlier`` (n,) bool. OutputFolderError naming ``source`` when it is malformed."""
+    rows = [line for line in text.splitlines() if line and not line.startswith("#")]
+    if not rows or rows[0].split(",") != MEASUREMENT_COLUMNS:
+        raise OutputFolderError(f"{source}: expected the header {','.join(MEASUREMENT_COLUMNS)}")
+    fields = [row.split(",") for row in rows[1:]]
+    for i, f in enumerate(fields):
+        if len(f) != len(MEASUREMENT_COLUMNS):
+            raise OutputFolderError(f"{source}: row {i + 1} has {len(f)} values, expected "
+                                    f"{len(MEASUREMENT_COLUMNS)}")
+    try:
+        numbers = np.array([[float(v) for k, v in enumerate(f) if k not in (2, 3)]
+                            for f in fields], dtype=float).reshape(len(fields), 10)
+    except ValueError as e:
+        raise OutputFolderError(f"{source}: {e}") from None
+    return {"t_arrival": numbers[:, 0], "t_valid": numbers[:, 1],
+            "sensor": np.array([f[2] for f in fields], dtype=str),
+            "decision": np.array([f[3] for f in fields], dtype=str),
+            "y": numbers[:, 2:5], "innovation": numbers[:, 5:8], "nis": numbers[:, 8],
+            "outlier": numbers[:, 9] != 0}
+
+
+def read_measurements(path: Path) -> dict:
+    """parse_measurements() of the file ``path`` (a run folder's NAME.measurements.csv)."""
+    with atomic.open_in_folder(path, encoding="utf-8") as f:
+        return parse_measurements(f.read(), str(path))
+
+
 def _has_data(f) -> bool:
     """True when the open file has something left after the current position."""
     position = f.tell()

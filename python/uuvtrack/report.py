@@ -38,7 +38,8 @@ CATALOG_FILE = "figures.json"  # written by uuvtrack.plots
 
 DOF_LABELS = {"x": "x", "y": "y", "z": "z", "phi": "φ", "theta": "θ", "psi": "ψ"}
 ANGLES = ("phi", "theta", "psi")
-RUN_KEYS = {"status", "diverged_at_s", "divergence_cause", "csv", "wall_time_s"}
+RUN_KEYS = {"status", "diverged_at_s", "divergence_cause", "csv", "measurements_csv",
+            "wall_time_s"}
 SCENARIO_FIELDS = [  # (key, label, unit)
     ("name", "name", ""), ("description", "description", ""), ("file", "scenario file", ""),
     ("horizon_s", "horizon", "s"), ("plant_step_s", "plant step", "s"),

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <ctime>
 #include <nlohmann/json.hpp>
+#include <limits>
 #include <string_view>
 #include <array>
 
@@ -165,6 +166,14 @@ ordered_json plant_json(const Scenario& s) {
                       {"spreading", w->spreading ? ordered_json(*w->spreading) : ordered_json(nullptr)},
                       {"components", w->components},
                       {"band", {sea.omega_min(), sea.omega_max()}}};
+    // The target S(omega) over the band, for the figure of the realised spectrum beside it.
+    ordered_json omega = ordered_json::array(), density = ordered_json::array();
+    for (int i = 0; i <= 100; ++i) {
+      const double at = sea.omega_min() + (sea.omega_max() - sea.omega_min()) * i / 100.0;
+      omega.push_back(at);
+      density.push_back(sea.spectrum().density(at));
+    }
+    plant["waves"]["target_spectrum"] = {{"omega", omega}, {"S", density}};
   }
   return plant;
 }
@@ -257,14 +266,6 @@ void append_number(std::string& out, double x) {
   const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
   out.append(buf, ec == std::errc() ? end : buf);
 }
-
-/// The estimator's columns: the covariance diagonal, the latest innovations (docs/navigation.md).
-constexpr std::array<std::string_view, kErrorStates> kVarianceNames{
-    "var_pn",  "var_pe",  "var_pd",  "var_vn",  "var_ve",  "var_vd",  "var_ax",  "var_ay",
-    "var_az",  "var_bax", "var_bay", "var_baz", "var_bgx", "var_bgy", "var_bgz"};
-constexpr std::array<std::string_view, 8> kInnovationNames{
-    "inn_dvl_u", "inn_dvl_v",  "inn_dvl_w",  "inn_depth",
-    "inn_compass", "inn_usbl_n", "inn_usbl_e", "inn_usbl_d"};
 
 void append_row(std::string& out, const std::vector<double>& values) {
   for (size_t i = 0; i < values.size(); ++i) {
@@ -359,7 +360,7 @@ void log_row_values(const LogRow& r, const LogColumns& columns, std::vector<doub
     add(r.eta_m);  // the estimate
     add(r.nu_m);
     for (int i = 0; i < kErrorStates; ++i) out.push_back(r.estimation.variance[i]);
-    for (int i = 0; i < 8; ++i) out.push_back(r.estimation.innovation[i]);
+    for (int i = 0; i < kLoggedInnovations; ++i) out.push_back(r.estimation.innovation[i]);
     out.push_back(r.estimation.nees);
   }
 }
@@ -412,6 +413,45 @@ std::string log_csv(const Scenario& scenario, const RunResult& result) {
   return out;
 }
 
+std::string measurements_csv(const Scenario& scenario, const RunResult& result) {
+  std::string out = fmt::format(
+      "# uuvtrack {} (git {}) aiding measurements; scenario '{}' ({}), controller '{}'\n"
+      "# units: t_arrival t_valid s; y1 y2 y3 the value: dvl body u v w m/s, depth m, compass "
+      "heading rad, usbl n e d m (nan where a sensor has fewer); inn* y - h(x) at t_valid in "
+      "the same units, nis its normalised square (nan when too_late); outlier 1 when the "
+      "sensor made it one. See docs/output-format.md\n"
+      "t_arrival,t_valid,sensor,decision,y1,y2,y3,inn1,inn2,inn3,nis,outlier\n",
+      version(), git_commit().empty() ? "unknown" : git_commit(), one_line(scenario.name),
+      one_line(scenario.file), one_line(result.controller));
+  using Decision = MeasurementOutcome::Decision;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const MeasurementRecord& r : result.measurements) {
+    const AidingMeasurement& m = r.measurement;
+    const int d = m.kind == AidingMeasurement::Kind::Dvl || m.kind == AidingMeasurement::Kind::Usbl
+                      ? 3 : 1;
+    append_number(out, m.t_arrival);
+    out += ',';
+    append_number(out, m.t_valid);
+    out += ',';
+    out += aiding_sensor_name(m.kind);
+    out += r.outcome.decision == Decision::Accepted   ? ",accepted"
+           : r.outcome.decision == Decision::Rejected ? ",rejected"
+                                                      : ",too_late";
+    for (int i = 0; i < 3; ++i) {
+      out += ',';
+      append_number(out, i < d ? m.value[i] : nan);
+    }
+    for (int i = 0; i < 3; ++i) {
+      out += ',';
+      append_number(out, i < r.outcome.innovation.size() ? r.outcome.innovation[i] : nan);
+    }
+    out += ',';
+    append_number(out, r.outcome.nis);
+    out += m.outlier ? ",1\n" : ",0\n";
+  }
+  return out;
+}
+
 namespace {
 
 ordered_json estimation_json(const EstimationMetrics& m, DofSet dofs) {
@@ -459,6 +499,7 @@ std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>&
     c["divergence_cause"] =
         r.status == RunStatus::Diverged ? ordered_json(r.divergence_cause) : ordered_json(nullptr);
     c["csv"] = r.controller + ".csv";
+    if (scenario.estimator) c["measurements_csv"] = r.controller + ".measurements.csv";
     c["metrics_duration_s"] = r.metrics.duration_s;
     for (const PerDofMetric& m : per_dof_metrics(r.metrics))
       c[m.name] = m.values ? to_json(*m.values, r.dofs) : ordered_json(nullptr);
@@ -562,6 +603,9 @@ void write_run_folder(const std::filesystem::path& dir, const Scenario& scenario
   write_file_atomic(dir / kOutputMarker, "A uuvtrack run folder (docs/output-format.md).\n");
   for (const RunResult& r : results)
     write_file_atomic(dir / (r.controller + ".csv"), log_csv(scenario, r));
+  if (scenario.estimator)
+    for (const RunResult& r : results)
+      write_file_atomic(dir / (r.controller + ".measurements.csv"), measurements_csv(scenario, r));
   write_file_atomic(dir / "scenario.yaml", scenario.source_text);
   write_file_atomic(dir / "metrics.md", metrics_markdown(scenario, results));
   write_file_atomic(dir / "metrics.json", metrics_json(scenario, results));

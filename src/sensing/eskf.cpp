@@ -72,9 +72,15 @@ EskfParams eskf_params_matching(const NavigationSensorParams& s) {
   p.accel_bias_walk = std::max(s.imu.accel_bias.random_walk, 1e-5);
   p.gyro_bias_walk = std::max(s.imu.gyro_bias.random_walk, 1e-6);
   p.gravity = s.imu.gravity;
-  p.dvl_noise = std::max(s.dvl.noise, 1e-3);
-  p.depth_noise = std::max(s.depth.noise, 1e-3);
-  p.compass_noise = std::max(s.compass.noise, 1e-3);
+  // The aiding sensors' biases are not states (docs/navigation.md): their constant part is
+  // added to the noise the filter assumes, so that it trusts a biased sensor less.
+  const auto with_bias = [](double noise, const BiasParams& b, int axes) {
+    const double b0 = b.constant.head(axes).cwiseAbs().maxCoeff();
+    return std::sqrt(noise * noise + b0 * b0);
+  };
+  p.dvl_noise = std::max(with_bias(s.dvl.noise, s.dvl.bias, 3), 1e-3);
+  p.depth_noise = std::max(with_bias(s.depth.noise, s.depth.bias, 1), 1e-3);
+  p.compass_noise = std::max(with_bias(s.compass.noise, s.compass.bias, 1), 1e-3);
   p.usbl_noise = std::max(s.usbl.noise, 1e-2);
   p.usbl_noise_per_metre = s.usbl.noise_per_metre;
   p.usbl_transceiver = s.usbl.transceiver;
@@ -244,6 +250,10 @@ void Eskf::apply(Correction& c, bool decide) {
     const double nis = innovation.dot(S_inv * innovation);
     c.accepted = std::isfinite(nis) && nis <= gate_[d];
     st.last_innovation = innovation;
+    decided_.decision = c.accepted ? MeasurementOutcome::Decision::Accepted
+                                   : MeasurementOutcome::Decision::Rejected;
+    decided_.innovation = innovation;
+    decided_.nis = nis;
     if (c.accepted)
       st.nis_sum += nis;
     else
@@ -263,30 +273,32 @@ void Eskf::apply(Correction& c, bool decide) {
   P_ = 0.5 * (P_ + P_.transpose()).eval();
 }
 
-void Eskf::correct(const AidingMeasurement& m) {
+MeasurementOutcome Eskf::correct(const AidingMeasurement& m) {
   AidingStatistics& st = stats_[static_cast<size_t>(m.kind)];
   ++st.received;
+  MeasurementOutcome too_late;
+  too_late.nis = std::numeric_limits<double>::quiet_NaN();
   if (!started_ || !m.value.allFinite()) {
     ++st.too_late;
-    return;
+    return too_late;
   }
   // The step the measurement belongs to: the last one at or before its time.
   size_t age = 0;
   while (age < filled_ && step_at(age).t > m.t_valid + kTimeSlack) ++age;
   if (age >= filled_) {
     ++st.too_late;
-    return;
+    return too_late;
   }
   Step& at = step_at(age);
   if (at.count == static_cast<int>(at.corrections.size())) {
     ++st.too_late;  // more measurements for one instant than a step holds: never in practice
-    return;
+    return too_late;
   }
   Correction& c = at.corrections[static_cast<size_t>(at.count++)];
   c = Correction{m, false};
   if (age == 0) {
     apply(c, true);
-    return;
+    return decided_;
   }
   // Replay: from the state before that step's corrections, every correction and IMU step since.
   x_ = at.x_before;
@@ -307,6 +319,7 @@ void Eskf::correct(const AidingMeasurement& m) {
     predict_covariance(x_, s.imu, dt);
     x_ = propagate_nominal(x_, s.imu, dt);
   }
+  return decided_;
 }
 
 Vec6 Eskf::eta() const {

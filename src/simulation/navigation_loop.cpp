@@ -26,10 +26,20 @@ NominalState initial_estimate(const Vec6& eta0, const Vec6& nu0, const Vec15& er
 
 NavigationLoop::NavigationLoop(const NavigationSensorParams& sensors, const EstimatorSpec& spec,
                                std::uint64_t seed, std::uint64_t run_index, const Vec6& eta0,
-                               const Vec6& nu0)
+                               const Vec6& nu0, double horizon_s)
     : sensors_(sensors, seed, run_index),
       filter_(spec.eskf, initial_estimate(eta0, nu0, spec.initial_error)) {
   arrived_.reserve(16);
+  // At most one sample per sensor every 1/rate s from t = 0, the last at the horizon.
+  double samples = 0;
+  const auto add = [&](bool enabled, double rate_hz) {
+    if (enabled) samples += std::floor(horizon_s * rate_hz) + 2;
+  };
+  add(sensors.dvl.enabled, sensors.dvl.rate_hz);
+  add(sensors.depth.enabled, sensors.depth.rate_hz);
+  add(sensors.compass.enabled, sensors.compass.rate_hz);
+  add(sensors.usbl.enabled, sensors.usbl.rate_hz);
+  records_.reserve(static_cast<size_t>(samples));
   eta_hat_ = filter_.eta();
   nu_hat_ = filter_.nu();
 }
@@ -37,7 +47,11 @@ NavigationLoop::NavigationLoop(const NavigationSensorParams& sensors, const Esti
 void NavigationLoop::step(double t, const NavigationTruth& truth) {
   if (std::optional<ImuSample> imu = sensors_.sample_imu(t, truth)) filter_.propagate_to(*imu);
   sensors_.sample_aiding(t, truth, arrived_);
-  for (const AidingMeasurement& m : arrived_) filter_.correct(m);
+  for (const AidingMeasurement& m : arrived_) {
+    MeasurementRecord record{m, filter_.correct(m)};
+    record.measurement.t_arrival = t;  // the control instant it reached the filter
+    records_.push_back(record);
+  }
   eta_hat_ = filter_.eta();
   nu_hat_ = filter_.nu();
   const Mat3 R = rotation_zyx(truth.eta[kPhi], truth.eta[kTheta], truth.eta[kPsi]);

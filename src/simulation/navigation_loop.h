@@ -17,8 +17,10 @@ namespace uuvtrack {
 class NavigationLoop {
  public:
   /// `eta0`, `nu0`: the true initial state (the filter starts there plus the spec's error).
+  /// `horizon_s` sizes the record of measurements (so that step() does not allocate).
   NavigationLoop(const NavigationSensorParams& sensors, const EstimatorSpec& spec,
-                 std::uint64_t seed, std::uint64_t run_index, const Vec6& eta0, const Vec6& nu0);
+                 std::uint64_t seed, std::uint64_t run_index, const Vec6& eta0, const Vec6& nu0,
+                 double horizon_s);
 
   /// One control instant t: sensors, filter; then eta_hat(), nu_hat() hold the estimate of t.
   void step(double t, const NavigationTruth& truth);
@@ -27,11 +29,14 @@ class NavigationLoop {
   /// The log's navigation columns of now.
   void fill(EstimationLog& row) const;
   EstimationMetrics finish() const;
+  /// Every aiding measurement so far, in arrival order, with the filter's decision.
+  const std::vector<MeasurementRecord>& measurements() const { return records_; }
 
  private:
   NavigationSensors sensors_;
   Eskf filter_;
   std::vector<AidingMeasurement> arrived_;
+  std::vector<MeasurementRecord> records_;
   Vec6 eta_hat_ = Vec6::Zero(), nu_hat_ = Vec6::Zero();
   double nees_ = 0;
   Vec6 sum_sq_eta_ = Vec6::Zero(), sum_sq_nu_ = Vec6::Zero();

@@ -79,7 +79,8 @@ SimulationLoop::SimulationLoop(const Scenario& scenario, const ControllerConfig&
   if (scenario.estimator)
     navigation_ = std::make_unique<NavigationLoop>(
         scenario.navigation, *scenario.estimator, scenario.seed, run_index,
-        scenario.initial.eta.cwiseProduct(mask_), scenario.initial.nu.cwiseProduct(mask_));
+        scenario.initial.eta.cwiseProduct(mask_), scenario.initial.nu.cwiseProduct(mask_),
+        scenario.simulation.horizon_s);
   thruster_metrics_.max_abs_force = ThrustVector::Zero(actuation_.thrusters());
   log_.reserve(static_cast<size_t>(control_steps_ / decimation_ + 2));
   if (shared_reference_ &&
@@ -249,10 +250,18 @@ void SimulationLoop::navigate(double t, const Attitude& attitude) {
   truth.eta = x_.head<6>();
   truth.nu = x_.tail<6>();
   const Vec6 v_c = linear(current_.velocity_ned());
-  const Vec12 x_dot =
-      detail::vehicle_rhs_in_current(plant_, attitude, x_, x_, last_tau_, delta_now_, v_c);
-  truth.nu_dot = x_dot.tail<6>();
-  truth.water_velocity_body = (truth.nu - plant_.J_inv_times(attitude, v_c)).head<3>();
+  if (waves_) {
+    // In a sea: the plant's acceleration with the waves' force, and the velocity through the
+    // water that moves with the waves.
+    truth.nu_dot = plant_nu_dot(attitude, last_tau_);
+    const Vec6 v_water = v_c + linear(waves_->at(t, truth.eta.head<3>()).velocity);
+    truth.water_velocity_body = (truth.nu - plant_.J_inv_times(attitude, v_water)).head<3>();
+  } else {
+    const Vec12 x_dot =
+        detail::vehicle_rhs_in_current(plant_, attitude, x_, x_, last_tau_, delta_now_, v_c);
+    truth.nu_dot = x_dot.tail<6>();
+    truth.water_velocity_body = (truth.nu - plant_.J_inv_times(attitude, v_c)).head<3>();
+  }
   navigation_->step(t, truth);
 }
 
@@ -508,7 +517,10 @@ RunResult SimulationLoop::result() const {
   r.delta_true_computed = !observer_truth_is_delta_;
   r.metrics = metrics_.finish();
   r.thruster_metrics = thruster_metrics_;
-  if (navigation_) r.estimation = navigation_->finish();
+  if (navigation_) {
+    r.estimation = navigation_->finish();
+    r.measurements = navigation_->measurements();
+  }
   if (k_ > 0) {
     r.thruster_metrics.fraction_infeasible =
         static_cast<double>(infeasible_count_) / static_cast<double>(k_);

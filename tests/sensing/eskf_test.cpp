@@ -13,6 +13,7 @@
 
 #include "uuvtrack/sensing/attitude_math.h"
 #include "uuvtrack/sensing/navigation_sensors.h"
+#include "support/navigation_sensor_set.h"
 
 namespace uuvtrack {
 namespace {
@@ -72,30 +73,13 @@ class Trajectory {
   double t_ = 0;
 };
 
+/// The helix-nav sensor set with constant IMU biases and a noisier USBL.
 NavigationSensorParams realistic_sensors() {
-  NavigationSensorParams s;
-  s.imu.rate_hz = 100;
-  s.imu.accel_noise = 0.02;
-  s.imu.gyro_noise = 0.002;
+  NavigationSensorParams s = helix_nav_sensor_set();
   s.imu.accel_bias.constant = Vec3(0.05, -0.04, 0.03);
-  s.imu.accel_bias.random_walk = 2e-4;
   s.imu.gyro_bias.constant = Vec3(0.002, -0.001, 0.003);
-  s.imu.gyro_bias.random_walk = 2e-5;
-  s.dvl.enabled = true;
-  s.dvl.rate_hz = 5;
-  s.dvl.noise = 0.01;
-  s.depth.enabled = true;
-  s.depth.rate_hz = 10;
-  s.depth.noise = 0.02;
-  s.compass.enabled = true;
-  s.compass.rate_hz = 10;
-  s.compass.noise = 0.01;
-  s.usbl.enabled = true;
-  s.usbl.rate_hz = 1;
-  s.usbl.delay_s = 0.5;
   s.usbl.noise = 0.2;
   s.usbl.noise_per_metre = 0.005;
-  s.usbl.transceiver = Vec3(0, 0, 0);
   return s;
 }
 
@@ -256,6 +240,27 @@ TEST(Eskf, IsConsistentOverASimulatedTrajectory) {
   std::printf("mean NEES over three seeds: %.2f (d = 9), %.2f (d = 15)\n", mean9, mean15);
 }
 
+TEST(Eskf, ABiasedDvlDepthAndCompassAreTrustedLess) {
+  // The aiding biases are not states: eskf_params_matching adds their constant part to the
+  // noise the filter assumes. With a DVL biased 3 cm/s (three times its noise), depth 5 cm and
+  // the compass 0.02 rad, that makes the filter less overconfident than one that assumes the
+  // bare noise, but not consistent (docs/navigation.md: a constant error is not white noise).
+  NavigationSensorParams sp = realistic_sensors();
+  sp.dvl.bias.constant = Vec3(0.03, -0.02, 0.01);
+  sp.depth.bias.constant.x() = 0.05;
+  sp.compass.bias.constant.x() = 0.02;
+  const EskfParams widened = eskf_params_matching(sp);
+  EXPECT_NEAR(widened.dvl_noise, std::hypot(0.01, 0.03), 1e-15);
+  EXPECT_NEAR(widened.depth_noise, std::hypot(0.02, 0.05), 1e-15);
+  EXPECT_NEAR(widened.compass_noise, std::hypot(0.01, 0.02), 1e-15);
+  const EskfParams bare = eskf_params_matching(realistic_sensors());
+  const RunSummary w = run(sp, 1, 300, Vec15::Zero(), widened);
+  const RunSummary n = run(sp, 1, 300, Vec15::Zero(), bare);
+  std::printf("biased aiding sensors: mean NEES (d = 9) %.1f widened, %.1f with the bare noise\n",
+              w.mean_nees9, n.mean_nees9);
+  EXPECT_LT(w.mean_nees9, 0.5 * n.mean_nees9);
+}
+
 TEST(Eskf, ConvergesFromAStatedInitialError) {
   // Started 3 m, 0.5 m/s and 10 deg of heading off (and the biases unknown): after 120 s the
   // position is within 0.3 m, the heading within 0.5 deg, each inside 3 sigma.
@@ -303,8 +308,12 @@ TEST(Eskf, AFiftyMetreUsblOutlierMovesTheEstimateByLessThanATenthOfAMetre) {
       if (m.kind == Kind::Usbl && t > 60 && k % 1000 < 100) {  // every 10 s, one fix
         m.value += Vec3(30, -40, 0);                            // 50 m off
         const Vec3 before = filter.state().p;
-        filter.correct(m);
+        const MeasurementOutcome o = filter.correct(m);
         EXPECT_LT((filter.state().p - before).norm(), 0.1) << t;
+        // The outcome the run's measurements.csv logs: rejected, its NIS beyond the gate.
+        EXPECT_EQ(o.decision, MeasurementOutcome::Decision::Rejected) << t;
+        EXPECT_GT(o.nis, chi_square_quantile(0.999, 3)) << t;
+        EXPECT_NEAR(o.innovation.norm(), 50, 2) << t;
         ++outliers;
       } else {
         filter.correct(m);

@@ -13,6 +13,11 @@ namespace uuvtrack {
 /// The CSV time series of one run: '# ' comment lines (provenance, units), a header, rows.
 std::string log_csv(const Scenario& scenario, const RunResult& result);
 
+/// NAME.measurements.csv of a run with an estimator: one row per aiding measurement, in
+/// arrival order (docs/output-format.md): t_arrival, t_valid (s), sensor, decision (accepted,
+/// rejected, too_late), y1..y3 its value, inn1..inn3 the innovation, nis, outlier (0/1).
+std::string measurements_csv(const Scenario& scenario, const RunResult& result);
+
 /// The columns of a run's CSV, in order: t, the eleven (N-wide) groups eta ... s, then the real
 /// plant's optional groups, present as the scenario has them: thruster forces f_NAME and the
 /// allocation's residual res_DOF (thrusters), vc_n vc_e vc_d (a current), DOF_m (measured pose:
@@ -49,7 +54,7 @@ std::string significant(double x, int digits = 4);
 void prepare_output_dir(const std::filesystem::path& dir,
                         const std::string& label = "output folder");
 
-/// Writes DIR/NAME.csv per result, metrics.json, metrics.md, scenario.yaml and the marker
+/// Writes DIR/NAME.csv per result (and NAME.measurements.csv with an estimator), metrics.json, metrics.md, scenario.yaml and the marker
 /// .uuvtrack-output, each atomically (metrics.json last), into DIR as it is: callers that
 /// replace an output folder write into a StagedFolder's path(). Creates DIR if needed. Throws
 /// OutputError naming the file when one cannot be written.

@@ -24,6 +24,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -42,6 +43,19 @@ using MeasurementJacobian = Eigen::Matrix<double, Eigen::Dynamic, kErrorStates, 
 
 /// The error-state blocks' first indices.
 enum ErrorBlock : int { kDp = 0, kDv = 3, kDtheta = 6, kDba = 9, kDbg = 12 };
+
+/// The log's names of the error states' variances (the covariance diagonal), in error-state
+/// order: position NED m^2, velocity NED (m/s)^2, attitude rad^2, accelerometer bias
+/// (m/s^2)^2, gyro bias (rad/s)^2.
+inline constexpr std::array<std::string_view, kErrorStates> kVarianceNames{
+    "var_pn",  "var_pe",  "var_pd",  "var_vn",  "var_ve",  "var_vd",  "var_ax",  "var_ay",
+    "var_az",  "var_bax", "var_bay", "var_baz", "var_bgx", "var_bgy", "var_bgz"};
+/// The log's innovation components, one per aiding measurement component: DVL u v w (m/s),
+/// depth (m), compass (rad), USBL n e d (m).
+inline constexpr int kLoggedInnovations = 8;
+inline constexpr std::array<std::string_view, kLoggedInnovations> kInnovationNames{
+    "inn_dvl_u", "inn_dvl_v",  "inn_dvl_w",  "inn_depth",
+    "inn_compass", "inn_usbl_n", "inn_usbl_e", "inn_usbl_d"};
 
 struct NominalState {
   Vec3 p = Vec3::Zero();  ///< NED position, m
@@ -94,6 +108,14 @@ struct AidingStatistics {
   MeasurementVector last_innovation;  ///< the latest innovation, accepted or not
 };
 
+/// What the filter did with one aiding measurement when it first processed it.
+struct MeasurementOutcome {
+  enum class Decision { Accepted, Rejected, TooLate };
+  Decision decision = Decision::TooLate;
+  MeasurementVector innovation;  ///< y - h(x) at its step (empty when too late)
+  double nis = 0;                ///< nu^T S^-1 nu (NaN when too late)
+};
+
 class Eskf {
  public:
   /// Throws std::invalid_argument on a non-finite or negative parameter.
@@ -102,8 +124,10 @@ class Eskf {
   /// Starts a filter step at the IMU sample's time: propagates from the previous sample to it
   /// (with the previous sample held), then keeps the new sample for the next step.
   void propagate_to(const ImuSample& imu);
-  /// Processes an aiding measurement (at once, or by replay when it is older than now).
-  void correct(const AidingMeasurement& m);
+  /// Processes an aiding measurement (at once, or by replay when it is older than now) and
+  /// says what became of it: accepted, rejected by the gate, or too late (older than the
+  /// history, before the first IMU sample, or not finite).
+  MeasurementOutcome correct(const AidingMeasurement& m);
 
   const NominalState& state() const { return x_; }
   const Mat15& covariance() const { return P_; }
@@ -149,6 +173,7 @@ class Eskf {
   void predict_covariance(const NominalState& x, const ImuSample& imu, double dt);
   /// Applies one correction; with `decide`, gates it first and records the decision.
   void apply(Correction& c, bool decide);
+  MeasurementOutcome decided_;  ///< the decision of the latest apply(c, true)
   Step& step_at(size_t age);  ///< age 0: the current step
   void push_step();
 

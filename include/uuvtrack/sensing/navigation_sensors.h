@@ -19,9 +19,11 @@
 /// stream, each sample draws its noise first, then its bias steps (then, for the DVL and the
 /// USBL, their dropout and outlier draws).
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <string_view>
 #include <vector>
 
 #include "uuvtrack/core/types.h"
@@ -114,6 +116,13 @@ struct AidingMeasurement {
   Vec3 value = Vec3::Zero();  ///< DVL m/s (body), USBL m (NED); depth and heading in x
   bool outlier = false;       ///< the sensor made it an outlier (for tests and metrics)
 };
+
+/// The aiding sensors' names in the order of AidingMeasurement::Kind (the output's names).
+inline constexpr std::array<std::string_view, 4> kAidingSensorNames{"dvl", "depth", "compass",
+                                                                    "usbl"};
+inline std::string_view aiding_sensor_name(AidingMeasurement::Kind kind) {
+  return kAidingSensorNames[static_cast<size_t>(kind)];
+}
 
 /// A random walk bias, stepped at each sample.
 class RandomWalkBias {

@@ -35,7 +35,8 @@ struct EstimationLog {
   Vec15 variance = Vec15::Zero();  ///< the ESKF covariance's diagonal (error-state units^2)
   /// The latest innovation of each aiding sensor: DVL u v w (m/s), depth (m), compass (rad),
   /// USBL n e d (m); NaN before its first measurement.
-  Eigen::Matrix<double, 8, 1> innovation = Eigen::Matrix<double, 8, 1>::Zero();
+  Eigen::Matrix<double, kLoggedInnovations, 1> innovation =
+      Eigen::Matrix<double, kLoggedInnovations, 1>::Zero();
   double nees = 0;  ///< of all 15 error states against the truth
 };
 
@@ -48,6 +49,13 @@ struct EstimationMetrics {
   /// Per aiding sensor (dvl, depth, compass, usbl): measurements received, rejected by the
   /// gate, too late for the history, and the mean NIS of the accepted ones (NaN for none).
   std::array<AidingStatistics, 4> sensors{};
+};
+
+/// One aiding measurement as the run's estimator received it: when it was valid and when it
+/// arrived, its value, and what the filter did with it (NAME.measurements.csv).
+struct MeasurementRecord {
+  AidingMeasurement measurement;
+  MeasurementOutcome outcome;
 };
 
 /// One logged sample (see docs/output-format.md for the columns and units).
@@ -94,6 +102,8 @@ struct RunResult {
   bool delta_true_computed = false;
   ThrusterMetrics thruster_metrics;
   std::optional<EstimationMetrics> estimation;  ///< with an estimator
+  /// With an estimator: every aiding measurement that arrived, in arrival order.
+  std::vector<MeasurementRecord> measurements;
   std::vector<LogRow> log;
   double wall_time_s = 0;
 };
