@@ -27,8 +27,9 @@ def test_available_follows_the_columns():
     assert plant_figures.available(base + ["vc_n", "vc_e", "vc_d"]) == ["fig-current"]
     assert plant_figures.available(base + ["x_m", "psi_m"]) == ["fig-measured-pose"]
     assert plant_figures.measured_columns(["psi_m", "x_m", "u_m"]) == ["x", "psi"]
-    assert plant_figures.available(base + ["f_1", "vc_n", "vc_e", "vc_d", "z_m"]) == \
-        plant_figures.NAMES
+    assert plant_figures.available(base + ["wave_elevation"]) == ["fig-wave-spectrum"]
+    assert plant_figures.available(base + ["f_1", "vc_n", "vc_e", "vc_d", "z_m",
+                                           "wave_elevation"]) == plant_figures.NAMES
 
 
 def test_a_measured_angle_is_drawn_on_the_true_angles_branch():

@@ -4,6 +4,9 @@
   f_min, f_max from metrics.json), one panel per thruster, one line per controller;
 - ``fig-current``: the ocean current's NED velocity vc_n, vc_e, vc_d and its speed (the same for
   every controller: the current does not depend on the vehicle);
+- ``fig-wave-spectrum``: the wave elevation's spectrum as realised above the vehicle (Welch's
+  periodogram of wave_elevation) beside the target S(omega) metrics.json gives
+  (scenario.plant.waves.target_spectrum), with Hs = 4 sqrt(m0) of each (docs/waves.md);
 - ``fig-measured-pose``: what the controller measured (x_m ... psi_m, sample-and-hold, delay,
   noise) against the true pose, one panel per DOF, one pair of lines per controller.
 
@@ -31,6 +34,12 @@ FIGURES = [
         "The current's velocity in NED (north, east, down) and its speed, m/s; it enters the "
         "dynamics through the velocity relative to the water.", ""),
     paper_figures.FigureSpec(
+        "fig-wave-spectrum", "Wave spectrum: realised and target",
+        "The spectrum of the sea surface elevation above the vehicle over the run (Welch's "
+        "periodogram, Hann windows of a quarter of the record, half overlapping) beside the "
+        "scenario's target spectrum, m² s against rad/s; the legend gives each one's "
+        "significant height Hs = 4 √m0.", ""),
+    paper_figures.FigureSpec(
         "fig-measured-pose", "Measured and true pose",
         "The pose the controller measured (thin steps: noise, sample-and-hold and delay) "
         "against the true pose (thick), per DOF and controller, over two seconds from the "
@@ -57,6 +66,8 @@ def available(columns) -> list:
         names.append("fig-thruster-forces")
     if {"vc_n", "vc_e", "vc_d"} <= columns:
         names.append("fig-current")
+    if "wave_elevation" in columns:
+        names.append("fig-wave-spectrum")
     if measured_columns(columns):
         names.append("fig-measured-pose")
     return names
@@ -133,6 +144,65 @@ def current(run):
     return figure
 
 
+def realised_spectrum(t, elevation, segments: int = 4):
+    """(omega rad/s, S m^2 s): Welch's estimate of the one-sided spectrum of a record sampled
+    at a constant step (the CSV's rows): Hann windows of len/segments samples, half
+    overlapping, S(omega) = S(f) / (2 pi). Empty arrays for fewer than 16 samples."""
+    t = np.asarray(t, dtype=float)
+    x = np.asarray(elevation, dtype=float)
+    keep = np.isfinite(x)
+    t, x = t[keep], x[keep]
+    if len(x) < 16:
+        return np.empty(0), np.empty(0)
+    dt = float(np.median(np.diff(t)))
+    n = max(16, len(x) // segments)
+    window = np.hanning(n)
+    scale = 1.0 / (np.sum(window ** 2) / dt)  # one-sided density in m^2 / Hz, before the 2
+    starts = range(0, len(x) - n + 1, n // 2)
+    power = np.mean([np.abs(np.fft.rfft((x[i:i + n] - np.mean(x[i:i + n])) * window)) ** 2
+                     for i in starts], axis=0) * scale
+    power[1:-1] *= 2  # one-sided
+    f = np.fft.rfftfreq(n, dt)
+    return 2 * np.pi * f[1:], power[1:] / (2 * np.pi)
+
+
+def _significant_height(omega, density) -> float:
+    """4 sqrt(m0), m0 the trapezoidal integral of S over omega."""
+    if len(omega) < 2:
+        return float("nan")
+    return 4.0 * float(np.sqrt(np.sum(0.5 * (density[1:] + density[:-1]) * np.diff(omega))))
+
+
+def wave_spectrum(run):
+    """The realised spectrum of wave_elevation (the longest run's) beside the target."""
+    reference = run.reference
+    omega, density = realised_spectrum(reference.column("t"), reference.column("wave_elevation"))
+    waves = ((run.scenario.get("plant") or {}).get("waves")) or {}
+    target = waves.get("target_spectrum") or {}
+    figure = plots._new_figure((7.5, 4.6))
+    axes = figure.add_subplot(1, 1, 1)
+    band = waves.get("band") or [None, None]
+    if omega.size:
+        shown = omega <= (band[1] * 1.3 if band[1] else omega.max())
+        axes.plot(omega[shown], density[shown], color=CURRENT_COLOR, linewidth=1.2,
+                  gid="realised", label=f"realised above the vehicle "
+                  f"(Hs {_significant_height(omega, density):.3g} m)")
+    if target.get("omega") and target.get("S"):
+        w, S = np.asarray(target["omega"], float), np.asarray(target["S"], float)
+        name = waves.get("spectrum", "target")
+        axes.plot(w, S, color="black", linestyle="--", linewidth=1.4, gid="target",
+                  label=f"target {name} (Hs {_significant_height(w, S):.3g} m in the band; "
+                  f"Hs {waves.get('Hs', float('nan')):.3g} m stated)")
+    axes.set_xlabel(r"$\omega$ (rad/s)")
+    axes.set_ylabel(r"$S(\omega)$ (m$^2$ s)")
+    axes.set_xlim(left=0)
+    axes.set_ylim(bottom=0)
+    axes.grid(True, alpha=0.3)
+    axes.legend(loc="upper right", fontsize="small")
+    figure.suptitle(plots._title(run, "Wave spectrum: realised and target"))
+    return figure
+
+
 ZOOM_S = 2.0  # s: the window of fig-measured-pose, where samples and delays can be seen
 
 
@@ -181,6 +251,7 @@ def measured_pose(run):
 BUILDERS = {
     "fig-thruster-forces": thruster_forces,
     "fig-current": current,
+    "fig-wave-spectrum": wave_spectrum,
     "fig-measured-pose": measured_pose,
 }
 

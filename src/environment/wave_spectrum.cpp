@@ -1,5 +1,6 @@
 #include "uuvtrack/environment/wave_spectrum.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -29,6 +30,7 @@ std::string wave_spectrum_name(WaveSpectrumKind kind) {
     case WaveSpectrumKind::PiersonMoskowitz: return "pierson_moskowitz";
     case WaveSpectrumKind::Ittc: return "ittc";
     case WaveSpectrumKind::Jonswap: return "jonswap";
+    case WaveSpectrumKind::Torsethaugen: return "torsethaugen";
   }
   return "unknown";
 }
@@ -36,6 +38,12 @@ std::string wave_spectrum_name(WaveSpectrumKind kind) {
 WaveSpectrum::WaveSpectrum(const WaveSpectrumParams& params) : p_(params) {
   if (!(p_.Hs > 0) || !std::isfinite(p_.Hs))
     throw std::invalid_argument("wave spectrum: Hs must be positive (m)");
+  if (p_.kind == WaveSpectrumKind::Torsethaugen) {
+    if (!(p_.Tp > 0) || !std::isfinite(p_.Tp))
+      throw std::invalid_argument("wave spectrum: Tp must be positive (s)");
+    make_torsethaugen();
+    return;
+  }
   if (p_.kind == WaveSpectrumKind::Ittc) {
     if (!(p_.T1 > 0) || !std::isfinite(p_.T1))
       throw std::invalid_argument("ITTC spectrum: T1 must be positive (s)");
@@ -76,7 +84,78 @@ double WaveSpectrum::shape(double omega) const {
 
 double WaveSpectrum::density(double omega) const {
   if (!(omega > 0)) return 0;
+  if (p_.kind == WaveSpectrumKind::Torsethaugen)
+    return wind_.density(omega) + swell_.density(omega);
   return scale_ * shape(omega);
+}
+
+double WaveSpectrum::lowest_peak_frequency() const {
+  if (p_.kind != WaveSpectrumKind::Torsethaugen) return omega_p_;
+  return 2 * kPi / std::max(wind_.Tp, swell_.Tp);
+}
+
+double WaveSpectrum::highest_peak_frequency() const {
+  if (p_.kind != WaveSpectrumKind::Torsethaugen) return omega_p_;
+  return 2 * kPi / std::min(wind_.Tp, swell_.Tp);
+}
+
+// Torsethaugen's model. Each peak is the generalised shape (f Tp)^-N exp(-(N/M) (f Tp)^-M),
+// whose integral over f Tp is 1 / G0, times a JONSWAP enhancement gamma^r of integral about
+// 1 / A_gamma (A_gamma fitted by Torsethaugen as a function of N and M).
+WaveSpectrum::Peak WaveSpectrum::peak(double Hs, double Tp, double gamma, double N, double M) {
+  Peak k;
+  k.Hs = Hs;
+  k.Tp = Tp;
+  k.gamma = gamma;
+  k.N = N;
+  k.M = M;
+  const double a = (N - 1) / M;
+  k.G0 = M * std::pow(N / M, a) / std::tgamma(a);
+  const double f1 = 4.1 * std::pow(N - (2.0 * std::pow(M, 0.28) - 5.3), 0.96 - 1.45 * std::pow(M, 0.1));
+  const double f2 = (2.2 * std::pow(M, -3.3) + 0.57) * std::pow(N, 0.53 - 0.58 * std::pow(M, 0.37)) +
+                    0.94 - 1.04 * std::pow(M, -1.9);
+  k.A_gamma = gamma > 1 ? (1 + f1 * std::pow(std::log(gamma), f2)) / gamma : 1.0;
+  return k;
+}
+
+double WaveSpectrum::Peak::density(double omega) const {
+  if (Hs <= 0) return 0;
+  const double x = omega / (2 * kPi) * Tp;  // f Tp
+  const double sigma = x < 1 ? 0.07 : 0.09;
+  const double r = std::exp(-(x - 1) * (x - 1) / (2 * sigma * sigma));
+  // S(f) = G0 A_gamma Hs^2 Tp / 16 (...), and S(w) = S(f) / (2 pi).
+  return G0 * A_gamma * Hs * Hs * Tp / (16 * 2 * kPi) * std::pow(x, -N) *
+         std::exp(-(N / M) * std::pow(x, -M)) * std::pow(gamma, r);
+}
+
+void WaveSpectrum::make_torsethaugen() {
+  const double Hs = p_.Hs, Tp = p_.Tp;
+  const double Tf = 6.6 * std::cbrt(Hs);  // s: the period of a fully developed sea of Hs
+  const double N = 0.5 * std::sqrt(Hs) + 3.2;
+  // The enhancement of a wind sea of height H peaking at period T (Torsethaugen's fit).
+  const auto wind_gamma = [&](double H, double T) {
+    return 35.0 * (1 + 3.5 * std::exp(-Hs)) * std::pow(2 * kPi / kG * H / (T * T), 0.857);
+  };
+  if (Tp < Tf) {  // a wind sea, with a swell beside it
+    const double Tl = 2.0 * std::sqrt(Hs);
+    const double e = (Tf - Tp) / (Tf - Tl);
+    const double Rw = 0.3 * std::exp(-(e / 0.5) * (e / 0.5)) + 0.7;
+    const double Hw = Rw * Hs, Hsw = std::sqrt(1 - Rw * Rw) * Hs;
+    wind_ = peak(Hw, Tp, wind_gamma(Hw, Tp), N, 4.0);
+    swell_ = peak(Hsw, Tf + 2.0, 1.0, N, 4.0);
+  } else {  // a swell, with a young wind sea below its period
+    const double e = (Tp - Tf) / (25.0 - Tf);
+    const double Rs = 0.4 * std::exp(-(e / 0.3) * (e / 0.3)) + 0.6;
+    const double Hsw = Rs * Hs, Hw = std::sqrt(1 - Rs * Rs) * Hs;
+    const double Mw = 4.0 * (1 - 0.7 * std::exp(-Hs / 3.0));
+    const double steepness = 0.08 * (1 - std::exp(-Hs / 3.0));
+    const Peak shape_only = peak(Hw, 1.0, 1.0, N, Mw);  // for its G0
+    const double Tw = std::pow(shape_only.G0 * Hw * Hw / (16 * steepness * std::pow(0.4, N)),
+                               1.0 / (N - 1));
+    wind_ = peak(Hw, Tw, 1.0, N, Mw);
+    swell_ = peak(Hsw, Tp, wind_gamma(Hs, Tf) * (1 + 6.0 * e), N, 4.0);
+  }
+  omega_p_ = 2 * kPi / Tp;
 }
 
 }  // namespace uuvtrack

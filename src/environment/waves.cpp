@@ -15,8 +15,10 @@ constexpr double kG = 9.81;  // m/s^2
 
 Waves::Waves(const WavesParams& params, std::uint64_t seed, std::uint64_t run_index)
     : spectrum_(params.spectrum),
-      omega_min_(params.omega_min > 0 ? params.omega_min : 0.5 * spectrum_.peak_frequency()),
-      omega_max_(params.omega_max > 0 ? params.omega_max : 5.0 * spectrum_.peak_frequency()) {
+      omega_min_(params.omega_min > 0 ? params.omega_min
+                                      : 0.5 * spectrum_.lowest_peak_frequency()),
+      omega_max_(params.omega_max > 0 ? params.omega_max
+                                      : 5.0 * spectrum_.highest_peak_frequency()) {
   if (params.components < 1) throw std::invalid_argument("waves: components must be at least 1");
   if (!(omega_min_ < omega_max_) || !std::isfinite(omega_max_))
     throw std::invalid_argument("waves: the band needs 0 < omega_min < omega_max (rad/s)");

@@ -261,13 +261,13 @@ double required_positive(const Where& w, const YAML::Node& node, const std::stri
 /// environment.waves: one spectrum key, the main direction, the spreading, the components.
 WavesParams waves(const Where& w, const YAML::Node& node) {
   const std::string spectra = "one of jonswap: {Hs, Tp, gamma}, pierson_moskowitz: {Hs, Tp} "
-                              "or {wind_speed}, ittc: {Hs, T1}";
+                              "or {wind_speed}, ittc: {Hs, T1}, torsethaugen: {Hs, Tp}";
   if (!node.IsMap()) fail(w, node, "a map: " + spectra + ", direction, spreading, components, band");
-  check_keys(w, node, {"jonswap", "pierson_moskowitz", "ittc", "direction", "spreading",
-                       "components", "band"});
+  check_keys(w, node, {"jonswap", "pierson_moskowitz", "ittc", "torsethaugen", "direction",
+                       "spreading", "components", "band"});
   WavesParams p;
   int found = 0;
-  for (const char* name : {"jonswap", "pierson_moskowitz", "ittc"}) {
+  for (const char* name : {"jonswap", "pierson_moskowitz", "ittc", "torsethaugen"}) {
     const YAML::Node s = node[name];
     if (!s) continue;
     ++found;
@@ -296,6 +296,11 @@ WavesParams waves(const Where& w, const YAML::Node& node) {
         p.spectrum.Hs = required_positive(ws, s, "Hs", height);
         p.spectrum.Tp = required_positive(ws, s, "Tp", peak);
       }
+    } else if (std::string(name) == "torsethaugen") {
+      check_keys(ws, s, {"Hs", "Tp"});
+      p.spectrum.kind = WaveSpectrumKind::Torsethaugen;
+      p.spectrum.Hs = required_positive(ws, s, "Hs", height);
+      p.spectrum.Tp = required_positive(ws, s, "Tp", peak);
     } else {
       check_keys(ws, s, {"Hs", "T1"});
       p.spectrum.kind = WaveSpectrumKind::Ittc;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace uuvtrack {
@@ -62,6 +63,37 @@ TEST(WaveSpectrum, IttcHasM0OfHsSquaredOver16AndTheMeanPeriodT1) {
   EXPECT_NEAR(m0, p.Hs * p.Hs / 16.0, 1e-3 * m0);
   EXPECT_NEAR(2 * kPi * m0 / m1, p.T1, 1e-3 * p.T1);
   EXPECT_NEAR(argmax(s), s.peak_frequency(), 2e-4);
+}
+
+WaveSpectrumParams torsethaugen(double Hs, double Tp) {
+  WaveSpectrumParams p;
+  p.kind = WaveSpectrumKind::Torsethaugen;
+  p.Hs = Hs, p.Tp = Tp;
+  return p;
+}
+
+// Wind seas (Tp below Tf = 6.6 Hs^(1/3)) and a swell (above it), Hs 0.5 to 6 m: m0 within 5 %
+// of Hs^2 / 16 (the model is not rescaled), the largest density within 2 % of 2 pi / Tp, and
+// the second part's peak where it should be (the swell beside a wind sea at Tf + 2 s).
+TEST(WaveSpectrum, TorsethaugenHasM0NearHsSquaredOver16AndItsPeakAtTp) {
+  for (const WaveSpectrumParams& p :
+       {torsethaugen(3.0, 7.0), torsethaugen(2.0, 14.0), torsethaugen(0.5, 4.0),
+        torsethaugen(6.0, 10.0)}) {
+    const WaveSpectrum s(p);
+    const double m0 = moment(s, 0);
+    std::printf("Torsethaugen Hs %g Tp %g: m0 / (Hs^2/16) = %.4f, peak %.4f rad/s\n", p.Hs, p.Tp,
+                m0 / (p.Hs * p.Hs / 16.0), argmax(s));
+    EXPECT_NEAR(m0, p.Hs * p.Hs / 16.0, 0.05 * p.Hs * p.Hs / 16.0) << p.Hs << " " << p.Tp;
+    EXPECT_NEAR(argmax(s), 2 * kPi / p.Tp, 0.02 * 2 * kPi / p.Tp) << p.Hs << " " << p.Tp;
+    EXPECT_LT(s.lowest_peak_frequency(), s.highest_peak_frequency());
+  }
+  // The wind sea Hs 3 m, Tp 7 s has its swell at Tf + 2 s: a local maximum of S there.
+  const WaveSpectrum wind(torsethaugen(3.0, 7.0));
+  const double Tf = 6.6 * std::cbrt(3.0), w_swell = 2 * kPi / (Tf + 2);
+  EXPECT_NEAR(wind.lowest_peak_frequency(), w_swell, 1e-12);
+  EXPECT_GT(wind.density(w_swell), wind.density(0.9 * w_swell));
+  EXPECT_THROW(WaveSpectrum(torsethaugen(0.0, 7.0)), std::invalid_argument);
+  EXPECT_THROW(WaveSpectrum(torsethaugen(1.0, 0.0)), std::invalid_argument);
 }
 
 TEST(WaveSpectrum, PiersonMoskowitzFromTheWindIsTheClassicForm) {

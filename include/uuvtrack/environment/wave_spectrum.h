@@ -14,18 +14,27 @@
 ///   sigma = 0.07 for w <= wp and 0.09 above, scaled by a constant (found by integration at
 ///   construction) so that m0 = Hs^2 / 16. gamma = 1 is Pierson-Moskowitz; 3.3 is the mean
 ///   JONSWAP sea.
-/// The peak of Pierson-Moskowitz and JONSWAP is at wp = 2 pi / Tp.
+/// - Torsethaugen, a doubly peaked North Sea spectrum of a wind sea and a swell, given {Hs, Tp}
+///   (Torsethaugen 1996, as MSS's torsetSpectrum.m has it; docs/waves.md): Hs is split between
+///   the two, S = S_wind + S_swell, each a generalised JONSWAP peak in the frequency f = w / 2pi,
+///     S_j(w) = G0 A_gamma Hs_j^2 Tp_j / (32 pi) (f Tp_j)^-N exp(-(N/M) (f Tp_j)^-M) gamma_j^r,
+///   with G0 = M (N/M)^((N-1)/M) / Gamma((N-1)/M) and A_gamma = (1 + f1 ln(gamma)^f2) / gamma
+///   normalising each peak to about Hs_j^2 / 16. Tp below Tf = 6.6 Hs^(1/3) s is a wind sea with
+///   the swell beside it at Tf + 2 s; above Tf, the swell peaks at Tp and the wind sea below it.
+///   Not rescaled: its m0 is 1 to 3.2 % above Hs^2 / 16 (tested for Hs 0.5 to 6 m).
+/// The peak of Pierson-Moskowitz and JONSWAP (and of Torsethaugen's dominant part) is at
+/// wp = 2 pi / Tp.
 
 #include <string>
 
 namespace uuvtrack {
 
-enum class WaveSpectrumKind { PiersonMoskowitz, Ittc, Jonswap };
+enum class WaveSpectrumKind { PiersonMoskowitz, Ittc, Jonswap, Torsethaugen };
 
 struct WaveSpectrumParams {
   WaveSpectrumKind kind = WaveSpectrumKind::Jonswap;
   double Hs = 0;       ///< significant wave height, m (> 0)
-  double Tp = 0;       ///< peak period, s (Pierson-Moskowitz, JONSWAP)
+  double Tp = 0;       ///< peak period, s (Pierson-Moskowitz, JONSWAP, Torsethaugen)
   double T1 = 0;       ///< mean period 2 pi m0 / m1, s (ITTC)
   double gamma = 3.3;  ///< JONSWAP's peak enhancement (>= 1)
 };
@@ -34,7 +43,7 @@ struct WaveSpectrumParams {
 /// 19.5 m above the sea.
 WaveSpectrumParams pierson_moskowitz_from_wind(double wind_speed);
 
-/// Name of a kind: "pierson_moskowitz", "ittc", "jonswap" (the scenario's keys).
+/// Name of a kind: "pierson_moskowitz", "ittc", "jonswap", "torsethaugen" (the scenario's keys).
 std::string wave_spectrum_name(WaveSpectrumKind kind);
 
 class WaveSpectrum {
@@ -45,16 +54,32 @@ class WaveSpectrum {
   double density(double omega) const;
   /// The frequency of the maximum of S, rad/s.
   double peak_frequency() const { return omega_p_; }
+  /// The lowest and the highest of its peaks' frequencies, rad/s (both peak_frequency() but for
+  /// Torsethaugen's two peaks): the default band of a sea spans half the lowest to five times
+  /// the highest.
+  double lowest_peak_frequency() const;
+  double highest_peak_frequency() const;
   /// Hs^2 / 16, m^2.
   double m0() const { return p_.Hs * p_.Hs / 16.0; }
   const WaveSpectrumParams& params() const { return p_; }
 
  private:
+  /// One of Torsethaugen's two peaks (wave_spectrum.cpp).
+  struct Peak {
+    double Hs = 0, Tp = 0;  ///< its share of the significant height, m; its peak period, s
+    double gamma = 1, N = 4, M = 4;
+    double G0 = 0, A_gamma = 1;  ///< the normalisations
+    double density(double omega) const;
+  };
+  static Peak peak(double Hs, double Tp, double gamma, double N, double M);
+  void make_torsethaugen();
+
   double shape(double omega) const;  // before the JONSWAP scale
   WaveSpectrumParams p_;
   double A_ = 0, B_ = 0;  ///< A w^-5 exp(-B w^-4): m^2 s^-4, s^-4
   double omega_p_ = 0;    ///< rad/s
   double scale_ = 1;      ///< JONSWAP's normalisation
+  Peak wind_, swell_;     ///< Torsethaugen's parts
 };
 
 }  // namespace uuvtrack
