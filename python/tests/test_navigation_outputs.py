@@ -3,6 +3,7 @@ aiding measurement with its arrival time and the gate's decision, its counts tho
 metrics.json), RunResult.measurements(), and the figure of the realised wave spectrum beside
 the target one (its Welch estimate checked on a known sea). The CLI tests need the CLI built
 (or UUVTRACK_CLI), the RunResult one the extension."""
+import csv
 import json
 import os
 import subprocess
@@ -130,17 +131,14 @@ def test_a_study_varies_sensor_and_wave_keys(tmp_path):
     out = tmp_path / "out"
     subprocess.run([CLI, "study", str(study), "--out", str(out), "--set",
                     "simulation.horizon=20"], check=True, capture_output=True, text=True)
-    from uuvtrack.studies import read_runs_csv
-    runs = read_runs_csv(out / "runs.csv")
-    names = runs.dtype.names
+    with open(out / "runs.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    names = list(rows[0])
     hs = next(n for n in names if "Hs" in n)
     dropout = next(n for n in names if "dropout_rate" in n)
-    assert sorted(set(runs[hs])) == [0.1, 1.0]
-    assert sorted(set(runs[dropout])) == [0.0, 2.0]
     rms_z = next(n for n in names if n.startswith("RMS_error") and n.endswith("z"))
-    calm = runs[(runs[hs] == 0.1) & (runs[dropout] == 0)][rms_z][0]
-    rough = runs[(runs[hs] == 1.0) & (runs[dropout] == 0)][rms_z][0]
-    assert rough > 1.5 * calm
-    locked = runs[(runs[hs] == 0.1) & (runs[dropout] == 0)]
-    lost = runs[(runs[hs] == 0.1) & (runs[dropout] == 2)]
-    assert locked[rms_z][0] != lost[rms_z][0]
+    assert sorted({float(r[hs]) for r in rows}) == [0.1, 1.0]
+    assert sorted({float(r[dropout]) for r in rows}) == [0.0, 2.0]
+    at = {(float(r[hs]), float(r[dropout])): float(r[rms_z]) for r in rows}
+    assert at[(1.0, 0.0)] > 1.5 * at[(0.1, 0.0)]  # the rougher sea
+    assert at[(0.1, 2.0)] != at[(0.1, 0.0)]        # the DVL's losses reached the run

@@ -15,6 +15,8 @@ from uuvtrack import output_folder, plant_figures, plots, report
 ROOT = Path(__file__).resolve().parents[2]
 CLI = os.environ.get("UUVTRACK_CLI", str(ROOT / "build" / "uuvtrack"))
 SCENARIO = ROOT / "scenarios" / "bluerov2" / "helix-real-plant.yaml"
+# The real-plant helix has thrusters, a current and sensors, and no waves.
+CALM_SEA_NAMES = [n for n in plant_figures.NAMES if n != "fig-wave-spectrum"]
 needs_cli = pytest.mark.skipif(not os.access(CLI, os.X_OK),
                                reason=f"no CLI at {CLI} (set UUVTRACK_CLI)")
 
@@ -61,7 +63,7 @@ def plant_folder(tmp_path_factory) -> Path:
 @needs_cli
 def test_the_plant_figures_are_drawn_when_the_columns_are_there(plant_folder):
     figures = plots.make_figures(plant_folder)
-    assert list(figures)[-3:] == plant_figures.NAMES
+    assert list(figures)[-3:] == CALM_SEA_NAMES
     metrics = output_folder.load_metrics(plant_folder)
     runs = {r.name: r for r in output_folder.load_runs(plant_folder, metrics)}
     limits = [(t["f_min"], t["f_max"]) for t in metrics["scenario"]["plant"]["thrusters"]]
@@ -111,11 +113,11 @@ def test_the_catalog_and_the_report_show_them(plant_folder):
     plots.write_catalog(plant_folder, formats=("png",))
     catalog = json.loads((plant_folder / "figures.json").read_text())
     names = [f["name"] for f in catalog["figures"]]
-    assert names[-3:] == plant_figures.NAMES
+    assert names[-3:] == CALM_SEA_NAMES
     assert all(f["paper_figure"] is None for f in catalog["figures"][-3:])
     html = report.run_report(plant_folder)
     assert 'id="plant"' in html
-    for name in plant_figures.NAMES:
+    for name in CALM_SEA_NAMES:
         assert f'id="{name}"' in html
     assert "thrust effort" in html
 
