@@ -50,6 +50,12 @@ TEST(NavigationRun, TheEskfIsConsistentInStationKeeping) {
   expect_consistent("station-keeping-nav.yaml", "pid");
 }
 
+// In waves the IMU must feel the waves' force: fed the plant's acceleration without it, this
+// run diverged (FDO-NTSMC at 25.2 s, |theta| at 89 deg).
+TEST(NavigationRun, TheEskfIsConsistentInWaves) {
+  expect_consistent("station-keeping-nav-waves.yaml", "fdo-ntsmc");
+}
+
 TEST(NavigationRun, TheControllerSeesTheEstimateNotTheTruth) {
   const Scenario s = load_scenario_file(kSource + "/scenarios/bluerov2/helix-nav.yaml");
   const RunResult r = simulate(s, *s.find_controller("pid"));
