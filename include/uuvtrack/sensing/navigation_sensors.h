@@ -19,9 +19,11 @@
 /// stream, each sample draws its noise first, then its bias steps (then, for the DVL and the
 /// USBL, their dropout and outlier draws).
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <string_view>
 #include <vector>
 
 #include "uuvtrack/core/types.h"
@@ -115,6 +117,13 @@ struct AidingMeasurement {
   bool outlier = false;       ///< the sensor made it an outlier (for tests and metrics)
 };
 
+/// The aiding sensors' names in the order of AidingMeasurement::Kind (the output's names).
+inline constexpr std::array<std::string_view, 4> kAidingSensorNames{"dvl", "depth", "compass",
+                                                                    "usbl"};
+inline std::string_view aiding_sensor_name(AidingMeasurement::Kind kind) {
+  return kAidingSensorNames[static_cast<size_t>(kind)];
+}
+
 /// A random walk bias, stepped at each sample.
 class RandomWalkBias {
  public:
@@ -174,6 +183,11 @@ class NavigationSensors {
  private:
   void sample_dvl(double t, const NavigationTruth& truth);
   void sample_usbl(double t, const NavigationTruth& truth);
+  /// A scalar sensor's sample of `true_value` (depth m, heading rad): its noise drawn first,
+  /// then its bias (x component) stepped over the time since `last_t`, which becomes t.
+  AidingMeasurement sample_scalar(double t, double true_value, AidingMeasurement::Kind kind,
+                                  double noise, double delay_s, std::mt19937_64& rng,
+                                  RandomWalkBias& bias, double& last_t);
 
   NavigationSensorParams p_;
   std::normal_distribution<double> normal_{0.0, 1.0};
