@@ -114,8 +114,10 @@ py::tuple log_table(const PyRun& run) {
   const LogColumns columns = log_columns(*run.scenario, run.result);
   const auto width = static_cast<py::ssize_t>(columns.names.size());
   std::vector<double> values;
-  py::array_t<double> table = log_block(run.result.log, width, [&](const LogRow& row, double* p) {
-    log_row_values(row, columns, values);
+  const RunResult& r = run.result;
+  py::array_t<double> table = log_block(r.log, width, [&](const LogRow& row, double* p) {
+    const size_t i = static_cast<size_t>(&row - r.log.data());  // the row's index
+    log_row_values(row, columns, values, i < r.auv_log.size() ? &r.auv_log[i] : nullptr);
     std::copy(values.begin(), values.end(), p);
   });
   return py::make_tuple(columns.names, table);

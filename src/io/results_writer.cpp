@@ -331,10 +331,22 @@ LogColumns log_columns(const Scenario& scenario, const RunResult& result) {
     for (std::string_view name : kInnovationNames) column("", name, "");
     c.names.emplace_back("nees");
   }
+  if (scenario.vehicle.hull) {
+    const std::vector<std::string> actuators = auv_actuator_columns(scenario.vehicle);
+    c.auv_actuators = static_cast<int>(actuators.size());
+    c.auv_path = scenario.reference.auv && scenario.reference.auv->path;
+    for (const std::string& name : actuators) c.names.push_back(name);
+    for (const std::string& name : actuators) column(name, "_cmd", "");
+    for (const char* name : {"psi_d", "theta_d", "u_d"}) c.names.emplace_back(name);
+    if (c.auv_path)
+      for (const char* name : {"cross_track", "vertical_track", "along_path", "leg", "crab_angle"})
+        c.names.emplace_back(name);
+  }
   return c;
 }
 
-void log_row_values(const LogRow& r, const LogColumns& columns, std::vector<double>& out) {
+void log_row_values(const LogRow& r, const LogColumns& columns, std::vector<double>& out,
+                    const AuvLogRow* auv) {
   out.clear();
   out.push_back(r.t);
   const auto add = [&](const Vec6& v) {
@@ -361,6 +373,17 @@ void log_row_values(const LogRow& r, const LogColumns& columns, std::vector<doub
     for (int i = 0; i < kErrorStates; ++i) out.push_back(r.estimation.variance[i]);
     for (int i = 0; i < 8; ++i) out.push_back(r.estimation.innovation[i]);
     out.push_back(r.estimation.nees);
+  }
+  if (columns.auv_actuators > 0) {
+    if (auv == nullptr || auv->actuators.size() != columns.auv_actuators)
+      throw std::logic_error("log_row_values: a torpedo AUV's row without its actuator columns");
+    for (int i = 0; i < columns.auv_actuators; ++i) out.push_back(auv->actuators[i]);
+    for (int i = 0; i < columns.auv_actuators; ++i) out.push_back(auv->commands[i]);
+    for (double v : {auv->psi_d, auv->theta_d, auv->u_d}) out.push_back(v);
+    if (columns.auv_path)
+      for (double v : {auv->cross_track, auv->vertical_track, auv->along_path,
+                       static_cast<double>(auv->leg), auv->crab_angle})
+        out.push_back(v);
   }
 }
 
@@ -394,6 +417,13 @@ std::string log_csv(const Scenario& scenario, const RunResult& result) {
     out +=
         "# waves: wave_elevation the sea surface above the vehicle m (up); vw_n vw_e vw_d the "
         "waves' water velocity at the body, NED m/s (docs/waves.md)\n";
+  if (columns.auv_actuators > 0)
+    out +=
+        "# torpedo AUV (docs/auv.md): delta_* fin deflections rad, n propeller rpm, *_cmd their "
+        "commands; psi_d (continuous) theta_d rad, u_d m/s (nan: rpm held); cross_track "
+        "vertical_track along_path m, leg the active leg (0-based), crab_angle rad; tau_* the "
+        "actuators' force, tau_cmd_* the commands' force at the state; eta_d x y the path's "
+        "nearest point\n";
   if (columns.delta_true)
     out +=
         "# delta_true_* the observer's truth, m/s^2, rad/s^2: the true inertial acceleration less "
@@ -405,8 +435,9 @@ std::string log_csv(const Scenario& scenario, const RunResult& result) {
   out += '\n';
   out.reserve(out.size() + result.log.size() * 56 * 12);
   std::vector<double> values;
-  for (const LogRow& r : result.log) {
-    log_row_values(r, columns, values);
+  for (size_t i = 0; i < result.log.size(); ++i) {
+    log_row_values(result.log[i], columns, values,
+                   i < result.auv_log.size() ? &result.auv_log[i] : nullptr);
     append_row(out, values);
   }
   return out;
@@ -438,6 +469,35 @@ ordered_json estimation_json(const EstimationMetrics& m, DofSet dofs) {
   }
   e["sensors"] = sensors;
   return e;
+}
+
+}  // namespace
+
+namespace {
+
+/// A number, or null for NaN (JSON has no NaN).
+ordered_json number_or_null(double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr); }
+
+ordered_json auv_json(const AuvMetrics& m) {
+  ordered_json a;
+  ordered_json saturated = ordered_json::object(), effort = ordered_json::object();
+  for (size_t i = 0; i < m.actuators.size(); ++i) {
+    saturated[m.actuators[i]] = m.fraction_saturated[i];
+    effort[m.actuators[i]] = m.effort[i];
+  }
+  a["fraction_saturated"] = saturated;
+  a["actuator_effort"] = effort;
+  if (m.path) {
+    const PathMetrics& p = *m.path;
+    a["path"] = {{"settling_distance_m", p.settling_distance},
+                 {"cross_track_IAE", number_or_null(p.cross_track_IAE)},
+                 {"cross_track_RMS", number_or_null(p.cross_track_RMS)},
+                 {"max_abs_cross_track", p.max_abs_cross_track},
+                 {"vertical_track_RMS", number_or_null(p.vertical_track_RMS)},
+                 {"completed", p.completed},
+                 {"time_to_complete_s", number_or_null(p.time_to_complete_s)}};
+  }
+  return a;
 }
 
 }  // namespace
@@ -476,6 +536,7 @@ std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>&
                         {"max_residual_norm", t.max_residual_norm}};
     }
     if (r.estimation) c["estimation"] = estimation_json(*r.estimation, r.dofs);
+    if (r.auv) c["auv"] = auv_json(*r.auv);
     c["run_index"] = r.run_index;
     c["wall_time_s"] = r.wall_time_s;
     controllers[r.controller] = c;
@@ -545,6 +606,35 @@ std::string metrics_markdown(const Scenario& scenario, const std::vector<RunResu
   for (const RunResult& r : results)
     out += fmt::format("| {} | {} | {} |\n", r.controller, significant(r.metrics.IAE_position_norm),
                        significant(r.metrics.IAE_attitude_norm));
+  bool path = false;
+  for (const RunResult& r : results) path = path || (r.auv && r.auv->path);
+  if (path) {
+    out += "\n## Path following\n\nCross-track error y_e after the settling distance along the "
+           "path (m s, m), vertical-track RMS (m), time to reach the last waypoint (s).\n\n"
+           "| controller | settling distance | IAE y_e | RMS y_e | max abs y_e | RMS vertical | "
+           "time to complete |\n|---|---|---|---|---|---|---|\n";
+    for (const RunResult& r : results) {
+      if (!r.auv || !r.auv->path) continue;
+      const PathMetrics& p = *r.auv->path;
+      out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", r.controller,
+                         significant(p.settling_distance), significant(p.cross_track_IAE),
+                         significant(p.cross_track_RMS), significant(p.max_abs_cross_track),
+                         significant(p.vertical_track_RMS),
+                         p.completed ? significant(p.time_to_complete_s) : "not reached");
+    }
+  }
+  bool auv = false;
+  for (const RunResult& r : results) auv = auv || r.auv;
+  if (auv) {
+    out += "\n## Actuators\n\nShare of control periods with the command beyond its limit.\n\n";
+    for (const RunResult& r : results) {
+      if (!r.auv) continue;
+      out += "- `" + r.controller + "`:";
+      for (size_t i = 0; i < r.auv->actuators.size(); ++i)
+        out += fmt::format(" {} {}", r.auv->actuators[i], significant(r.auv->fraction_saturated[i]));
+      out += "\n";
+    }
+  }
   return out;
 }
 

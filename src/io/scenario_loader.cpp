@@ -12,12 +12,14 @@
 #include <sstream>
 #include <vector>
 
+#include "io/auv_reference_loader.h"
 #include "io/navigation_yaml.h"
 #include "io/plant_yaml.h"
 #include "uuvtrack/io/trajectory_loader.h"
 #include "io/vehicle_loader.h"
 #include "io/simulation_checks.h"
 #include "uuvtrack/io/input_file.h"
+#include "uuvtrack/control/autopilot_registry.h"
 #include "uuvtrack/core/names.h"
 #include "uuvtrack/simulation/simulation.h"
 #include "io/value_checks.h"
@@ -290,13 +292,32 @@ ControllerConfig controller_config(const Where& wc, const std::string& name,
     require_map(wc, body);
     if (body["type"]) c.type = text_value(wc.child("type"), body["type"]);
   }
-  if (!is_controller_type(c.type)) {
-    const YAML::Node at = (has_body && body["type"]) ? body["type"] : name_node;
+  const YAML::Node type_at = (has_body && body["type"]) ? body["type"] : name_node;
+  const AutopilotType* autopilot = find_autopilot_type(c.type);
+  if (ctx.plant->hull && !autopilot) {
+    const std::string what =
+        is_controller_type(c.type) ? "a full-pose controller" : "an unknown controller";
+    throw InputError(fmt::format(
+        "{}: key '{}': {} '{}' on the torpedo AUV '{}': its rudder, stern planes and propeller "
+        "reach only x (the propeller), theta (the stern planes) and psi (the rudder); y, z and "
+        "phi are unreachable by a force (y and z are reached through guidance, phi not at all): "
+        "expected an autopilot: {}",
+        location(wc, type_at), wc.key.empty() ? "type" : wc.key, what, c.type,
+        ctx.plant->name, autopilot_type_list()));
+  }
+  if (!ctx.plant->hull && autopilot)
+    throw InputError(fmt::format(
+        "{}: key '{}': the autopilot '{}' commands a torpedo AUV's fins and propeller, and "
+        "vehicle '{}' has none (no hull): expected one of: {}",
+        location(wc, type_at), wc.key.empty() ? "type" : wc.key, c.type, ctx.plant->name,
+        known_types()));
+  if (!autopilot && !is_controller_type(c.type)) {
+    const YAML::Node& at = type_at;
     throw InputError(fmt::format("{}: key '{}': unknown controller '{}': expected one of: {}",
                                  location(wc, at), wc.key.empty() ? "type" : wc.key, c.type,
                                  known_types()));
   }
-  const ControllerType& type = *find_controller_type(c.type);
+  const ControllerType& type = autopilot ? autopilot->spec : *find_controller_type(c.type);
   c.gains = type.defaults();
   if (has_body) {
     std::vector<std::string> allowed{"type"};
@@ -439,6 +460,25 @@ VehicleParameters load_vehicle_file(const std::filesystem::path& path) {
 
 namespace {
 
+/// The sections a torpedo AUV's loop (auv_loop.h) does not have: refused, not ignored.
+void refuse_for_torpedo_auv(const Where& w, const YAML::Node& root, const VehicleParameters& v) {
+  const auto refuse = [&](const YAML::Node& node, const Where& at, const char* what) {
+    if (node && !node.IsNull())
+      fail(at, node,
+           fmt::format("no {} on the torpedo AUV '{}': its loop (docs/auv.md) has none yet", what,
+                       v.name));
+  };
+  refuse(root["disturbance"], w.child("disturbance"), "disturbance delta(t)");
+  refuse(root["actuator"], w.child("actuator"), "actuator section (its fins and propeller have "
+         "their own limits and time constants)");
+  refuse(root["estimator"], w.child("estimator"), "estimator");
+  if (const YAML::Node e = root["environment"]; e && e.IsMap())
+    refuse(e["waves"], w.child("environment").child("waves"), "waves");
+  if (const YAML::Node e = root["sensors"]; e && e.IsMap())
+    for (const char* key : {"imu", "dvl", "depth", "compass", "usbl"})
+      refuse(e[key], w.child("sensors").child(key), "navigation sensor");
+}
+
 /// A scenario from its checked top-level map; `text` is its YAML (the source_text).
 Scenario scenario_from_root(const YAML::Node& root, const std::string& text,
                             const std::string& origin, const std::filesystem::path& base_dir,
@@ -457,42 +497,44 @@ Scenario scenario_from_root(const YAML::Node& root, const std::string& text,
   const YAML::Node vehicle = root["vehicle"];
   if (!vehicle) fail_missing(w, root, "vehicle", "a vehicle file path, or a map of its parameters");
   s.vehicle = vehicle_at(w.child("vehicle"), vehicle, base_dir, reader, s.vehicle_file);
-  // A torpedo AUV's plant (fins' and propeller's states, auv_plant.h) has no closed loop yet:
-  // its rigid body alone would run "ok" with tau applied directly (docs/auv.md).
-  if (s.vehicle.hull)
-    fail(w.child("vehicle"), vehicle,
-         fmt::format("a vehicle without a hull: '{}' is a torpedo AUV (hull, fins, propeller), whose "
-                     "plant the library has (AuvPlant) but whose closed loop (guidance, "
-                     "autopilots, fin and rpm commands) scenarios cannot run yet; see docs/auv.md",
-                     s.vehicle.name));
   const DofSet dofs = s.vehicle.dofs;
 
   s.simulation = simulation_options(w.child("simulation"), root["simulation"]);
 
   const YAML::Node reference = root["reference"];
   const Where wr = w.child("reference");
-  if (!reference)
-    fail_missing(w, root, "reference", "a map with tau_d (the input of Eq. 11), or a trajectory");
-  s.reference.trajectory = load_trajectory(wr, reference, base_dir, reader);
-  if (!s.reference.trajectory) {
-    check_keys(wr, reference, {"tau_d", "vehicle"});
-    if (!reference["tau_d"])
-      fail_missing(wr, reference, "tau_d",
-                   fmt::format("a list of {} signals (N, N m): {}, or a trajectory (circle, "
-                               "helix, lemniscate, waypoints, csv)",
-                               dofs.size(), dof_list(dofs)));
-    s.reference.tau_d = vector_signal(wr.child("tau_d"), reference["tau_d"], dofs);
+  if (s.vehicle.hull) {
+    // A torpedo AUV follows a setpoint or a path (auv_reference_loader.h); its sections that a
+    // force-driven vehicle has and its loop does not are refused (docs/auv.md).
+    s.reference.auv = auv_reference(wr, reference);
+    s.reference.model = s.vehicle;
+    s.reference.model_file = s.vehicle_file;
+    refuse_for_torpedo_auv(w, root, s.vehicle);
+  } else {
+    if (!reference)
+      fail_missing(w, root, "reference", "a map with tau_d (the input of Eq. 11), or a trajectory");
+    s.reference.trajectory = load_trajectory(wr, reference, base_dir, reader);
+    if (!s.reference.trajectory) {
+      check_keys(wr, reference, {"tau_d", "vehicle"});
+      if (!reference["tau_d"])
+        fail_missing(wr, reference, "tau_d",
+                     fmt::format("a list of {} signals (N, N m): {}, or a trajectory (circle, "
+                                 "helix, lemniscate, waypoints, csv)",
+                                 dofs.size(), dof_list(dofs)));
+      s.reference.tau_d = vector_signal(wr.child("tau_d"), reference["tau_d"], dofs);
+    }
+    s.reference.model = s.vehicle;
+    s.reference.model_file = s.vehicle_file;
+    if (reference["vehicle"]) {
+      s.reference.model = vehicle_at(wr.child("vehicle"), reference["vehicle"], base_dir, reader,
+                                     s.reference.model_file);
+      if (!(s.reference.model.dofs == dofs))
+        fail(wr.child("vehicle"), reference["vehicle"],
+             fmt::format("a vehicle with the plant's DOF set [{}]", dof_list(dofs)));
+    }
   }
-  s.reference.model = s.vehicle;
-  s.reference.model_file = s.vehicle_file;
-  if (reference["vehicle"]) {
-    s.reference.model = vehicle_at(wr.child("vehicle"), reference["vehicle"], base_dir, reader,
-                                   s.reference.model_file);
-    if (!(s.reference.model.dofs == dofs))
-      fail(wr.child("vehicle"), reference["vehicle"],
-           fmt::format("a vehicle with the plant's DOF set [{}]", dof_list(dofs)));
-  }
-  s.initial = initial_state(w, root["initial"], dofs, s.reference.trajectory == nullptr);
+  s.initial = initial_state(w, root["initial"], dofs,
+                            s.reference.trajectory == nullptr && !s.reference.auv);
 
   s.disturbance = disturbance(w.child("disturbance"), root["disturbance"], dofs);
   const double period = s.simulation.control_period_s;

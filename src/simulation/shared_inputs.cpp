@@ -127,6 +127,7 @@ std::shared_ptr<const SharedReference> make_shared_reference(const Scenario& s) 
 }
 
 SharedInputs make_shared_inputs(const Scenario& s) {
+  if (s.vehicle.hull) return {};  // a torpedo AUV's reference is computed online (auv_loop.h)
   if (!shared_inputs_fit(s.simulation, true, true)) return {};
   return {make_shared_reference(s), make_shared_disturbance(s), nullptr};
 }

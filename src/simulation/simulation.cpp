@@ -12,6 +12,7 @@
 #include "core/cpu_features.h"
 #include "model/vehicle_dynamics.h"
 #include "model/vehicle_rhs.h"
+#include "simulation/auv_loop.h"
 #include "simulation/observer_truth.h"
 #include "simulation/loop_times.h"
 
@@ -74,6 +75,10 @@ SimulationLoop::SimulationLoop(const Scenario& scenario, const ControllerConfig&
       metrics_(scenario.simulation.settling_time_s, scenario.tau_max,
                controller_ && controller_->disturbance_estimate() != nullptr) {
   if (!controller_) throw std::invalid_argument("Simulation: no controller");
+  if (scenario.vehicle.hull)
+    throw std::invalid_argument("vehicle '" + scenario.vehicle.name +
+                                "' is a torpedo AUV: it runs in the AUV loop with an autopilot "
+                                "(Simulation, simulate), not with a force controller");
   if (scenario.environment.waves) waves_.emplace(*scenario.environment.waves, scenario.seed, run_index);
   controller_->reset();  // a caller's controller may have run before: every run starts afresh
   if (scenario.estimator)
@@ -528,8 +533,11 @@ RunResult SimulationLoop::take_result() {
 }
 
 Simulation::Simulation(const Scenario& scenario, const ControllerConfig& controller,
-                       std::uint64_t run_index, SharedInputs shared)
-    : loop_(std::make_unique<SimulationLoop>(scenario, controller, run_index, std::move(shared))) {
+                       std::uint64_t run_index, SharedInputs shared) {
+  if (scenario.vehicle.hull)
+    auv_ = std::make_unique<AuvLoop>(scenario, controller, run_index);
+  else
+    loop_ = std::make_unique<SimulationLoop>(scenario, controller, run_index, std::move(shared));
 }
 
 Simulation::Simulation(const Scenario& scenario, const ControllerConfig& controller,
@@ -542,14 +550,23 @@ Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 Simulation::~Simulation() = default;
 
-bool Simulation::step() { return loop_->step(); }
-bool Simulation::finished() const { return loop_->finished(); }
-double Simulation::time() const { return loop_->time(); }
-RunResult Simulation::result() const { return loop_->result(); }
-RunResult Simulation::take_result() { return loop_->take_result(); }
+bool Simulation::step() { return auv_ ? auv_->step() : loop_->step(); }
+bool Simulation::finished() const { return auv_ ? auv_->finished() : loop_->finished(); }
+double Simulation::time() const { return auv_ ? auv_->time() : loop_->time(); }
+RunResult Simulation::result() const { return auv_ ? auv_->result() : loop_->result(); }
+RunResult Simulation::take_result() { return auv_ ? auv_->take_result() : loop_->take_result(); }
 
 RunResult simulate(const Scenario& scenario, const ControllerConfig& controller,
                    std::uint64_t run_index, SharedInputs shared) {
+  if (scenario.vehicle.hull) {  // a torpedo AUV and its autopilot: their own loop
+    const auto start = std::chrono::steady_clock::now();
+    AuvLoop sim(scenario, controller, run_index);
+    while (sim.step()) {
+    }
+    RunResult r = sim.take_result();
+    r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return r;
+  }
   return simulate(scenario, controller, make_controller(controller), run_index,
                   std::move(shared));
 }

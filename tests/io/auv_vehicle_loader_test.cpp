@@ -91,21 +91,23 @@ TEST(AuvVehicleLoader, AMissingHullKeyIsNamed) {
 namespace uuvtrack {
 namespace {
 
-// Until the closed loop exists, a scenario must not run REMUS 100's rigid body with tau applied
-// directly and call it "ok".
-TEST(AuvVehicleLoader, AScenarioOnATorpedoAuvIsRefused) {
+// A force controller must not run REMUS 100's rigid body with tau applied directly and call it
+// "ok": the loader refuses it, naming the DOFs its actuators cannot reach
+// (tests/simulation/auv_loop_test.cpp has the rest).
+TEST(AuvVehicleLoader, AFullPoseControllerOnATorpedoAuvIsRefused) {
   const std::string scenario =
       "name: remus\nvehicle: vehicles/remus100.yaml\nsimulation: {horizon: 1}\n"
       "initial: {eta: [0, 0, 0, 0, 0, 0], nu: [0, 0, 0, 0, 0, 0]}\n"
-      "reference: {tau_d: [0, 0, 0, 0, 0, 0]}\n"
+      "reference: {setpoint: {depth: 5, heading_deg: 0, rpm: 1000}}\n"
       "controllers: {pid: {type: pid}}\n";
   try {
     (void)load_scenario_text(scenario, "remus-scenario.yaml", UUVTRACK_SOURCE_DIR);
     FAIL() << "loaded";
   } catch (const InputError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("remus-scenario.yaml:2: key 'vehicle'"), std::string::npos) << m;
+    EXPECT_NE(m.find("remus-scenario.yaml:6: key 'controllers.pid'"), std::string::npos) << m;
     EXPECT_NE(m.find("torpedo AUV"), std::string::npos) << m;
+    EXPECT_NE(m.find("y, z and phi are unreachable"), std::string::npos) << m;
   }
 }
 

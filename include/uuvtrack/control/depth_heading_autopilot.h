@@ -20,6 +20,7 @@
 /// Kept as PVS has them: psi_ref is not wrapped (the reference model runs on the raw angle), the
 /// commands are not saturated (the actuators saturate), the integrals have no anti-windup.
 
+#include "uuvtrack/control/autopilot_registry.h"
 #include "uuvtrack/core/types.h"
 
 namespace uuvtrack {
@@ -42,6 +43,14 @@ struct DepthHeadingAutopilotParams {
   double T_z = 100.0;    ///< s, outer loop's integral time
   double Kp_theta = 5.0, Kd_theta = 2.0, Ki_theta = 0.3;  ///< pitch PID: 1, s, 1/s
   double K_w = 5.0;      ///< s/m, heave velocity feedback
+  // speed (ours: PVS holds an rpm): n = rpm_per_speed u_d + Kp_u (u_d - u) + Ki_u int (u_d - u),
+  // the integral frozen while n is outside [0, max_rpm] (anti-windup)
+  /// rpm s/m, the feedforward: REMUS 100 cruises at 2.554 m/s at 1525 rpm (measured with
+  /// scenarios/remus100/depth-heading.yaml at 600 s), 1525 / 2.554 = 597
+  double rpm_per_speed = 597.0;
+  double Kp_u = 200.0;         ///< rpm s/m
+  double Ki_u = 20.0;          ///< rpm/m
+  double max_rpm = 1525.0;     ///< rpm, the anti-windup limit
 };
 
 /// The autopilots' internal states (PVS's: all zero at the start).
@@ -50,6 +59,8 @@ struct DepthHeadingAutopilotState {
   double e_psi_int = 0;                ///< rad s
   double z_d = 0, z_int = 0;           ///< m, m s
   double theta_int = 0;                ///< rad s
+  double theta_d = 0;                  ///< the last update's pitch reference, rad
+  double u_int = 0;                    ///< speed loop's integral, m
 };
 
 class DepthHeadingAutopilot {
@@ -62,6 +73,15 @@ class DepthHeadingAutopilot {
   Vec3 update(const Vec6& eta, const Vec6& nu, double z_ref, double psi_ref, double n_ref,
               double h);
 
+  /// Starts the depth filter z_d at depth z (m) and the heading reference model at psi (rad, at
+  /// rest): a vehicle that starts submerged is not first called to the surface (PVS starts both
+  /// at zero: its demo starts at the surface, heading north, where this changes nothing).
+  void start_at(double z, double psi);
+
+  /// The rpm command that holds the surge speed u_d (m/s) at the measured surge u (m/s); advances
+  /// the speed loop's integral by h (s).
+  double speed_rpm(double u_d, double u, double h);
+
   const DepthHeadingAutopilotState& state() const { return s_; }
   const DepthHeadingAutopilotParams& params() const { return p_; }
 
@@ -69,5 +89,9 @@ class DepthHeadingAutopilot {
   DepthHeadingAutopilotParams p_;
   DepthHeadingAutopilotState s_;
 };
+
+/// Its registry entry, "depth-heading": gain sections heading, depth and speed with
+/// DepthHeadingAutopilotParams' fields as keys (PVS's names), defaults PVS's.
+AutopilotType depth_heading_autopilot_type();
 
 }  // namespace uuvtrack

@@ -24,11 +24,18 @@ struct LogColumns {
   bool estimator = false;   ///< *_hat, var_*, inn_*, nees (docs/navigation.md)
   bool waves = false;       ///< wave_elevation, vw_n vw_e vw_d (docs/waves.md)
   bool delta_true = false;  ///< delta_true_* after delta_* (where it is computed)
+  /// A torpedo AUV (docs/auv.md): its actuators (delta_r delta_s n ...), their commands
+  /// (*_cmd), psi_d theta_d u_d; with a path also cross_track vertical_track along_path leg
+  /// crab_angle.
+  int auv_actuators = 0;  ///< 0: not a torpedo AUV
+  bool auv_path = false;
 };
 LogColumns log_columns(const Scenario& scenario, const RunResult& result);
 
-/// One logged sample's values in the order of `columns.names` (into `out`, cleared first).
-void log_row_values(const LogRow& row, const LogColumns& columns, std::vector<double>& out);
+/// One logged sample's values in the order of `columns.names` (into `out`, cleared first);
+/// `auv` is its torpedo AUV's row (RunResult::auv_log, the same index) when columns has them.
+void log_row_values(const LogRow& row, const LogColumns& columns, std::vector<double>& out,
+                    const AuvLogRow* auv = nullptr);
 
 /// metrics.json: the scenario as run and every metric of every controller.
 std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>& results);

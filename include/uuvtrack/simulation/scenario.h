@@ -13,6 +13,7 @@
 #include "uuvtrack/sensing/navigation_sensors.h"
 #include "uuvtrack/sensing/sensors.h"
 #include "uuvtrack/core/signal.h"
+#include "uuvtrack/reference/auv_reference.h"
 #include "uuvtrack/reference/trajectory.h"
 #include "uuvtrack/model/vehicle_model.h"
 
@@ -47,6 +48,8 @@ struct ReferenceSpec {
   VectorSignal tau_d;                            ///< Eq. 11 input, N and N m
   VehicleParameters model;  ///< the model tau_d drives: the scenario's vehicle as written
   std::string model_file;   ///< where that model came from
+  /// A torpedo AUV's setpoint or path (auv_reference.h); then trajectory is null and tau_d zero.
+  std::optional<AuvReferenceSpec> auv;
 };
 
 /// The scenario's `estimator: {eskf: {...}}` (docs/navigation.md): the filter's parameters

@@ -23,6 +23,7 @@
 #include "uuvtrack/actuation/thrusters.h"
 #include "uuvtrack/control/controller.h"
 #include "uuvtrack/core/types.h"
+#include "uuvtrack/model/auv_plant.h"
 #include "uuvtrack/sensing/eskf.h"
 #include "uuvtrack/simulation/metrics.h"
 #include "uuvtrack/simulation/scenario.h"
@@ -79,6 +80,41 @@ struct ThrusterMetrics {
   ThrustVector max_abs_force;      ///< max |f_i| per thruster, N
 };
 
+/// A torpedo AUV's columns of a logged sample (docs/auv.md), beside its LogRow.
+struct AuvLogRow {
+  AuvActuators actuators;  ///< the fins' deflections (rad), then the propeller's rpm
+  AuvActuators commands;   ///< their commands (unsaturated, as the autopilot gave them)
+  double psi_d = 0;    ///< the guidance's (or setpoint's) heading reference, rad (continuous)
+  double theta_d = 0;  ///< the depth loop's pitch reference, rad
+  double u_d = 0;      ///< surge speed reference, m/s (NaN: the propeller holds an rpm)
+  // path following only (else 0)
+  double cross_track = 0;     ///< y_e, m (> 0: right of the path)
+  double vertical_track = 0;  ///< z - z_path, m (> 0: below)
+  double along_path = 0;      ///< distance along the path, m
+  double crab_angle = 0;      ///< the guidance's crab compensation, rad
+  int leg = 0;                ///< the active leg (0-based)
+};
+
+/// What a path-following run did (docs/auv.md). Cross-track figures count from the settling
+/// distance along the path on; time integrals over plant steps (trapezoidal).
+struct PathMetrics {
+  double settling_distance = 0;      ///< m along the path
+  double cross_track_IAE = 0;        ///< int |y_e| dt after settling, m s
+  double cross_track_RMS = 0;        ///< m, after settling
+  double max_abs_cross_track = 0;    ///< m, after settling
+  double vertical_track_RMS = 0;     ///< m, after settling
+  double time_to_complete_s = 0;     ///< when the last waypoint was reached (NaN: not reached)
+  bool completed = false;
+};
+
+/// What a torpedo AUV's actuators did.
+struct AuvMetrics {
+  std::vector<std::string> actuators;  ///< their log names (delta_r, delta_s, n, ...)
+  std::vector<double> fraction_saturated;  ///< share of control periods with the command beyond the limit
+  std::vector<double> effort;  ///< int |a| dt per actuator (rad s, rpm s)
+  std::optional<PathMetrics> path;
+};
+
 enum class RunStatus { Ok, Diverged };
 
 struct RunResult {
@@ -94,7 +130,9 @@ struct RunResult {
   bool delta_true_computed = false;
   ThrusterMetrics thruster_metrics;
   std::optional<EstimationMetrics> estimation;  ///< with an estimator
+  std::optional<AuvMetrics> auv;                ///< a torpedo AUV's run
   std::vector<LogRow> log;
+  std::vector<AuvLogRow> auv_log;  ///< a torpedo AUV's run: one per log row
   double wall_time_s = 0;
 };
 
@@ -102,11 +140,19 @@ struct RunResult {
 inline constexpr double kPitchLimitRad = 89.0 * 3.14159265358979323846 / 180.0;
 
 class SimulationLoop;  // the loop's implementation (private to the library)
+class AuvLoop;         // a torpedo AUV's loop (private to the library)
+
+/// A torpedo AUV's actuator columns, in its plant's order (fins in the file's order, then the
+/// propeller): a fin named rudder is delta_r, one named stern_plane delta_s, another fin
+/// delta_<name>; the propeller n. Empty for a vehicle without a hull.
+std::vector<std::string> auv_actuator_columns(const VehicleParameters& vehicle);
 
 /// One run, stepped a control period at a time.
 class Simulation {
  public:
   /// Allocates everything the run needs (log storage included); step() then allocates nothing.
+  /// A vehicle with a hull (a torpedo AUV) runs its own loop (docs/auv.md) with the autopilot
+  /// `controller.type` names (autopilot_registry.h).
   /// `run_index` (with scenario.seed) seeds the current and the sensor noise: run i of a Monte
   /// Carlo study. The scenario must outlive the simulation. `shared` may hold this scenario's
   /// reference and/or disturbance precomputed (shared_inputs.h): the run reads them instead of
@@ -137,7 +183,8 @@ class Simulation {
   RunResult take_result();
 
  private:
-  std::unique_ptr<SimulationLoop> loop_;
+  std::unique_ptr<SimulationLoop> loop_;  // the vehicles a force drives
+  std::unique_ptr<AuvLoop> auv_;          // or a torpedo AUV
 };
 
 /// Runs one controller of the scenario to the end (or to divergence), timing it.

@@ -1,0 +1,35 @@
+#pragma once
+/// What a torpedo AUV's autopilot is asked to do (docs/auv.md): a scenario's
+/// `reference: {setpoint: {...}}` (hold a depth, a heading and an rpm or a speed: PVS's depth
+/// and heading demo) or `reference: {path: {...}}` (follow straight legs between waypoints by
+/// line-of-sight guidance, path_follower.h).
+
+#include <optional>
+#include <vector>
+
+#include "uuvtrack/core/types.h"
+#include "uuvtrack/reference/los_guidance.h"
+
+namespace uuvtrack {
+
+struct DepthHeadingSetpoint {
+  double depth = 0;     ///< m (NED, down)
+  double heading = 0;   ///< rad
+  double rpm = 0;       ///< propeller speed held, rpm (when speed is not set)
+  std::optional<double> speed;  ///< surge speed held, m/s (instead of rpm)
+};
+
+struct PathReference {
+  std::vector<Vec3> waypoints;  ///< NED, m: at least two; z is the depth along the legs
+  double speed = 1.5;           ///< surge speed held, m/s
+  LosParams guidance;           ///< kind, lookahead, gain, acceptance radius
+  /// The cross-track metrics count from this distance along the path (m, >= 0).
+  double settling_distance = 0;
+};
+
+struct AuvReferenceSpec {
+  std::optional<DepthHeadingSetpoint> setpoint;  ///< one of the two is set
+  std::optional<PathReference> path;
+};
+
+}  // namespace uuvtrack

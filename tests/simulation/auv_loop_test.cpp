@@ -1,0 +1,136 @@
+// The torpedo AUV's closed loop (src/simulation/auv_loop.h) run from scenarios: the shipped
+// depth-heading demo against the autopilot and plant stepped by hand, bit for bit; the CSV's
+// actuator columns; what the loader refuses on a torpedo AUV.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "uuvtrack/control/depth_heading_autopilot.h"
+#include "uuvtrack/core/input_error.h"
+#include "uuvtrack/io/results_writer.h"
+#include "uuvtrack/io/scenario_loader.h"
+#include "uuvtrack/model/auv_plant.h"
+#include "uuvtrack/simulation/simulation.h"
+
+namespace uuvtrack {
+namespace {
+
+const std::string kSource = UUVTRACK_SOURCE_DIR;
+
+// scenarios/remus100/depth-heading.yaml runs the loop of depth_heading_autopilot_test's
+// ClosedLoopReachesDepthAndHeading (PVS's demo): the same final state to the bit, and so
+// its numbers (5 mm off 30 m, the heading 2e-9 rad off 50 deg).
+TEST(AuvLoop, DepthHeadingScenarioIsTheHandLoop) {
+  const Scenario s = load_scenario_file(kSource + "/scenarios/remus100/depth-heading.yaml");
+  ASSERT_EQ(s.controllers.size(), 1u);
+  const RunResult r = simulate(s, s.controllers[0]);
+  ASSERT_EQ(r.status, RunStatus::Ok);
+
+  const AuvPlant plant(s.vehicle);
+  DepthHeadingAutopilot autopilot;
+  AuvState x = plant.rest();
+  const double h = 0.02, psi_ref = 50 * kPi / 180;
+  for (int k = 0; k < 30000; ++k) {
+    const Vec3 u = autopilot.update(x.eta, x.nu, 30, psi_ref, 1525, h);
+    AuvActuators c(3);
+    c << u[0], u[1], u[2];
+    x = plant.rk4_step(x, c, Vec3::Zero(), h);
+  }
+  const LogRow& last = r.log.back();
+  EXPECT_DOUBLE_EQ(last.t, 600);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(last.eta[i], x.eta[i]) << i;
+    EXPECT_EQ(last.nu[i], x.nu[i]) << i;
+  }
+  ASSERT_EQ(r.auv_log.size(), r.log.size());
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(r.auv_log.back().actuators[i], x.a[i]) << i;
+  EXPECT_NEAR(last.eta[kZ], 30, 0.01);
+  EXPECT_NEAR(last.eta[kPsi], psi_ref, 1e-8);
+  // The untracked x and y carry no error; the depth's does.
+  EXPECT_EQ(r.metrics.IAE[kX], 0);
+  EXPECT_EQ(r.metrics.IAE[kY], 0);
+  EXPECT_GT(r.metrics.IAE[kZ], 100);
+  ASSERT_TRUE(r.auv.has_value());
+  EXPECT_FALSE(r.auv->path.has_value());
+}
+
+TEST(AuvLoop, CsvHasTheActuatorsAndTheirCommands) {
+  Scenario s = load_scenario_file(kSource + "/scenarios/remus100/depth-heading.yaml");
+  s.simulation.horizon_s = 1;
+  const RunResult r = simulate(s, s.controllers[0]);
+  const std::string csv = log_csv(s, r);
+  EXPECT_NE(csv.find(",delta_r,delta_s,n,delta_r_cmd,delta_s_cmd,n_cmd,psi_d,theta_d,u_d\n"),
+            std::string::npos);
+  // At t = 0: the actuators at rest, the propeller commanded to 1525 rpm.
+  const LogColumns columns = log_columns(s, r);
+  std::vector<double> v;
+  log_row_values(r.log[0], columns, v, &r.auv_log[0]);
+  ASSERT_EQ(v.size(), columns.names.size());
+  const auto at = [&](const std::string& name) {
+    for (size_t i = 0; i < columns.names.size(); ++i)
+      if (columns.names[i] == name) return v[i];
+    ADD_FAILURE() << name;
+    return 0.0;
+  };
+  EXPECT_EQ(at("n"), 0);
+  EXPECT_EQ(at("n_cmd"), 1525);
+  EXPECT_NE(at("delta_s_cmd"), 0);
+}
+
+std::string remus_scenario(const std::string& reference, const std::string& controllers) {
+  return "name: remus\nvehicle: vehicles/remus100.yaml\nsimulation: {horizon: 1, plant_step: "
+         "0.02, control_period: 0.02}\ninitial: {eta: [0, 0, 0, 0, 0, 0], nu: [0, 0, 0, 0, 0, "
+         "0]}\nreference: " +
+         reference + "\ncontrollers: " + controllers + "\n";
+}
+
+std::string load_error(const std::string& text) {
+  try {
+    (void)load_scenario_text(text, "remus-scenario.yaml", kSource);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "loaded";
+}
+
+const char* kSetpoint = "{setpoint: {depth: 10, heading_deg: 0, rpm: 1000}}";
+
+TEST(AuvLoop, AFullPoseControllerIsRefusedNamingTheUnreachableDofs) {
+  const std::string m = load_error(remus_scenario(kSetpoint, "{pid: {type: pid}}"));
+  EXPECT_NE(m.find("remus-scenario.yaml:6: key 'controllers.pid'"), std::string::npos) << m;
+  EXPECT_NE(m.find("full-pose controller 'pid' on the torpedo AUV 'remus100'"), std::string::npos)
+      << m;
+  EXPECT_NE(m.find("y, z and phi are unreachable"), std::string::npos) << m;
+  EXPECT_NE(m.find("expected an autopilot: depth-heading"), std::string::npos) << m;
+}
+
+TEST(AuvLoop, ATrajectoryOrTauDReferenceIsRefused) {
+  const std::string m = load_error(remus_scenario("{tau_d: [0, 0, 0, 0, 0, 0]}",
+                                                  "{ap: {type: depth-heading}}"));
+  EXPECT_NE(m.find("tau_d"), std::string::npos) << m;
+  EXPECT_NE(m.find("setpoint"), std::string::npos) << m;
+}
+
+TEST(AuvLoop, AnAutopilotOnAVehicleWithoutHullIsRefused) {
+  const std::string text =
+      "name: rov\nvehicle: vehicles/bluerov2-heavy.yaml\nsimulation: {horizon: 1}\n"
+      "initial: {eta: [0, 0, 0, 0, 0, 0], nu: [0, 0, 0, 0, 0, 0], eta_d: [0, 0, 0, 0, 0, 0], "
+      "nu_d: [0, 0, 0, 0, 0, 0]}\n"
+      "reference: {tau_d: [0, 0, 0, 0, 0, 0]}\ncontrollers: {ap: {type: depth-heading}}\n";
+  const std::string m = load_error(text);
+  EXPECT_NE(m.find("the autopilot 'depth-heading'"), std::string::npos) << m;
+}
+
+TEST(AuvLoop, AnAutopilotGainIsReadAndChecked) {
+  const Scenario s = load_scenario_text(
+      remus_scenario(kSetpoint, "{ap: {type: depth-heading, heading: {lambda: 0.2}}}"),
+      "remus-scenario.yaml", kSource);
+  EXPECT_EQ(s.controllers[0].gains.at("heading", "lambda")[0], 0.2);
+  const std::string m = load_error(
+      remus_scenario(kSetpoint, "{ap: {type: depth-heading, depth: {Kp_z: -1}}}"));
+  EXPECT_NE(m.find("controllers.ap.depth.Kp_z"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace uuvtrack
