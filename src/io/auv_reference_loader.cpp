@@ -84,7 +84,7 @@ LosParams guidance(const Where& w, const YAML::Node& node) {
 PathReference path(const Where& w, const YAML::Node& node) {
   require_map(w, node);
   check_keys(w, node, {"waypoints", "speed", "guidance", "acceptance_radius", "switching",
-                       "settling_distance"});
+                       "settling_distance", "leg_settling_distance"});
   PathReference p;
   const YAML::Node wps = node["waypoints"];
   if (!wps) fail_missing(w, node, "waypoints", "a list of at least two waypoints [x, y, z] (m)");
@@ -115,6 +115,10 @@ PathReference path(const Where& w, const YAML::Node& node) {
     p.settling_distance =
         checked_number(w.child("settling_distance"), node["settling_distance"], kNonNegative,
                        "a distance along the path, m (>= 0)");
+  if (node["leg_settling_distance"])
+    p.leg_settling_distance = checked_number(
+        w.child("leg_settling_distance"), node["leg_settling_distance"], kNonNegative,
+        "a distance along each leg, m (>= 0)");
   // The legs' checks (their lengths against the acceptance radius): LosGuidance's own.
   try {
     const LosGuidance check(p.waypoints, p.guidance);

@@ -490,6 +490,7 @@ ordered_json auv_json(const AuvMetrics& m) {
   if (m.path) {
     const PathMetrics& p = *m.path;
     a["path"] = {{"settling_distance_m", p.settling_distance},
+                 {"leg_settling_distance_m", p.leg_settling_distance},
                  {"cross_track_IAE", number_or_null(p.cross_track_IAE)},
                  {"cross_track_RMS", number_or_null(p.cross_track_RMS)},
                  {"max_abs_cross_track", p.max_abs_cross_track},
@@ -610,14 +611,16 @@ std::string metrics_markdown(const Scenario& scenario, const std::vector<RunResu
   for (const RunResult& r : results) path = path || (r.auv && r.auv->path);
   if (path) {
     out += "\n## Path following\n\nCross-track error y_e after the settling distance along the "
-           "path (m s, m), vertical-track RMS (m), time to reach the last waypoint (s).\n\n"
-           "| controller | settling distance | IAE y_e | RMS y_e | max abs y_e | RMS vertical | "
-           "time to complete |\n|---|---|---|---|---|---|---|\n";
+           "path and on each leg (m), IAE (m s), RMS and max (m), vertical-track RMS (m), time to "
+           "reach the last waypoint (s).\n\n"
+           "| controller | settling distance | on each leg | IAE y_e | RMS y_e | max abs y_e | RMS vertical | "
+           "time to complete |\n|---|---|---|---|---|---|---|---|\n";
     for (const RunResult& r : results) {
       if (!r.auv || !r.auv->path) continue;
       const PathMetrics& p = *r.auv->path;
-      out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", r.controller,
-                         significant(p.settling_distance), significant(p.cross_track_IAE),
+      out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", r.controller,
+                         significant(p.settling_distance), significant(p.leg_settling_distance),
+                         significant(p.cross_track_IAE),
                          significant(p.cross_track_RMS), significant(p.max_abs_cross_track),
                          significant(p.vertical_track_RMS),
                          p.completed ? significant(p.time_to_complete_s) : "not reached");

@@ -118,7 +118,11 @@ void AuvLoop::control(Period& p) {
     if (std::abs(c_[i]) > limit) ++saturated_[j];
     effort_[j] += period_ * std::abs(x_.a[i]);
   }
-  if (p.path && p.path->along_path >= path_->path().settling_distance) {
+  const PathReference* spec = path_ ? &path_->path() : nullptr;
+  const bool settled = p.path && p.path->along_path >= spec->settling_distance &&
+                       (p.path->los.along_track >= spec->leg_settling_distance);
+  if (!settled) settle_t_prev_ = -1;  // a new stretch of counted samples starts after a gap
+  if (settled) {
     const double t = time(), e = p.path->los.cross_track, v = p.path->vertical_track;
     if (settle_t_prev_ >= 0) {
       const double dt = t - settle_t_prev_;
@@ -230,6 +234,7 @@ RunResult AuvLoop::result() const {
   if (path_) {
     PathMetrics pm;
     pm.settling_distance = path_->path().settling_distance;
+    pm.leg_settling_distance = path_->path().leg_settling_distance;
     pm.cross_track_IAE = cross_iae_;
     pm.cross_track_RMS = settled_time_ > 0 ? std::sqrt(cross_ise_ / settled_time_) : std::nan("");
     pm.vertical_track_RMS =

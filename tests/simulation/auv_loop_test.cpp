@@ -134,3 +134,33 @@ TEST(AuvLoop, AnAutopilotGainIsReadAndChecked) {
 
 }  // namespace
 }  // namespace uuvtrack
+
+namespace uuvtrack {
+namespace {
+
+PathMetrics survey_with(const std::string& kind, double gain) {
+  Scenario s = load_scenario_file(kSource + "/scenarios/remus100/survey.yaml");
+  s.reference.auv->path->guidance.law = kind == "los" ? LosLaw::kLos : LosLaw::kAlos;
+  s.reference.auv->path->guidance.gain = gain;
+  const RunResult r = simulate(s, s.controllers[0]);
+  EXPECT_EQ(r.status, RunStatus::Ok);
+  EXPECT_TRUE(r.auv && r.auv->path);
+  return *r.auv->path;
+}
+
+// The done-when: the survey completes and, under the 0.3 m/s current at 45 deg,
+// ALOS keeps the cross-track RMS after the first leg below 1 m; plain LOS, which settles at
+// y_e = Delta tan(beta) off the path, does worse.
+TEST(AuvLoop, SurveyAlosBeatsLosUnderTheCurrent) {
+  const Scenario s = load_scenario_file(kSource + "/scenarios/remus100/survey.yaml");
+  const double gain = s.reference.auv->path->guidance.gain;
+  const PathMetrics alos = survey_with("alos", gain);
+  const PathMetrics los = survey_with("los", 0);
+  EXPECT_TRUE(alos.completed);
+  EXPECT_LT(alos.cross_track_RMS, 1.0);
+  EXPECT_GT(los.cross_track_RMS, 1.5 * alos.cross_track_RMS);
+  EXPECT_LT(alos.vertical_track_RMS, 0.1);  // m: the depth held on the legs
+}
+
+}  // namespace
+}  // namespace uuvtrack

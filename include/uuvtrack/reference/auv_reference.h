@@ -25,6 +25,9 @@ struct PathReference {
   LosParams guidance;           ///< kind, lookahead, gain, acceptance radius
   /// The cross-track metrics count from this distance along the path (m, >= 0).
   double settling_distance = 0;
+  /// And on each leg, from this distance after its start on (m, >= 0): the turn onto a leg is
+  /// left out (0: every leg counts whole).
+  double leg_settling_distance = 0;
 };
 
 struct AuvReferenceSpec {

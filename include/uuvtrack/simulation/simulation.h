@@ -99,6 +99,7 @@ struct AuvLogRow {
 /// distance along the path on; time integrals over plant steps (trapezoidal).
 struct PathMetrics {
   double settling_distance = 0;      ///< m along the path
+  double leg_settling_distance = 0;  ///< m along each leg (the turns onto the legs left out)
   double cross_track_IAE = 0;        ///< int |y_e| dt after settling, m s
   double cross_track_RMS = 0;        ///< m, after settling
   double max_abs_cross_track = 0;    ///< m, after settling
