@@ -30,8 +30,8 @@ TEST(PathFollower, DepthFollowsTheLegAndVerticalTrackIsTheDifference) {
   EXPECT_DOUBLE_EQ(o.closest[0], 25);
   EXPECT_DOUBLE_EQ(o.closest[1], 0);
   EXPECT_DOUBLE_EQ(o.psi_d, -std::atan(0.2));  // LOS: pi_h - atan(y_e / Delta)
-  // On the second leg: 100 m done, and 40 along it.
-  const PathFollowerOutput o2 = f.update(Vec3(99, 40, 30), 0, 0.1);
+  // Past the first leg's end (x_e >= its length): on the second, 100 m done and 40 along it.
+  const PathFollowerOutput o2 = f.update(Vec3(101, 40, 30), 0, 0.1);
   EXPECT_EQ(o2.los.leg, 1);
   EXPECT_DOUBLE_EQ(o2.along_path, 140);
   EXPECT_DOUBLE_EQ(o2.depth, 30);
