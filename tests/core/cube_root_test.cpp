@@ -55,11 +55,14 @@ TEST(CubeRoot, EdgesAreTheLibrarys) {
   EXPECT_EQ(cube_root(inf), inf);
   EXPECT_EQ(cube_root(-inf), -inf);
   EXPECT_TRUE(std::isnan(cube_root(std::numeric_limits<double>::quiet_NaN())));
-  const double tiny = std::numeric_limits<double>::denorm_min();
+  // The library's cbrt at run time (volatile: the compiler would fold a constant's cube root
+  // itself, correctly rounded, where glibc's may differ in the last bit).
+  const volatile double tiny = std::numeric_limits<double>::denorm_min();
   EXPECT_EQ(cube_root(tiny), std::cbrt(tiny));
-  const double largest = std::numeric_limits<double>::max();  // above 1e300: the library's
+  const volatile double largest = std::numeric_limits<double>::max();  // above 1e300
   EXPECT_EQ(cube_root(largest), std::cbrt(largest));
-  EXPECT_EQ(cube_root(-1e301), std::cbrt(-1e301));
+  const volatile double huge_negative = -1e301;
+  EXPECT_EQ(cube_root(huge_negative), std::cbrt(huge_negative));
   EXPECT_LE(ulps_from_exact(1e300, cube_root(1e300)), 1.0);
   const double smallest = std::numeric_limits<double>::min();
   EXPECT_LE(ulps_from_exact(smallest, cube_root(smallest)), 1.0);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <limits>
 #include <random>
 #include <vector>
@@ -203,14 +204,21 @@ TEST(StudyStatistics, ClopperPearsonIntervals) {
   EXPECT_TRUE(std::isnan(clopper_pearson_interval(0, 0).low));
 }
 
-TEST(StudyStatistics, StudentQuantileAgainstScipy) {
-  // scipy.stats.t.ppf(0.975, dof): the exact series up to 200, the expansion above.
+TEST(StudyStatistics, StudentQuantileAgainstFortyDigitValues) {
+  // Closed forms where there are some: 1 dof is Cauchy's, t = tan(0.475 pi); 2 dof,
+  // t = sqrt(2 p^2 / (1 - p^2)) with p = 0.95. Ours holds them to 1e-14.
+  EXPECT_NEAR(student_t_975(1), std::tan(0.475 * std::numbers::pi), 1e-14 * 12.7);
+  EXPECT_NEAR(student_t_975(2), std::sqrt(2 * 0.95 * 0.95 / (1 - 0.95 * 0.95)), 1e-14 * 4.3);
+  // The quantile to 40 digits (mpmath: the root of 1 - betainc(nu/2, 1/2, 0, nu/(nu+t^2)) =
+  // 0.95): the exact series up to 200, the expansion above. scipy 1.10's t.ppf is off by up to
+  // 4e-10 relative here (2.5705818366147395 at 5 dof), so it cannot serve at this tolerance.
   const std::pair<size_t, double> table[] = {
-      {1, 12.706204736432095},   {2, 4.302652729911275},    {3, 3.182446305284263},
-      {4, 2.7764451051977987},   {5, 2.5705818366147395},   {10, 2.2281388519649385},
-      {30, 2.0422724563012373},  {199, 1.971956544249395},  {200, 1.9718962236316089},
-      {201, 1.9718365067776153}, {1000, 1.9623390808264074}, {1000000, 1.9599663568141066}};
-  for (const auto& [dof, t] : table) EXPECT_NEAR(student_t_975(dof), t, 1e-12 * t) << dof;
+      {3, 3.1824463052837095927},  {4, 2.7764451051977943578},   {5, 2.5705818356363155147},
+      {10, 2.2281388519862747484}, {30, 2.04227245630123831},    {199, 1.9719565442517538344},
+      {200, 1.9718962236339093822}, {201, 1.9718365067798592651}, {1000, 1.962339080826408485},
+      {1000000, 1.9599663568141070353}};
+  // The series is within 1e-15; the expansion within 1.2e-12 (at 201 dof, its worst).
+  for (const auto& [dof, t] : table) EXPECT_NEAR(student_t_975(dof), t, 2e-12 * t) << dof;
   EXPECT_TRUE(std::isnan(student_t_975(0)));
 }
 
