@@ -15,6 +15,7 @@ packages=(build-essential cmake pkg-config git
           libgtest-dev libgmock-dev libbenchmark-dev
           pybind11-dev python3-dev python3-numpy python3-scipy python3-matplotlib python3-pytest
           python3-pandas  # RunResult.to_pandas() and its test (optional for a user)
+          python3-pytest-xdist  # the Python tests on every core (scripts/test; not for a user)
           libopenmpi-dev openmpi-bin)  # MPI only for the optional -DUUVTRACK_MPI=ON (scripts/test-mpi)
 targets=()
 for arg in "$@"; do

@@ -9,13 +9,42 @@ function(uuvtrack_test name)
   # Tests may reach the implementation headers (src/<block>/) and the shared support (support/).
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE uuvtrack::uuvtrack GTest::gtest GTest::gtest_main fmt::fmt)
-  target_compile_options(${name} PRIVATE ${UUVTRACK_WARNINGS})
+  # The tests' own code is glue around the library's (built optimised, as users get it): built
+  # without optimisation it compiles in about half the time (controller_registry_test.cpp: 55 s
+  # at -O3, 24 s at -O0 on a loaded machine), which is most of the test command's time. The
+  # bit-for-bit tests compare the library's results with each other, or with header templates
+  # whose IEEE operations no optimisation level changes (no fused multiply-add without -mfma).
+  target_compile_options(${name} PRIVATE ${UUVTRACK_WARNINGS} -O0)
   target_compile_definitions(${name} PRIVATE
     UUVTRACK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     UUVTRACK_CLI="$<TARGET_FILE:uuvtrack_cli>"
     UUVTRACK_SANITIZED=$<BOOL:${UUVTRACK_SANITIZE}>)  # 1 in the ASan + UBSan build
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
+
+# The headers nearly every test parses (GoogleTest, Eigen, the library's scenario and simulation),
+# precompiled once and shared by the block executables (which have the same flags). Off by
+# default under a compiler launcher: ccache does not cache a build that reads a precompiled
+# header unless told to (its sloppiness settings), and a local build gains more from the cache.
+if(CMAKE_CXX_COMPILER_LAUNCHER)
+  set(uuvtrack_test_pch_default OFF)
+else()
+  set(uuvtrack_test_pch_default ON)
+endif()
+option(UUVTRACK_TEST_PCH "Precompile the headers the tests share" ${uuvtrack_test_pch_default})
+set(uuvtrack_test_headers_from "")
+macro(uuvtrack_test_headers name)
+  if(UUVTRACK_TEST_PCH)
+    if(uuvtrack_test_headers_from)
+      target_precompile_headers(${name} REUSE_FROM ${uuvtrack_test_headers_from})
+    else()
+      target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <gmock/gmock.h> <Eigen/Dense>
+        <cmath> <filesystem> <fstream> <random> <stdexcept> <string> <vector>
+        <nlohmann/json.hpp> <uuvtrack/simulation/simulation.h> <uuvtrack/io/scenario_loader.h>)
+      set(uuvtrack_test_headers_from ${name})
+    endif()
+  endif()
+endmacro()
 
 # These replace the global operator new to count allocations, which would count every other
 # test's too: each stays an executable of its own. install_test installs the build (below).
@@ -40,6 +69,7 @@ foreach(block IN LISTS block_folders)
   endforeach()
   if(grouped)
     uuvtrack_test(${block}_tests ${grouped})
+    uuvtrack_test_headers(${block}_tests)
   endif()
 endforeach()
 # GCC 12 misreads malloc/free inside a replaced operator new/delete as a mismatch.
