@@ -209,15 +209,18 @@ VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& o
   const bool B_read = read(p.B, "B", kNonNegative, "a buoyancy >= 0 in N");
   // A force within 5 % of the mass's number is a mass in kg written where newtons are due
   // (W = 11.5 for a 11.5 kg vehicle whose weight is 112.8 N).
-  for (const auto& [key, force, force_read] :
-       {std::tuple{"W", p.W, W_read}, std::tuple{"B", p.B, B_read}})
-      if (m_read && force_read && std::abs(force - p.m) <= 0.05 * p.m)
-        errors.check([&] {
-          fail(w.child(key), root[key],
-               fmt::format("a force in N, not a mass: {} = {:g} is within 5 % of m = {:g} kg; the "
-                           "weight m g is {:.4g} N (g = 9.81 m/s^2)",
-                           key, force, p.m, p.m * 9.81));
-        });
+  // (Named copies, not structured bindings: clang 14, the fuzzers' compiler, cannot capture those.)
+  for (const auto& entry : {std::tuple{"W", p.W, W_read}, std::tuple{"B", p.B, B_read}}) {
+    const char* key = std::get<0>(entry);
+    const double force = std::get<1>(entry);
+    if (m_read && std::get<2>(entry) && std::abs(force - p.m) <= 0.05 * p.m)
+      errors.check([&] {
+        fail(w.child(key), root[key],
+             fmt::format("a force in N, not a mass: {} = {:g} is within 5 % of m = {:g} kg; the "
+                         "weight m g is {:.4g} N (g = 9.81 m/s^2)",
+                         key, force, p.m, p.m * 9.81));
+      });
+  }
   // W is m g; a W far from it (a typo, another vehicle's weight, a g of 1) changes the
   // restoring forces silently, so it is a warning unless the file says why.
   std::string weight_reason;
