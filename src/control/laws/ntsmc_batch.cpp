@@ -154,10 +154,10 @@ NtsmcController::Batch::Batch(std::span<Controller* const> group,
                               std::span<const VehicleModel* const> models) {
   if (!can_take(group, models))
     throw std::invalid_argument("NtsmcController::Batch: a group it cannot take");
-  size_ = static_cast<int>(group.size());
+  const int size = static_cast<int>(group.size());
   shape_ = models[0]->shape();
   for (int lane = 0; lane < kRunLanes; ++lane) {
-    const size_t i = static_cast<size_t>(lane < size_ ? lane : 0);
+    const size_t i = static_cast<size_t>(lane < size ? lane : 0);
     auto* c = static_cast<NtsmcController*>(group[i]);
     c_[lane] = c;
     lane_moves::set_lane(model_, lane, models[i]->constants());

@@ -39,7 +39,6 @@ class NtsmcController::Batch final : public ControllerBatch {
     double k[6][kRunLanes], q_over_p[6][kRunLanes], alpha[6][kRunLanes], kappa[6][kRunLanes];
   };
   NtsmcController* c_[kRunLanes] = {};
-  int size_ = 0;  ///< the group's size
   Gains g_{};
   VehicleConstants<RunLanes> model_{};  ///< the controllers' models
   VehicleShape shape_;
