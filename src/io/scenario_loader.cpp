@@ -214,6 +214,7 @@ Disturbance disturbance(const Where& w, const YAML::Node& node, DofSet dofs) {
 void gain_section(const Where& w, const YAML::Node& node, DofSet dofs,
                   const GainSectionSpec& section, GainValues& values) {
   if (!node || node.IsNull()) return;
+  require_map(w, node);  // a scalar or a list has no gains: stop before reading any by name
   std::vector<std::string> keys;
   for (const GainSpec& spec : section.gains) keys.push_back(spec.key);
   ErrorList errors;  // each gain is checked on its own: all their errors at once

@@ -142,6 +142,29 @@ TEST(CarelessInput, AScenarioReportsTheMistakesOfEverySection) {
     EXPECT_NE(message.find(key), std::string::npos) << key << "\n" << message;
 }
 
+TEST(CarelessInput, AGainSectionThatIsNotAMapIsAnInputErrorNamingIt) {
+  // Found by scripts/fuzz: `bsmc: 3` made yaml-cpp throw BadSubscript past the loader, which
+  // aborted the fuzzer and gave the CLI a message without the file's name.
+  for (const std::string body : {"3", "[1, 2]", "RK4 step"}) {
+    const std::string scenario =
+        "vehicle: " + (std::filesystem::path(UUVTRACK_SOURCE_DIR) / "vehicles/paper-auv.yaml").string() +
+        "\n"
+        "initial: {eta: [0, 0, 0, 0, 0], eta_d: [0, 0, 0, 0, 0]}\n"
+        "reference: {tau_d: [0, 0, 0, 0, 0]}\n"
+        "controllers:\n"
+        "  bsmc: {bsmc: " + body + "}\n";
+    std::string message;
+    try {
+      load_scenario_text(scenario, "s.yaml", ".");
+    } catch (const InputError& e) {
+      message = e.what();
+    }
+    EXPECT_NE(message.find("s.yaml"), std::string::npos) << body << "\n" << message;
+    EXPECT_NE(message.find("bsmc.bsmc"), std::string::npos) << body << "\n" << message;
+    EXPECT_NE(message.find("map"), std::string::npos) << body << "\n" << message;
+  }
+}
+
 TEST(CarelessInput, AWeightFarFromMgWarnsUnlessTheFileSaysWhy) {
   std::vector<std::string> warnings;
   load_vehicle_text(paper_vehicle(), "v.yaml", &warnings);  // W = 1813 N, m g = 1815 N
