@@ -113,6 +113,7 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/src/control/laws/ntsmc_batch.cpp
                             COMPILE_OPTIONS "-Wno-psabi;-fno-math-errno")
 # And for every other file that includes src/model/lane_moves.h.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/simulation/tracking_error_lanes.cpp
+                            ${CMAKE_SOURCE_DIR}/src/simulation/observer_truth_lanes.cpp
                             ${CMAKE_SOURCE_DIR}/src/simulation/oscillator_lanes.cpp
                             ${CMAKE_SOURCE_DIR}/src/simulation/simulation_lanes.cpp PROPERTIES
                             COMPILE_OPTIONS -Wno-psabi)

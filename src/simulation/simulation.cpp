@@ -271,6 +271,15 @@ void SimulationLoop::navigate(double t, const Attitude& attitude) {
 }
 
 void SimulationLoop::actuate(ControlPeriod& p) {
+  apply_force(p);
+  record(p, observer_truth(p));
+}
+
+Vec6 SimulationLoop::observer_truth(const ControlPeriod& p) const {
+  return needs_observer_truth() ? delta_true_now(p.attitude, p.tau) : delta_now_;
+}
+
+void SimulationLoop::apply_force(ControlPeriod& p) {
   actuation_.command(p.tau_cmd);
   // The force over the first plant step of the period: without thrusters (or with thrusters
   // that follow at once) the force of the whole period; with thruster dynamics, B f after
@@ -283,10 +292,20 @@ void SimulationLoop::actuate(ControlPeriod& p) {
     infeasible_count_ += a.feasible ? 0 : 1;
     saturated_count_ += a.saturated > 0 ? 1 : 0;
   }
+}
+
+bool SimulationLoop::needs_observer_truth() const {
+  return !observer_truth_is_delta_ &&
+         (k_ % decimation_ == 0 || controller_->disturbance_estimate() != nullptr);
+}
+
+ObserverTruthInputs SimulationLoop::observer_truth_inputs(const ControlPeriod& p) const {
+  return {&p.attitude, x_.data() + 6, p.tau.data(), delta_now_.data()};
+}
+
+void SimulationLoop::record(const ControlPeriod& p, const Vec6& delta_true) {
   const bool logs = k_ % decimation_ == 0;
   const Vec6* z1 = controller_->disturbance_estimate();
-  const Vec6 delta_true =
-      logs || z1 != nullptr ? delta_true_now(p.attitude, p.tau) : delta_now_;
   if (logs) {
     const double t = time();
     if (sensors_identity_ && !navigation_) {

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "model/lane_moves.h"
+#include "simulation/observer_truth_lanes.h"
 #include "simulation/oscillator_lanes.h"
 #include "simulation/plant_lanes.h"
 #include "simulation/tracking_error_lanes.h"
@@ -54,6 +55,17 @@ void run_group(const std::vector<SimulationLoop*>& group, double h) {
   if (disturbance_in_lanes)
     for (int l = 0; l < kRunLanes; ++l)
       oscillators.set_disturbance(l, *disturbances[l < n ? l : 0]);
+  // The observers' truths in lanes (a study whose plants are not the controllers' model needs
+  // them at every period).
+  std::vector<const VehicleModel*> plants;
+  for (int l = 0; l < n; ++l) plants.push_back(&group[static_cast<size_t>(l)]->plant());
+  const bool truths_in_lanes = ObserverTruthLanes::can_share(plants, models);
+  ObserverTruthLanes truths;
+  if (truths_in_lanes)
+    for (int l = 0; l < kRunLanes; ++l)
+      truths.set_run(l, *plants[static_cast<size_t>(l < n ? l : 0)],
+                     *models[static_cast<size_t>(l < n ? l : 0)]);
+  Vec6 delta_true[kRunLanes];
   Vec6 delta_mid[kRunLanes], delta_end[kRunLanes];
   ControlPeriod period[kRunLanes];
   PlantStepInputs in[kRunLanes];
@@ -79,7 +91,28 @@ void run_group(const std::vector<SimulationLoop*>& group, double h) {
     each_active([&](SimulationLoop& s, ControlPeriod& p) { s.begin_control(p, errors_in_lanes); });
     if (errors_in_lanes) errors.compute(period, active);
     law->compute(std::span(errors_of).first(slots), std::span(tau_cmd_of).first(slots), law_slots);
-    each_active([](SimulationLoop& s, ControlPeriod& p) { s.actuate(p); });
+    each_active([](SimulationLoop& s, ControlPeriod& p) { s.apply_force(p); });
+    bool truth_needed[kRunLanes];
+    int first_needing = -1;
+    for (int l = 0; l < kRunLanes; ++l) {
+      truth_needed[l] = truths_in_lanes && active[l] &&
+                        group[static_cast<size_t>(l)]->needs_observer_truth();
+      if (truth_needed[l] && first_needing < 0) first_needing = l;
+    }
+    if (first_needing >= 0) {
+      ObserverTruthInputs truth_inputs[kRunLanes];
+      for (int l = 0; l < kRunLanes; ++l) {
+        const int from = truth_needed[l] ? l : first_needing;  // a lane nobody reads: finite inputs
+        truth_inputs[l] =
+            group[static_cast<size_t>(from)]->observer_truth_inputs(period[from]);
+      }
+      truths.compute(truth_inputs, delta_true);
+    }
+    for (int l = 0; l < kRunLanes; ++l)
+      if (active[l]) {
+        SimulationLoop& s = *group[static_cast<size_t>(l)];
+        s.record(period[l], truth_needed[l] ? delta_true[l] : s.observer_truth(period[l]));
+      }
     law->applied(std::span(errors_of).first(slots), std::span(tau_of).first(slots), law_slots,
                  period_s);
     // The plant step's delta at its middle and end: in lanes when every active run is at the

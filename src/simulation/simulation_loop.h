@@ -20,6 +20,7 @@
 #include "uuvtrack/simulation/simulation.h"
 #include "simulation/disturbance_oscillators.h"
 #include "simulation/navigation_loop.h"
+#include "simulation/observer_truth_lanes.h"
 #include "simulation/plant_lanes.h"
 #include "simulation/shared_input_tables.h"
 
@@ -68,7 +69,8 @@ class SimulationLoop {
   /// plant steps can be computed together between them:
   ///   begin_control(p)     the measurement and p.e, the tracking error the controller sees;
   ///   (the law)            p.tau_cmd = controller().compute(p.e), or the same from lanes;
-  ///   actuate(p)           p.tau, the force of the plant step; metrics and log row;
+  ///   apply_force(p)       p.tau, the force of the plant step;
+  ///   record(p, truth)     the metrics and log row, with the observer's truth (below);
   ///   (the observer)       controller().applied(p.e, p.tau, control_period_s()), or lanes;
   ///   begin_plant_step(p)  the plant step's inputs;
   ///   end_period(x_next)   the state the plant step reached, and the rest of the period.
@@ -79,6 +81,21 @@ class SimulationLoop {
   /// Theta_e as this run would (tracking_error_lanes.h) before the law.
   void begin_control(ControlPeriod& p, bool errors_given_later = false);
   void actuate(ControlPeriod& p);
+  /// actuate(p) in its two parts, so that runs in lanes can compute their observers' truths
+  /// together between them (observer_truth_lanes.h): apply_force(p) gives p.tau, the force of
+  /// the plant step; record(p, delta_true) the period's metrics and log row. actuate(p) is
+  /// apply_force(p), then record(p, observer_truth(p)).
+  void apply_force(ControlPeriod& p);
+  /// The observer's truth that record needs this period: computed at observer_truth_inputs(p)
+  /// (observer_truth.h) when needs_observer_truth(), else this period's delta.
+  Vec6 observer_truth(const ControlPeriod& p) const;
+  /// Whether this period's record needs the observer's truth computed: it logs a row or its
+  /// controller has an observer, and the plant is not the controller's model (or the current or
+  /// the waves act). Else the truth is this period's delta.
+  bool needs_observer_truth() const;
+  /// The state, force and delta the observer's truth is computed from (p's attitude and force).
+  ObserverTruthInputs observer_truth_inputs(const ControlPeriod& p) const;
+  void record(const ControlPeriod& p, const Vec6& delta_true);
   /// With deltas_given, in.delta_mid and in.delta_end are taken as they are: the caller
   /// computed them as this run would (oscillator_lanes.h, from disturbance_oscillators()).
   void begin_plant_step(const ControlPeriod& p, PlantStepInputs& in, bool deltas_given = false);

@@ -71,7 +71,8 @@ std::string difference(const RunResult& a, const RunResult& b) {
     const LogRow &r = a.log[i], &s = b.log[i];
     if (!same_bits(r.t, s.t) || !same_vector(r.eta, s.eta) || !same_vector(r.nu, s.nu) ||
         !same_vector(r.eta_d, s.eta_d) || !same_vector(r.tau, s.tau) ||
-        !same_vector(r.delta, s.delta) || !same_vector(r.s, s.s) ||
+        !same_vector(r.delta, s.delta) || !same_vector(r.delta_true, s.delta_true) ||
+        !same_vector(r.s, s.s) ||
         (!std::isnan(r.z1[0]) && !same_vector(r.z1, s.z1)))
       return "log row " + std::to_string(i);
   }
@@ -122,6 +123,9 @@ void expect_lanes_give_alone_bits(const std::vector<Case>& cases, int expected_i
     ASSERT_TRUE(sims[i]->finished()) << "run " << i;
     const RunResult together = sims[i]->take_result();
     const RunResult own = alone(cases[i]);
+    // A varied plant's observer's truth is computed (in lanes, observer_truth_lanes.h), not
+    // taken from delta: the comparison below covers both ways.
+    EXPECT_EQ(together.delta_true_computed, own.delta_true_computed) << "run " << i;
     EXPECT_EQ(difference(together, own), "") << "run " << i << " (" << cases[i].controller << ")";
     EXPECT_GT(own.metrics.IAE[0], 0.0);
   }
@@ -144,6 +148,7 @@ TEST(SimulationLanes, RunsInLanesGiveTheBitsTheyGiveAlone) {
     cases.push_back({s, controllers[i % 3], shared});
   }
   expect_lanes_give_alone_bits(cases, 6);
+  EXPECT_TRUE(alone(cases[0]).delta_true_computed);  // the case tests what it says
 }
 
 /// The scenario with `controller`'s NTSMC (and FDO) gains scaled by factors in [0.8, 1.2].
