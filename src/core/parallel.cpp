@@ -64,23 +64,28 @@ void run_workers(int workers, const std::function<void(int worker)>& work) {
   if (first_error) std::rethrow_exception(first_error);
 }
 
-void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t i)>& work) {
+void parallel_for_by_worker(std::size_t count, int jobs,
+                            const std::function<void(int worker, std::size_t i)>& work) {
   const int workers =
       static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(jobs, 1)), count));
   if (workers <= 1) {
-    for (std::size_t i = 0; i < count; ++i) work(i);
+    for (std::size_t i = 0; i < count; ++i) work(0, i);
     return;
   }
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
-  run_workers(workers, [&](int) {
+  run_workers(workers, [&](int w) {
     try {
-      for (std::size_t i; !failed.load() && (i = next.fetch_add(1)) < count;) work(i);
+      for (std::size_t i; !failed.load() && (i = next.fetch_add(1)) < count;) work(w, i);
     } catch (...) {
       failed = true;
       throw;
     }
   });
+}
+
+void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t i)>& work) {
+  parallel_for_by_worker(count, jobs, [&](int, std::size_t i) { work(i); });
 }
 
 }  // namespace uuvtrack

@@ -39,6 +39,7 @@
 #include "simulation/simulation_loop.h"
 #include "uuvtrack/study/study_output.h"
 #include "uuvtrack/study/study_rows.h"
+#include "study/worker_trees.h"
 
 namespace uuvtrack {
 
@@ -338,26 +339,22 @@ long keep_logs_of(const Study& study, const fs::path& dir, const RunsTable& tabl
   fs::remove_all(dir / "logs");
   for (const std::string& controller : study.controllers)
     fs::create_directories(dir / "logs" / controller);
-  std::mutex mutex;
-  const auto keep = [&](const Kept& kp) {
+  const size_t workers = std::min<size_t>(static_cast<size_t>(std::max(jobs, 1)), kept.size());
+  WorkerTrees trees(study, static_cast<int>(workers));
+  const auto keep = [&](int worker, const Kept& kp) {
     const StudyRun run = study_run(study, kp.index);
-    YAML::Node tree;
-    {
-      std::lock_guard<std::mutex> lock(mutex);  // the base tree is shared
-      tree = study_run_tree(study, run);
-    }
-    const Scenario scenario = study_run_scenario(study, run, tree);
+    const Scenario scenario = study_run_scenario(study, run, trees.tree_of(worker, run));
     const RunResult r = run_controllers.simulate(scenario, kp.controller, kp.index, {});
     write_file_atomic(dir / "logs" / kp.controller / fmt::format("run-{}.csv", kp.index),
                       log_csv(scenario, r));
   };
   // A controller given to the study may be one object (a Python one): its runs on this thread,
   // one after another, after the others' on the workers.
-  parallel_for(kept.size(), jobs, [&](size_t i) {
-    if (!run_controllers.is_extra(kept[i].controller)) keep(kept[i]);
+  parallel_for_by_worker(kept.size(), jobs, [&](int worker, size_t i) {
+    if (!run_controllers.is_extra(kept[i].controller)) keep(worker, kept[i]);
   });
   for (const Kept& kp : kept)
-    if (run_controllers.is_extra(kp.controller)) keep(kp);
+    if (run_controllers.is_extra(kp.controller)) keep(0, kp);  // the workers have ended
   for (const std::string& controller : study.controllers) {
     std::string list =
         "# score: ITAE summed over the DOFs; for a diverged run, the divergence time in s\n"
@@ -504,7 +501,7 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
       appender.write(header);
       csv_text = header;
     }
-    std::mutex tree_mutex, write_mutex;
+    std::mutex write_mutex;
     std::atomic<bool> stop{false}, polled_cancel{false};
     std::exception_ptr error;
     const int jobs = std::max(1, options.jobs);
@@ -519,13 +516,10 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
       return polled_cancel.load() || (options.cancel && options.cancel->load());
     };
     enum class Part { All, Builtin, Extra };
-    const auto worker = [&](Part part, std::atomic<size_t>& next, size_t per_take) {
-      YAML::Node tree;  // this worker's own run tree, made from the shared base tree
+    // Worker w sets its runs' values in trees.tree_of(w, run) (worker 0 is this thread).
+    WorkerTrees trees(study, split ? jobs + 1 : jobs);
+    const auto worker = [&](int w, Part part, std::atomic<size_t>& next, size_t per_take) {
       SharedInputsCache shared;
-      // yaml-cpp keeps every node a tree ever held until the tree goes: a fresh copy now and
-      // then bounds the memory of setting values run after run.
-      constexpr int kRunsPerTree = 256;
-      int tree_runs = 0;
       while (!stop) {
         if (cancelled()) return;
         if (part == Part::Extra && options.poll && options.poll()) {
@@ -544,12 +538,7 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
           scenarios.reserve(count);  // the simulations hold references to them
           for (size_t b = 0; b < count; ++b) {
             runs.push_back(study_run(study, todo[k0 + b]));
-            if (tree_runs++ % kRunsPerTree == 0) {
-              std::lock_guard<std::mutex> lock(tree_mutex);  // the base tree is shared
-              tree.reset(study_run_tree(study, runs[b]));
-            } else {
-              set_run_values(study, runs[b], tree);
-            }
+            YAML::Node& tree = trees.tree_of(w, runs[b]);
             scenarios.push_back(study_run_scenario(study, runs[b], tree));
             // Metrics only: the log keeps the first and last rows (metrics use every step).
             scenarios[b].simulation.log_decimation = std::numeric_limits<int>::max();
@@ -620,17 +609,17 @@ StudyOutcome run_study(const Study& study, const fs::path& out, const StudyOptio
     };
     std::atomic<size_t> next{0}, next_extra{0};
     if (!split) {
-      run_workers(jobs, [&](int) { worker(Part::All, next, take); });
+      run_workers(jobs, [&](int w) { worker(w, Part::All, next, take); });
     } else {
       // Worker 0 is this thread: the extra controllers, then polling while the others run.
       std::atomic<int> running{jobs};
       run_workers(jobs + 1, [&](int w) {
         if (w > 0) {
-          worker(Part::Builtin, next, take);
+          worker(w, Part::Builtin, next, take);
           --running;
           return;
         }
-        if (has_extra) worker(Part::Extra, next_extra, 1);
+        if (has_extra) worker(0, Part::Extra, next_extra, 1);
         while (running > 0) {
           std::this_thread::sleep_for(std::chrono::milliseconds(50));
           if (!polled_cancel && options.poll()) polled_cancel = true;

@@ -3,18 +3,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <mutex>
 #include <nlopt.hpp>
 #include <stdexcept>
-#include <thread>
 
 #include "uuvtrack/control/controller_registry.h"
 #include "uuvtrack/core/input_error.h"
+#include "uuvtrack/core/parallel.h"
 #include "uuvtrack/paper/paper_tables.h"
 #include "simulation/shared_input_tables.h"
 
@@ -238,32 +235,6 @@ double to_unit(const TuneParameter& p, double g) {
                      : (g - p.lower) / (p.upper - p.lower);
 }
 
-/// Calls work(0 .. tasks - 1) on up to `jobs` threads; the first exception thrown is rethrown
-/// once every thread has stopped.
-void for_each_task(size_t tasks, int jobs, const std::function<void(size_t)>& work) {
-  const size_t threads = std::min<size_t>(static_cast<size_t>(std::max(jobs, 1)), tasks);
-  if (threads <= 1) {
-    for (size_t i = 0; i < tasks; ++i) work(i);
-    return;
-  }
-  std::atomic<size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  std::vector<std::thread> pool;
-  for (size_t t = 0; t < threads; ++t)
-    pool.emplace_back([&] {
-      try {
-        for (size_t i = next.fetch_add(1); i < tasks; i = next.fetch_add(1)) work(i);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        next = tasks;  // the others stop at their next task
-      }
-    });
-  for (std::thread& th : pool) th.join();
-  if (failure) std::rethrow_exception(failure);
-}
-
 /// A draw as the search runs it: metrics only, its inputs shared across evaluations.
 struct PreparedDraw {
   Scenario scenario;
@@ -311,7 +282,7 @@ DrawScores score(const std::vector<PreparedDraw>& draws,
   s.objectives.resize(draws.size());
   s.diverged.resize(draws.size());
   s.runs.resize(draws.size());
-  for_each_task(draws.size(), options.jobs, [&](size_t k) {
+  parallel_for(draws.size(), options.jobs, [&](size_t k) {
     const PreparedDraw& d = draws[k];
     const ControllerConfig c =
         values.empty() ? *d.config

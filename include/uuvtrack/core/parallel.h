@@ -20,4 +20,9 @@ void run_workers(int workers, const std::function<void(int worker)>& work);
 /// taken.
 void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t i)>& work);
 
+/// The same, telling work which worker runs item i: 0 .. min(jobs, count) - 1 (0 on the calling
+/// thread), for work that keeps state of its own per worker (a study's run trees).
+void parallel_for_by_worker(std::size_t count, int jobs,
+                            const std::function<void(int worker, std::size_t i)>& work);
+
 }  // namespace uuvtrack

@@ -128,9 +128,9 @@ void set_run_values(const Study& study, const StudyRun& run, YAML::Node tree);
 /// The run's scenario, loaded from its tree (see kLoaderAcceptsControllerModel); only the
 /// study's controllers are kept, in the study's order.
 Scenario study_run_scenario(const Study& study, const StudyRun& run);
-/// The same from the run's tree made by study_run_tree or set_run_values (a worker thread
-/// builds its tree under a lock, as the study's base tree is shared, and then only sets values
-/// in it). The tree may be changed (the `model:` keys removed, see above).
+/// The same from the run's tree made by study_run_tree or set_run_values (a study's worker
+/// sets values in a tree of its own, src/study/worker_trees.h). The tree may be changed (the
+/// `model:` keys removed, see above).
 Scenario study_run_scenario(const Study& study, const StudyRun& run, YAML::Node tree);
 
 }  // namespace uuvtrack
