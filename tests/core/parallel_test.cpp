@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <stdexcept>
@@ -20,6 +21,30 @@ TEST(Parallel, ParallelForVisitsEveryItemOnceWhateverTheJobs) {
       parallel_for(count, jobs, [&](std::size_t i) { ++visits[i]; });
       for (std::size_t i = 0; i < count; ++i)
         EXPECT_EQ(visits[i].load(), 1) << "jobs " << jobs << " count " << count << " item " << i;
+    }
+  }
+}
+
+TEST(Parallel, ParallelForByWorkerTellsEachItemItsWorkerOneThreadEach) {
+  for (int jobs : {1, 2, 3, 8}) {
+    const std::size_t count = 200;
+    const int workers = std::min(jobs, static_cast<int>(count));
+    std::vector<int> worker_of(count, -1);
+    std::vector<std::thread::id> thread_of(count);
+    parallel_for_by_worker(count, jobs, [&](int w, std::size_t i) {
+      worker_of[i] = w;
+      thread_of[i] = std::this_thread::get_id();
+      std::this_thread::yield();  // so that every worker takes some items
+    });
+    for (std::size_t i = 0; i < count; ++i) {
+      ASSERT_GE(worker_of[i], 0) << "item " << i << " not run, jobs " << jobs;
+      ASSERT_LT(worker_of[i], workers) << "jobs " << jobs;
+      // One worker index, one thread: the items of a worker all ran on the same thread.
+      for (std::size_t k = 0; k < i; ++k)
+        if (worker_of[k] == worker_of[i])
+          ASSERT_EQ(thread_of[k], thread_of[i]) << "items " << k << ", " << i;
+        else
+          ASSERT_NE(thread_of[k], thread_of[i]) << "items " << k << ", " << i;
     }
   }
 }
