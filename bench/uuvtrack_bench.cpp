@@ -134,8 +134,8 @@ void time_signals(benchmark::State& state, const Scenario& s) {
 void BM_DisturbanceAndReferenceInput(benchmark::State& state) { time_signals(state, condition1()); }
 BENCHMARK(BM_DisturbanceAndReferenceInput);
 
-/// The same condition-1 signals written as muParser expressions, for the cost of expressions.
-void BM_DisturbanceAndReferenceInputAsExpressions(benchmark::State& state) {
+/// The condition-1 scenario with its signals written as muParser expressions (nine of them).
+Scenario condition1_as_expressions() {
   std::string text = std::string(*builtin_file("scenarios/paper/condition1.yaml"));
   const auto replace = [&](const std::string& from, const std::string& to) {
     text.replace(text.find(from), from.size(), to);
@@ -148,12 +148,29 @@ void BM_DisturbanceAndReferenceInputAsExpressions(benchmark::State& state) {
   for (const char* a : {"30", "20", "-12", "12"})
     replace(std::string("- cos2: {a: ") + a + ", w: 0.1*pi}",
             std::string("- ") + a + "*cos(0.1*pi*t)^2");
-  const Scenario s =
-      load_scenario_text(text, "expressions", "scenarios/paper", builtin_file_reader());
+  return load_scenario_text(text, "expressions", "scenarios/paper", builtin_file_reader());
+}
+
+/// The same condition-1 signals written as muParser expressions, for the cost of expressions.
+void BM_DisturbanceAndReferenceInputAsExpressions(benchmark::State& state) {
+  const Scenario s = condition1_as_expressions();
   if (!s.reference.tau_d[1].uses_expressions()) state.SkipWithError("expressions not used");
   time_signals(state, s);
 }
 BENCHMARK(BM_DisturbanceAndReferenceInputAsExpressions);
+
+/// The same late in a study's thread: the thread has evaluated the expressions of earlier runs
+/// (each run's scenario has its own), which its cache of parsers (signal.cpp) still holds.
+void BM_DisturbanceAndReferenceInputAsExpressionsAfterEarlierRuns(benchmark::State& state) {
+  for (int run = 0; run < 6; ++run) {
+    const Scenario earlier = condition1_as_expressions();
+    benchmark::DoNotOptimize(earlier.disturbance(0.0));
+    benchmark::DoNotOptimize(earlier.reference.tau_d(0.0));
+  }
+  const Scenario s = condition1_as_expressions();
+  time_signals(state, s);
+}
+BENCHMARK(BM_DisturbanceAndReferenceInputAsExpressionsAfterEarlierRuns);
 
 /// NTSMC's six fractional powers at once (fractional_powers.h), in each way this processor
 /// runs, against six calls of std::pow, and the FDO's six cube roots against std::cbrt; one

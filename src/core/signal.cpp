@@ -53,20 +53,36 @@ class Expression {
 
   Compiled& compiled_on_this_thread() const {
     // The expressions a thread evaluates lately (a run has a few): found by this object's id,
-    // the oldest replaced when full. The id is never reused, unlike an address.
+    // the oldest replaced when full. The id is never reused, unlike an address. A run evaluates
+    // its expressions in the same order at every step, the order in which they came into the
+    // cache, so the slot after the one found last is looked at first (one thread-local access).
     struct Slot {
       std::uint64_t id = 0;
       std::unique_ptr<Compiled> compiled;
     };
     constexpr std::size_t kSlots = 64;  // more than a scenario has (six DOFs, a few terms each)
-    thread_local std::array<Slot, kSlots> cache;
-    thread_local std::size_t oldest = 0;
-    for (Slot& slot : cache)
-      if (slot.id == id_) return *slot.compiled;
-    Slot& slot = cache[oldest];
-    oldest = (oldest + 1) % kSlots;
+    struct Cache {
+      std::array<Slot, kSlots> slots;
+      std::size_t oldest = 0;         // the slot replaced next
+      std::size_t last = kSlots - 1;  // the slot found last
+    };
+    thread_local Cache cache;
+    Cache& c = cache;
+    const std::size_t after = c.last + 1 == kSlots ? 0 : c.last + 1;
+    if (c.slots[after].id == id_) {
+      c.last = after;
+      return *c.slots[after].compiled;
+    }
+    for (std::size_t i = 0; i < kSlots; ++i)
+      if (c.slots[i].id == id_) {
+        c.last = i;
+        return *c.slots[i].compiled;
+      }
+    Slot& slot = c.slots[c.oldest];
     slot.compiled = std::make_unique<Compiled>(text_, allow_t_);
     slot.id = id_;
+    c.last = c.oldest;
+    c.oldest = c.oldest + 1 == kSlots ? 0 : c.oldest + 1;
     return *slot.compiled;
   }
 

@@ -71,6 +71,19 @@ TEST(Signal, ManyExpressionsOnOneThreadKeepTheirOwnValues) {
     for (int i = 0; i < 100; ++i) EXPECT_EQ(signals[static_cast<size_t>(i)](0.5), i + 0.5);
 }
 
+TEST(Signal, ExpressionsEvaluatedInAnyOrderKeepTheirOwnValues) {
+  // A thread's cache looks first after the expression found last: the order in which they are
+  // evaluated must not matter (forwards, backwards, by strides, one repeated).
+  std::vector<Signal> signals;
+  for (int i = 0; i < 40; ++i)
+    signals.emplace_back(std::vector<SignalTerm>{expression_term(std::to_string(i) + " * t")});
+  for (int stride : {1, 39, 7, 0}) {
+    int i = 5;
+    for (int n = 0; n < 120; ++n, i = (i + stride) % 40)
+      EXPECT_EQ(signals[static_cast<size_t>(i)](2.0), 2.0 * i) << "stride " << stride;
+  }
+}
+
 TEST(Signal, VectorSignalSumsTermsPerDof) {
   const Signal s({constant_term(50, "50"), cos_term(1, 2, 0, "1", "2", "0")});
   const VectorSignal v(
