@@ -5,69 +5,117 @@
 #include <muParser.h>
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <atomic>
 #include <cstdint>
 #include <memory>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 namespace uuvtrack {
 
+namespace {
+
+/// One muParser parser of one text (in the variable t when allowed), compiled once. A parser
+/// keeps its variable t and its evaluation stack inside itself: it serves one thread at a time.
+class CompiledExpression {
+ public:
+  CompiledExpression(const std::string& text, bool allow_t) {
+    try {
+      parser_.DefineConst("pi", std::numbers::pi);
+      parser_.DefineConst("e", std::numbers::e);
+      if (allow_t) parser_.DefineVar("t", &t_);
+      parser_.SetExpr(text);
+      parser_.Eval();  // forces the parse
+    } catch (const mu::Parser::exception_type& e) {
+      throw std::invalid_argument(e.GetMsg());
+    }
+  }
+  CompiledExpression(const CompiledExpression&) = delete;  // the parser points at this t_
+  CompiledExpression& operator=(const CompiledExpression&) = delete;
+  double eval(double time) {
+    t_ = time;
+    return parser_.Eval();
+  }
+
+ private:
+  double t_ = 0;
+  mu::Parser parser_;
+};
+
+/// The value of a number written plainly ("40", "-2.0943951023931957", "1.2e-05"), or nullopt
+/// for anything else (pi, 0.2*pi, +1, 1e999, a subnormal, text around it). The same value
+/// muParser gives (it reads a number with the C library's correctly rounded conversion, as
+/// from_chars does; a leading minus is exact), without building a parser: that costs about a
+/// million instructions, and every number of a study run's scenario is read through here.
+std::optional<double> plain_number(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  for (const char ch : text)
+    if (!((ch >= '0' && ch <= '9') || ch == '-' || ch == '+' || ch == '.' || ch == 'e' ||
+          ch == 'E'))
+      return std::nullopt;
+  double v = 0;
+  const char* end = text.data() + text.size();
+  const std::from_chars_result r = std::from_chars(text.data(), end, v);
+  if (r.ec != std::errc() || r.ptr != end) return std::nullopt;
+  if (v != 0 && !std::isnormal(v)) return std::nullopt;  // muParser's own answer
+  return v;
+}
+
+}  // namespace
+
 /// A muParser expression in t. muParser compiles the text to bytecode once and Eval() reuses it,
-/// but a parser keeps its variable t and its evaluation stack inside itself: one parser cannot
-/// serve two threads at once. So the Expression holds only its text (immutable once made, safe
-/// to share), and each thread evaluates through a parser of its own, compiled on the thread's
-/// first use and kept in a small per-thread cache. Every parser of one text gives the same bits.
+/// but one parser cannot serve two threads at once (CompiledExpression). So the Expression holds
+/// only its text (immutable once made, safe to share), and each thread evaluates through a
+/// parser of its own, kept in a small per-thread cache: the parser that checked the text at load
+/// time serves the loading thread (a study's worker loads the runs it simulates), another thread
+/// compiles its own at its first use. Every parser of one text gives the same bits.
 class Expression {
  public:
-  Expression(std::string text, bool allow_t) : text_(std::move(text)), allow_t_(allow_t) {
-    Compiled check(text_, allow_t_);  // parses now: errors surface at load time
-    (void)check.eval(0.0);
+  explicit Expression(std::string text) : text_(std::move(text)) {
+    // Parsed now, so that errors surface at load time.
+    auto check = std::make_unique<CompiledExpression>(text_, true);
+    (void)check->eval(0.0);
+    keep_on_this_thread(std::move(check));
   }
   double operator()(double t) const { return compiled_on_this_thread().eval(t); }
 
  private:
-  struct Compiled {
-    Compiled(const std::string& text, bool allow_t) {
-      try {
-        parser.DefineConst("pi", std::numbers::pi);
-        parser.DefineConst("e", std::numbers::e);
-        if (allow_t) parser.DefineVar("t", &t);
-        parser.SetExpr(text);
-        parser.Eval();  // forces the parse
-      } catch (const mu::Parser::exception_type& e) {
-        throw std::invalid_argument(e.GetMsg());
-      }
-    }
-    Compiled(const Compiled&) = delete;  // the parser points at this object's t
-    Compiled& operator=(const Compiled&) = delete;
-    double eval(double time) {
-      t = time;
-      return parser.Eval();
-    }
-    double t = 0;
-    mu::Parser parser;
+  struct Slot {
+    std::uint64_t id = 0;
+    std::unique_ptr<CompiledExpression> compiled;
   };
-
-  Compiled& compiled_on_this_thread() const {
-    // The expressions a thread evaluates lately (a run has a few): found by this object's id,
-    // the oldest replaced when full. The id is never reused, unlike an address. A run evaluates
-    // its expressions in the same order at every step, the order in which they came into the
-    // cache, so the slot after the one found last is looked at first (one thread-local access).
-    struct Slot {
-      std::uint64_t id = 0;
-      std::unique_ptr<Compiled> compiled;
-    };
-    constexpr std::size_t kSlots = 64;  // more than a scenario has (six DOFs, a few terms each)
-    struct Cache {
-      std::array<Slot, kSlots> slots;
-      std::size_t oldest = 0;         // the slot replaced next
-      std::size_t last = kSlots - 1;  // the slot found last
-    };
+  static constexpr std::size_t kSlots = 64;  // more than a scenario has (six DOFs, a few terms)
+  /// The expressions a thread evaluates lately (a run has a few): found by their id, the oldest
+  /// replaced when full. The id is never reused, unlike an address.
+  struct Cache {
+    std::array<Slot, kSlots> slots;
+    std::size_t oldest = 0;         // the slot replaced next
+    std::size_t last = kSlots - 1;  // the slot found last
+  };
+  static Cache& this_threads_cache() {
     thread_local Cache cache;
-    Cache& c = cache;
+    return cache;
+  }
+
+  CompiledExpression& keep_on_this_thread(std::unique_ptr<CompiledExpression> compiled) const {
+    Cache& c = this_threads_cache();
+    Slot& slot = c.slots[c.oldest];
+    slot.compiled = std::move(compiled);
+    slot.id = id_;
+    c.last = c.oldest;
+    c.oldest = c.oldest + 1 == kSlots ? 0 : c.oldest + 1;
+    return *slot.compiled;
+  }
+
+  CompiledExpression& compiled_on_this_thread() const {
+    // A run evaluates its expressions in the same order at every step, the order in which they
+    // came into the cache: the slot after the one found last is looked at first.
+    Cache& c = this_threads_cache();
     const std::size_t after = c.last + 1 == kSlots ? 0 : c.last + 1;
     if (c.slots[after].id == id_) {
       c.last = after;
@@ -78,12 +126,7 @@ class Expression {
         c.last = i;
         return *c.slots[i].compiled;
       }
-    Slot& slot = c.slots[c.oldest];
-    slot.compiled = std::make_unique<Compiled>(text_, allow_t_);
-    slot.id = id_;
-    c.last = c.oldest;
-    c.oldest = c.oldest + 1 == kSlots ? 0 : c.oldest + 1;
-    return *slot.compiled;
+    return keep_on_this_thread(std::make_unique<CompiledExpression>(text_, true));
   }
 
   static std::uint64_t next_id() {
@@ -92,7 +135,6 @@ class Expression {
   }
 
   const std::string text_;
-  const bool allow_t_;
   const std::uint64_t id_ = next_id();
 };
 
@@ -155,12 +197,24 @@ SignalTerm cos2_term(double a, double w, double phi, const std::string& a_text,
 SignalTerm expression_term(const std::string& text) {
   SignalTerm term;
   term.kind = SignalTerm::Kind::Expression;
-  term.expression = std::make_shared<const Expression>(text, true);
+  term.expression = std::make_shared<const Expression>(text);
   term.text = text;
   return term;
 }
 
-double evaluate_constant(const std::string& text) { return Expression(text, false)(0.0); }
+double evaluate_constant(const std::string& text) {
+  if (const std::optional<double> v = plain_number(text)) return *v;
+  // A constant expression's value is a function of its text: a study's runs read the same few
+  // ("0.2*pi", "-pi/3") run after run, each of which took a parser. Kept per thread (no lock),
+  // forgotten all at once when many; a text muParser refuses is not kept (it throws each time).
+  constexpr std::size_t kKept = 1024;
+  thread_local std::unordered_map<std::string, double> known;
+  if (const auto it = known.find(text); it != known.end()) return it->second;
+  const double v = CompiledExpression(text, false).eval(0.0);  // one parser, not kept
+  if (known.size() >= kKept) known.clear();
+  known.emplace(text, v);
+  return v;
+}
 
 double Signal::operator()(double t) const {
   double sum = 0.0;

@@ -2,11 +2,17 @@
 
 #include "uuvtrack/core/signal.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <numbers>
+#include <random>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -69,6 +75,39 @@ TEST(Signal, ManyExpressionsOnOneThreadKeepTheirOwnValues) {
     signals.emplace_back(std::vector<SignalTerm>{expression_term(std::to_string(i) + " + t")});
   for (int round = 0; round < 3; ++round)
     for (int i = 0; i < 100; ++i) EXPECT_EQ(signals[static_cast<size_t>(i)](0.5), i + 0.5);
+}
+
+/// evaluate_constant(text), or "error: ..." when it refuses it.
+std::string constant_or_error(const std::string& text) {
+  try {
+    const double v = evaluate_constant(text);
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof v);
+    return std::to_string(bits);
+  } catch (const std::invalid_argument&) {
+    return "error";
+  }
+}
+
+TEST(Signal, APlainNumberIsReadAsMuParserReadsIt) {
+  // A number written plainly is read without a parser (signal.cpp): the same bits as muParser
+  // gives, which reads "(x)" (not plain) itself; the same refusals.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> mantissa(-10, 10);
+  std::uniform_int_distribution<int> exponent(-300, 300);
+  std::vector<std::string> texts{"0", "-0", "40", "-12", "1.", ".5", "-.5", "1e3", "1E-3",
+                                 "1e+5", "+1", "1e999", "-1e999", "1e-310", "--1", "1-2",
+                                 "1e", "e", ".", "-", "0x10", "007", "1.5e-05", "2.5e308"};
+  for (int k = 0; k < 3000; ++k) {
+    const double v = mantissa(rng) * std::pow(10.0, exponent(rng));
+    texts.push_back(fmt::format("{}", v));       // the shortest text (a study's vary: values)
+    texts.push_back(fmt::format("{:.17g}", v));  // seventeen digits
+    texts.push_back(fmt::format("{:.3f}", mantissa(rng)));
+  }
+  for (const std::string& text : texts)
+    EXPECT_EQ(constant_or_error(text), constant_or_error("(" + text + ")")) << text;
+  EXPECT_EQ(evaluate_constant("-2.0943951023931957"), -2.0943951023931957);
+  EXPECT_EQ(evaluate_constant("0.2*pi"), 0.2 * pi);
 }
 
 TEST(Signal, ExpressionsEvaluatedInAnyOrderKeepTheirOwnValues) {
