@@ -342,6 +342,9 @@ LogColumns log_columns(const Scenario& scenario, const RunResult& result) {
     if (c.auv_path)
       for (const char* name : {"cross_track", "vertical_track", "along_path", "leg", "crab_angle"})
         c.names.emplace_back(name);
+    c.auv_allocation = result.auv && result.auv->allocation;
+    if (c.auv_allocation)
+      for (const char* name : {"fin_saturated", "fins_effective"}) c.names.emplace_back(name);
   }
   return c;
 }
@@ -385,6 +388,10 @@ void log_row_values(const LogRow& r, const LogColumns& columns, std::vector<doub
       for (double v : {auv->cross_track, auv->vertical_track, auv->along_path,
                        static_cast<double>(auv->leg), auv->crab_angle})
         out.push_back(v);
+    if (columns.auv_allocation) {
+      out.push_back(auv->fin_saturated ? 1.0 : 0.0);
+      out.push_back(auv->fins_effective ? 1.0 : 0.0);
+    }
   }
 }
 
@@ -425,6 +432,10 @@ std::string log_csv(const Scenario& scenario, const RunResult& result) {
         "vertical_track along_path m, leg the active leg (0-based), crab_angle rad; tau_* the "
         "actuators' force, tau_cmd_* the commands' force at the state; eta_d x y the path's "
         "nearest point\n";
+  if (columns.auv_allocation)
+    out +=
+        "# force controller's allocation: fin_saturated 1 when a fin's command was clamped at its "
+        "limit, fins_effective 0 below the fins' minimum speed (fins held at zero)\n";
   if (columns.delta_true)
     out +=
         "# delta_true_* the observer's truth, m/s^2, rad/s^2: the true inertial acceleration less "
@@ -537,6 +548,13 @@ ordered_json auv_json(const AuvMetrics& m) {
                  {"vertical_track_RMS", number_or_null(p.vertical_track_RMS)},
                  {"completed", p.completed},
                  {"time_to_complete_s", number_or_null(p.time_to_complete_s)}};
+  }
+  if (m.allocation) {
+    const AuvAllocationMetrics& q = *m.allocation;
+    a["allocation"] = {{"min_fin_speed_m_s", q.min_fin_speed},
+                       {"fin_saturation_time_s", q.fin_saturation_time_s},
+                       {"propeller_saturation_time_s", q.propeller_saturation_time_s},
+                       {"fins_ineffective_time_s", q.fins_ineffective_time_s}};
   }
   return a;
 }
@@ -677,6 +695,12 @@ std::string metrics_markdown(const Scenario& scenario, const std::vector<RunResu
       out += "- `" + r.controller + "`:";
       for (size_t i = 0; i < r.auv->actuators.size(); ++i)
         out += fmt::format(" {} {}", r.auv->actuators[i], significant(r.auv->fraction_saturated[i]));
+      if (const std::optional<AuvAllocationMetrics>& q = r.auv->allocation)
+        out += fmt::format("; fins saturated {} s, rpm saturated {} s, below the fins' {} m/s "
+                           "{} s",
+                           significant(q->fin_saturation_time_s),
+                           significant(q->propeller_saturation_time_s),
+                           significant(q->min_fin_speed), significant(q->fins_ineffective_time_s));
       out += "\n";
     }
   }

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <vector>
 
+#include "io/auv_control_loader.h"
 #include "io/auv_reference_loader.h"
 #include "io/navigation_yaml.h"
 #include "io/plant_yaml.h"
@@ -241,6 +242,8 @@ struct ControllerContext {
   const VehicleParameters* plant = nullptr;
   std::filesystem::path base_dir;
   const FileReader* reader = nullptr;
+  /// Whether the scenario has a `control:` key (read or not: its own errors are reported).
+  bool auv_control = false;
 };
 
 /// A vehicle given as a file path (relative to base_dir) or as a map; `file` says which.
@@ -298,14 +301,21 @@ ControllerConfig controller_config(const Where& wc, const std::string& name,
   }
   const YAML::Node type_at = (has_body && body["type"]) ? body["type"] : name_node;
   const AutopilotType* autopilot = find_autopilot_type(c.type);
-  if (ctx.plant->hull && !autopilot) {
+  const bool auv_force = ctx.plant->hull && !autopilot && is_controller_type(c.type) &&
+                         ctx.auv_control;
+  if (auv_force && has_body && body["model"])
+    fail(wc.child("model"), body["model"],
+         "no `model:` for a force controller on a torpedo AUV: its model is the vehicle's hull "
+         "reduced to the control DOFs (docs/auv.md)");
+  if (ctx.plant->hull && !autopilot && !auv_force) {
     const std::string what =
         is_controller_type(c.type) ? "a full-pose controller" : "an unknown controller";
     throw InputError(fmt::format(
         "{}: key '{}': {} '{}' on the torpedo AUV '{}': its rudder, stern planes and propeller "
         "reach only x (the propeller), theta (the stern planes) and psi (the rudder); y, z and "
         "phi are unreachable by a force (y and z are reached through guidance, phi not at all): "
-        "expected an autopilot: {}",
+        "expected an autopilot: {}, or a force controller on the DOFs the actuators reach, "
+        "given by the scenario's control: {{dofs: [x, theta, psi]}}",
         location(wc, type_at), wc.key.empty() ? "type" : wc.key, what, c.type,
         ctx.plant->name, autopilot_type_list()));
   }
@@ -529,7 +539,7 @@ Scenario scenario_from_root(const YAML::Node& root, const std::string& text,
     check_keys(w, root,
                {"name", "description", "vehicle", "simulation", "initial", "reference",
                 "disturbance", "actuator", "environment", "sensors", "estimator", "seed",
-                "controllers"});
+                "controllers", "control"});
   });
   Scenario s;
   s.file = origin;
@@ -620,7 +630,17 @@ Scenario scenario_from_root(const YAML::Node& root, const std::string& text,
         "a whole number >= 0 (the seed of every random process of the run)");
     s.seed = static_cast<std::uint64_t>(seed);
   });
-  const ControllerContext ctx{&s.vehicle, base_dir, &reader};
+  errors.check([&] {
+    const YAML::Node control = root["control"];
+    if (!control) return;
+    if (!s.vehicle.hull)
+      fail(w.child("control"), control,
+           "no `control:` for a vehicle without a hull: a thruster vehicle's controllers close "
+           "its `dofs:` (the vehicle file's); `control: {dofs: [...]}` is a torpedo AUV's");
+    s.auv_control = auv_control(w.child("control"), control, s.vehicle,
+                                s.reference.auv ? &*s.reference.auv : nullptr);
+  });
+  const ControllerContext ctx{&s.vehicle, base_dir, &reader, root["control"].IsDefined()};
   errors.check([&] { s.controllers = controllers(w.child("controllers"), root["controllers"], ctx); });
   errors.check([&] { check_thrusters_reach(w, root, s); });
   errors.throw_if_any();  // the checks below look across the sections

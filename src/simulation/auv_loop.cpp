@@ -36,7 +36,9 @@ AuvLoop::AuvLoop(const Scenario& scenario, const ControllerConfig& controller,
                  std::uint64_t run_index)
     : scenario_(scenario),
       plant_(scenario.vehicle),
-      autopilot_(make_autopilot(controller.type, controller.gains)),
+      autopilot_(find_autopilot_type(controller.type)
+                     ? make_autopilot(controller.type, controller.gains)
+                     : nullptr),
       controller_name_(controller.name),
       run_index_(run_index),
       sensors_(scenario.sensors, scenario.seed, run_index),
@@ -52,13 +54,21 @@ AuvLoop::AuvLoop(const Scenario& scenario, const ControllerConfig& controller,
   if (!r.auv || (!r.auv->setpoint && !r.auv->path))
     throw std::invalid_argument("AUV loop: the scenario has no setpoint or path reference");
   if (r.auv->path) path_.emplace(*r.auv->path);
+  if (!autopilot_) {
+    if (!scenario.auv_control)
+      throw std::invalid_argument("vehicle '" + scenario.vehicle.name + "': the force controller '" +
+                                  controller.type +
+                                  "' needs the scenario's control: {dofs: [...]} (x, theta, psi)");
+    force_ = std::make_unique<AuvForceControl>(*scenario.auv_control, controller, plant_);
+    allocation_metrics_.min_fin_speed = scenario.auv_control->min_fin_speed;
+  }
   bool has[3] = {false, false, plant_.has_propeller()};
   for (const Fin& f : plant_.fins()) {
     role_.push_back(fin_role(f.params()));
     has[role_.back()] = true;
   }
   if (plant_.has_propeller()) role_.push_back(kPropeller);
-  if (!has[kRudder] || !has[kSternPlane] || !has[kPropeller])
+  if (autopilot_ && (!has[kRudder] || !has[kSternPlane] || !has[kPropeller]))
     throw std::invalid_argument(
         "vehicle '" + scenario.vehicle.name + "': the autopilot '" + controller.type +
         "' commands a rudder (a fin hinged about z), a stern plane (hinged about y) and a "
@@ -104,18 +114,32 @@ void AuvLoop::control(Period& p) {
     p.reference.rpm = s.rpm;
     p.eta_d[kZ] = s.depth;  // x and y: the vehicle's own (eta_d_now), untracked
   }
-  p.command = autopilot_->update(p.eta_m, p.nu_m, p.reference, period_);
+  if (autopilot_) {
+    p.command = autopilot_->update(p.eta_m, p.nu_m, p.reference, period_);
+    c_ = commands_of(p.command);
+  } else {
+    const AuvForceCommand f = force_->update(time(), p.eta_m, p.nu_m, p.reference, x_.a, period_);
+    p.command.theta_d = f.theta_d;
+    p.command.psi_d = f.psi_d;
+    p.command.r_d = f.r_d;
+    c_ = f.allocation.commands;
+    fin_saturated_ = f.allocation.fin_saturated;
+    fins_effective_ = f.allocation.fins_effective;
+    if (fin_saturated_) allocation_metrics_.fin_saturation_time_s += period_;
+    if (f.allocation.propeller_saturated) allocation_metrics_.propeller_saturation_time_s += period_;
+    if (!fins_effective_) allocation_metrics_.fins_ineffective_time_s += period_;
+  }
   p.eta_d[kTheta] = p.command.theta_d;
   p.eta_d[kPsi] = p.reference.heading;
   p.nu_d[0] = std::isnan(p.reference.speed) ? 0.0 : p.reference.speed;
   p.nu_d[5] = p.command.r_d;
-  c_ = commands_of(p.command);
   for (Eigen::Index i = 0; i < c_.size(); ++i) {
     const size_t j = static_cast<size_t>(i);
-    const double limit = role_[j] == kPropeller
-                             ? plant_.propeller().params().max_rpm
-                             : plant_.fins()[j].params().max_deflection;
-    if (std::abs(c_[i]) > limit) ++saturated_[j];
+    const double limit = j == plant_.fins().size() ? plant_.propeller().params().max_rpm
+                                                   : plant_.fins()[j].params().max_deflection;
+    // An autopilot's commands go unclamped (the actuator saturates); the allocation clamps
+    // its own, so a command at the limit counts there.
+    if (std::abs(c_[i]) > limit || (force_ && std::abs(c_[i]) >= limit)) ++saturated_[j];
     effort_[j] += period_ * std::abs(x_.a[i]);
   }
   const PathReference* spec = path_ ? &path_->path() : nullptr;
@@ -172,6 +196,8 @@ void AuvLoop::log(const Period& p, double t) {
     a.crab_angle = p.path->los.crab_angle;
     a.leg = p.path->los.leg;
   }
+  a.fin_saturated = fin_saturated_;
+  a.fins_effective = fins_effective_;
   auv_log_.push_back(a);
 }
 
@@ -244,6 +270,7 @@ RunResult AuvLoop::result() const {
     pm.time_to_complete_s = completed_at_;
     m.path = pm;
   }
+  if (force_) m.allocation = allocation_metrics_;
   r.auv = m;
   r.log = log_;
   r.auv_log = auv_log_;

@@ -27,13 +27,15 @@
 #include "uuvtrack/simulation/metrics.h"
 #include "uuvtrack/simulation/scenario.h"
 #include "uuvtrack/simulation/simulation.h"
+#include "simulation/auv_force_control.h"
 
 namespace uuvtrack {
 
 class AuvLoop {
  public:
-  /// Throws std::invalid_argument when the scenario's vehicle has no hull, the controller is not
-  /// an autopilot, or the vehicle lacks what the autopilot commands (a rudder, a stern plane, a
+  /// Throws std::invalid_argument when the scenario's vehicle has no hull, the controller is
+  /// neither an autopilot nor a force controller with the scenario's `control:` DOFs
+  /// (auv_force_control.h), or the vehicle lacks what it commands (a rudder, a stern plane, a
   /// propeller).
   AuvLoop(const Scenario& scenario, const ControllerConfig& controller, std::uint64_t run_index);
 
@@ -60,7 +62,8 @@ class AuvLoop {
 
   const Scenario& scenario_;
   AuvPlant plant_;
-  std::unique_ptr<AuvAutopilot> autopilot_;
+  std::unique_ptr<AuvAutopilot> autopilot_;  // an autopilot's run, or
+  std::unique_ptr<AuvForceControl> force_;   // a force controller's
   std::optional<PathFollower> path_;
   std::string controller_name_;
   std::uint64_t run_index_;
@@ -84,6 +87,8 @@ class AuvLoop {
   // actuator and path metrics
   std::vector<long> saturated_;
   std::vector<double> effort_;
+  AuvAllocationMetrics allocation_metrics_;
+  bool fin_saturated_ = false, fins_effective_ = true;  // the period's, for the log
   double settle_t_prev_ = -1, settle_e_prev_ = 0, settle_v_prev_ = 0;
   double cross_iae_ = 0, cross_ise_ = 0, vertical_ise_ = 0, settled_time_ = 0, cross_max_ = 0;
   double completed_at_ = std::nan("");

@@ -34,6 +34,7 @@ struct LogColumns {
   /// crab_angle.
   int auv_actuators = 0;  ///< 0: not a torpedo AUV
   bool auv_path = false;
+  bool auv_allocation = false;  ///< a force controller's run: fin_saturated, fins_effective
 };
 LogColumns log_columns(const Scenario& scenario, const RunResult& result);
 

@@ -60,6 +60,19 @@ struct EstimatorSpec {
   Vec15 initial_error = Vec15::Zero();  ///< [dp m, dv m/s, dtheta rad, db_a, db_g]
 };
 
+/// A torpedo AUV's force controllers (`control:`, docs/auv.md "Force controllers"): the DOFs
+/// they close, and the outer loops that give their references.
+struct AuvControlSpec {
+  /// A subset of x (surge, through the propeller), theta (pitch, the stern planes) and psi
+  /// (yaw, the rudder).
+  DofSet dofs = DofSet::from_bits(0b110001);
+  double min_fin_speed = 0.3;   ///< m/s: below it the fins are held at zero (they cannot act)
+  double heading_filter = 0.3;  ///< rad/s, omega of the heading reference filter
+  double depth_gain = 0.1;      ///< rad/m, Kp_z of theta_d = Kp_z ((z - z_d) + z_int / T_z)
+  double depth_integral_time = 100.0;  ///< s, T_z
+  double depth_filter = 0.02;   ///< rad/s, the depth command's low-pass filter (z_d)
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -78,6 +91,8 @@ struct Scenario {
   NavigationSensorParams navigation;    ///< sensors.imu, dvl, depth, compass, usbl
   std::optional<EstimatorSpec> estimator;  ///< set: the controller sees the ESKF's estimate
   std::vector<ControllerConfig> controllers;
+  /// A torpedo AUV's `control:` (only with a hull): its force controllers' DOFs and outer loops.
+  std::optional<AuvControlSpec> auv_control;
   std::string source_text;  ///< the file's text as loaded (copied into output folders)
   /// What loading found suspicious but not wrong, one "file:line: key 'W': ..." each (W far
   /// from m g without a stated reason): printed as "warning: ...", listed in metrics.json.

@@ -101,6 +101,18 @@ struct AuvLogRow {
   double along_path = 0;      ///< distance along the path, m
   double crab_angle = 0;      ///< the guidance's crab compensation, rad
   int leg = 0;                ///< the active leg (0-based)
+  // a force controller's allocation only (docs/auv.md, "Force controllers")
+  bool fin_saturated = false;  ///< a fin's command was clamped at its limit this period
+  bool fins_effective = true;  ///< the speed was at least the fins' minimum speed
+};
+
+/// What a force controller's allocation did on a torpedo AUV (times in s, counted by control
+/// periods).
+struct AuvAllocationMetrics {
+  double min_fin_speed = 0;              ///< m/s: below it the fins cannot act (held at zero)
+  double fin_saturation_time_s = 0;      ///< a fin's command clamped at its limit
+  double propeller_saturation_time_s = 0;  ///< the rpm clamped at its limit
+  double fins_ineffective_time_s = 0;    ///< below min_fin_speed
 };
 
 /// What a path-following run did (docs/auv.md). Cross-track figures count from the settling
@@ -122,6 +134,7 @@ struct AuvMetrics {
   std::vector<double> fraction_saturated;  ///< share of control periods with the command beyond the limit
   std::vector<double> effort;  ///< int |a| dt per actuator (rad s, rpm s)
   std::optional<PathMetrics> path;
+  std::optional<AuvAllocationMetrics> allocation;  ///< a force controller's run
 };
 
 enum class RunStatus { Ok, Diverged };
