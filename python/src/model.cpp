@@ -18,6 +18,7 @@
 #include "input_args.h"
 #include "uuvtrack/core/names.h"
 #include "uuvtrack/io/scenario_loader.h"
+#include "uuvtrack/model/auv_plant.h"
 #include "uuvtrack/model/gnc.h"
 #include "uuvtrack/model/vehicle_model.h"
 #include "uuvtrack/paper/builtin.h"
@@ -61,6 +62,60 @@ py::dict parameters_dict(const VehicleParameters& p) {
                   "r_B"_a = full_array(p.r_B), "I_o"_a = full_array(p.I_o),
                   "M_A"_a = full_array(p.M_A), "D_L"_a = full_array(p.D_L),
                   "D_quadratic"_a = full_array(p.D_quadratic));
+}
+
+// ---- a torpedo AUV's state derivative -------------------------------------------------
+
+/// The actuator vector of a torpedo AUV (its fins' deflections in rad, then rpm), (n,).
+AuvActuators actuator_arg(py::handle obj, const std::string& name, const AuvPlant& plant) {
+  const py::array_t<double> a = float_array(obj, name);
+  const int n = plant.actuator_count();
+  std::string names;
+  for (const std::string& s : plant.actuator_names()) names += (names.empty() ? "" : ", ") + s;
+  if (a.ndim() != 1 || a.shape(0) != n)
+    throw py::value_error(name + ": expected shape (" + std::to_string(n) + ",) (" + names +
+                          "), got " + shape_text(a));
+  AuvActuators out(n);
+  for (int k = 0; k < n; ++k) out[k] = a.at(k);
+  check_finite(out.data(), n, name);
+  return out;
+}
+
+AuvPlant plant_of(const VehicleModel& v) {
+  if (!v.parameters().hull)
+    throw py::value_error("vehicle '" + v.parameters().name +
+                          "' has no fins or propeller (no hull): actuator_rates is a torpedo "
+                          "AUV's (e.g. vehicles/remus100.yaml)");
+  return AuvPlant(v.parameters());
+}
+
+/// nu_dot for any vehicle: a torpedo AUV's from its actuator states (the hull, fins and
+/// propeller of auv_plant.h), another's from the force tau (and delta), both in the current
+/// V_c (m/s) towards beta_c (rad, NED; horizontal, as PVS's).
+py::array_t<double> any_nu_dot(const VehicleModel& v, py::handle eta_in, py::handle nu_in,
+                               py::handle input, py::handle delta_in, py::handle V_c_in,
+                               py::handle beta_c_in) {
+  const DofSet dofs = v.dofs();
+  const Vec6 eta = dof_arg(eta_in, "eta", dofs), nu = dof_arg(nu_in, "nu", dofs);
+  const double V = scalar_arg(V_c_in, "V_c"), beta = scalar_arg(beta_c_in, "beta_c");
+  const Vec3 v_c(V * std::cos(beta), V * std::sin(beta), 0.0);
+  if (v.parameters().hull) {
+    if (!delta_in.is_none())
+      throw py::value_error("delta: a torpedo AUV's nu_dot takes no disturbance (vehicle '" +
+                            v.parameters().name + "'): expected None");
+    const AuvPlant plant(v.parameters());
+    AuvState x = plant.rest(eta);
+    x.nu = nu;
+    x.a = actuator_arg(input, "u_actual", plant);
+    return to_array(plant.derivative(x, x.a, v_c).nu_dot, dofs);
+  }
+  const Vec6 tau = dof_arg(input, "tau", dofs);
+  const Vec6 d = delta_in.is_none() ? Vec6::Zero() : dof_arg(delta_in, "delta", dofs);
+  if (V == 0.0) return to_array(v.nu_dot(eta, nu, tau, d), dofs);
+  const Attitude attitude(eta);
+  Vec6 nu_c = Vec6::Zero();
+  nu_c.head<3>() = gnc::Rzyx(eta[kPhi], eta[kTheta], eta[kPsi]).transpose() * v_c;
+  return to_array(v.nu_dot(attitude, nu, nu - nu_c.cwiseProduct(dofs.mask()), tau, d), dofs);
 }
 
 using VehicleClass = py::class_<VehicleModel, std::shared_ptr<VehicleModel>>;
@@ -196,17 +251,43 @@ void bind_vehicle_dynamics(VehicleClass& vehicle) {
       .def(
           "nu_dot",
           [](const VehicleModel& v, ArrayLike eta, ArrayLike nu, ArrayLike tau,
-             OptionalArray delta) {
-            const DofSet dofs = v.dofs();
-            const Vec6 d = delta.is_none() ? Vec6::Zero() : dof_arg(delta, "delta", dofs);
-            return to_array(v.nu_dot(dof_arg(eta, "eta", dofs), dof_arg(nu, "nu", dofs),
-                                     dof_arg(tau, "tau", dofs), d),
-                            dofs);
+             OptionalArray delta, py::object V_c, py::object beta_c) {
+            return any_nu_dot(v, eta, nu, tau, delta, V_c, beta_c);
           },
-          "eta"_a, "nu"_a, "tau"_a, "delta"_a = py::none(),
-          "Kinetics: nu_dot = M^-1 (tau + M J^-1 delta - C nu - D nu - g), (N,) (Eq. 5 for the "
-          "paper's vehicle). delta is the disturbance as an inertial-frame acceleration (m/s^2, "
-          "rad/s^2); None means zero.")
+          "eta"_a, "nu"_a, "tau"_a, "delta"_a = py::none(), "V_c"_a = 0.0, "beta_c"_a = 0.0,
+          "Kinetics, (N,). A force-driven vehicle: nu_dot = M^-1 (tau + M J^-1 delta - C nu - D "
+          "nu - g) (Eq. 5 for the paper's vehicle), delta the disturbance as an inertial-frame "
+          "acceleration (m/s^2, rad/s^2; None: zero). A torpedo AUV (a vehicle with a hull, "
+          "e.g. vehicles/remus100.yaml): the third argument is u_actual, the actuators' states "
+          "in the file's order ([delta_r (rad), delta_s (rad), n (rpm)] for REMUS 100), and "
+          "nu_dot is PythonVehicleSimulator's remus100.dynamics() (docs/auv.md). V_c (m/s) and "
+          "beta_c (rad, the direction it flows towards, NED) give a horizontal current, "
+          "constant in NED.")
+      .def(
+          "nu_dot",
+          [](const VehicleModel& v, ArrayLike eta, ArrayLike nu, ArrayLike u_actual,
+             py::object V_c, py::object beta_c) {
+            return any_nu_dot(v, eta, nu, u_actual, py::none(), V_c, beta_c);
+          },
+          "eta"_a, "nu"_a, "u_actual"_a, "V_c"_a = 0.0, "beta_c"_a = 0.0,
+          "The same, for a torpedo AUV, with u_actual by name.")
+      .def(
+          "actuator_rates",
+          [](const VehicleModel& v, ArrayLike u_actual, ArrayLike u_command) {
+            const AuvPlant plant = plant_of(v);
+            const AuvActuators a = actuator_arg(u_actual, "u_actual", plant);
+            const AuvActuators c = actuator_arg(u_command, "u_command", plant);
+            AuvState x = plant.rest();
+            x.a = a;
+            const AuvActuators rate = plant.derivative(x, c, Vec3::Zero()).a_dot;
+            py::array_t<double> out(static_cast<py::ssize_t>(rate.size()));
+            for (Eigen::Index i = 0; i < rate.size(); ++i) out.mutable_at(i) = rate[i];
+            return out;
+          },
+          "u_actual"_a, "u_command"_a,
+          "A torpedo AUV's actuator rates d u_actual / dt, (n,) (rad/s, rpm/s): each state "
+          "follows its command by its first-order lag, (sat(c) - sat(a)) / T (docs/auv.md). "
+          "ValueError for a vehicle without a hull.")
       .def(
           "dynamics",
           [](const VehicleModel& v, ArrayLike eta, ArrayLike nu, ArrayLike tau,

@@ -38,6 +38,9 @@ class AuvLoop {
   /// (auv_force_control.h), or the vehicle lacks what it commands (a rudder, a stern plane, a
   /// propeller).
   AuvLoop(const Scenario& scenario, const ControllerConfig& controller, std::uint64_t run_index);
+  // The force control refers to plant_'s fins and propeller: the loop stays where it is made.
+  AuvLoop(const AuvLoop&) = delete;
+  AuvLoop& operator=(const AuvLoop&) = delete;
 
   bool step();
   bool finished() const { return finished_; }
