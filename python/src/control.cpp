@@ -81,31 +81,69 @@ struct PyObserver {
   DofSet dofs;
 };
 
-void bind_observer(py::module_& m) {
-  py::class_<PyObserver>(m, "FiniteTimeDisturbanceObserver", R"doc(
+template <size_t>
+using GainArg = ArrayLike;  ///< one gain keyword (the index gives each its place)
+
+/// "beta1=2.2, beta2=2.6, beta3=0.8, L=30": the observer's gain keywords, from kFdoGainFields.
+std::string observer_gain_signature() {
+  const FdoGains defaults;
+  std::string out;
+  for (const GainField<FdoGains>& f : kFdoGainFields)
+    out +=
+        (out.empty() ? "" : ", ") + std::string(f.key) + "=" + number_text((defaults.*f.member)[0]);
+  return out;
+}
+
+/// "beta1, beta2, beta3, L".
+std::string observer_gain_keys() {
+  std::string out;
+  for (const GainField<FdoGains>& f : kFdoGainFields)
+    out += (out.empty() ? "" : ", ") + std::string(f.key);
+  return out;
+}
+
+std::string observer_doc() {
+  std::string doc = R"doc(
 The finite-time disturbance observer, FDO (Eqs. 17-18): Levant's second-order robust exact
 differentiator run on the velocity error. z0 estimates omega_e, z1 the disturbance delta,
 z2 its derivative. Explicit Euler steps.
 
-FiniteTimeDisturbanceObserver(beta1=2.2, beta2=2.6, beta3=0.8, L=30, *, dofs=None)
+FiniteTimeDisturbanceObserver()doc";
+  doc += observer_gain_signature();
+  doc += R"doc(, *, dofs=None)
     dofs: the DOFs observed: None for the paper's five (x, y, z, theta, psi), a VehicleModel
     (its DOF set) or a list of pose names in Fossen's order (e.g. ['x', 'y', 'z', 'phi',
     'theta', 'psi']); its vectors have that length N. Each gain is one number for all N DOF
-    or N numbers; all positive.)doc")
-      .def(py::init([](ArrayLike beta1, ArrayLike beta2, ArrayLike beta3, ArrayLike L,
-                       py::object dofs) {
-             const py::dict g("beta1"_a = beta1, "beta2"_a = beta2, "beta3"_a = beta3, "L"_a = L);
-             VehicleParameters observed;  // only its DOF set matters for the gains
-             observed.dofs = dofs_arg(dofs, "dofs");
-             return PyObserver{
-                 FiniteTimeDisturbanceObserver(fdo_gains(
-                     config_from_gains("fdo-ntsmc", g, "FiniteTimeDisturbanceObserver()", observed)
-                         .gains)),
-                 observed.dofs};
-           }),
-           "beta1"_a = FdoGains{}.beta1[0], "beta2"_a = FdoGains{}.beta2[0],
-           "beta3"_a = FdoGains{}.beta3[0], "L"_a = FdoGains{}.L[0], py::kw_only(),
-           "dofs"_a = py::none(), "An observer with these gains, in the state z0 = z1 = z2 = 0.")
+    or N numbers; all positive.)doc";
+  return doc;
+}
+
+/// The observer's constructor: one keyword per row of kFdoGainFields (the fdo section's gains,
+/// checked as a scenario's are), then dofs.
+template <size_t... Is>
+void define_observer_init(py::class_<PyObserver>& observer, std::index_sequence<Is...>) {
+  const FdoGains defaults;
+  observer.def(
+      py::init([](GainArg<Is>... gains, py::object dofs) {
+        py::dict given;
+        ((given[py::str(kFdoGainFields[Is].key)] = gains.obj), ...);
+        VehicleParameters observed;  // only its DOF set matters for the gains
+        observed.dofs = dofs_arg(dofs, "dofs");
+        return PyObserver{
+            FiniteTimeDisturbanceObserver(fdo_gains(
+                config_from_gains("fdo-ntsmc", given, "FiniteTimeDisturbanceObserver()", observed)
+                    .gains)),
+            observed.dofs};
+      }),
+      (py::arg(kFdoGainFields[Is].key) = (defaults.*kFdoGainFields[Is].member)[0])...,
+      py::kw_only(), "dofs"_a = py::none(),
+      "An observer with these gains, in the state z0 = z1 = z2 = 0.");
+}
+
+void bind_observer(py::module_& m) {
+  py::class_<PyObserver> observer(m, "FiniteTimeDisturbanceObserver", observer_doc().c_str());
+  define_observer_init(observer, std::make_index_sequence<kFdoGainFields.size()>{});
+  observer
       .def_property_readonly(
           "dofs", [](const PyObserver& o) { return dof_name_list(o.dofs); },
           "The pose names of the DOFs it observes.")
@@ -139,12 +177,12 @@ FiniteTimeDisturbanceObserver(beta1=2.2, beta2=2.6, beta3=0.8, L=30, *, dofs=Non
       .def_property_readonly(
           "gains",
           [](const PyObserver& o) {
-            const FdoGains& g = o.observer.gains();
-            return py::dict("beta1"_a = to_array(g.beta1, o.dofs),
-                            "beta2"_a = to_array(g.beta2, o.dofs),
-                            "beta3"_a = to_array(g.beta3, o.dofs), "L"_a = to_array(g.L, o.dofs));
+            py::dict gains;
+            for (const GainField<FdoGains>& f : kFdoGainFields)
+              gains[py::str(f.key)] = to_array(o.observer.gains().*f.member, o.dofs);
+            return gains;
           },
-          "The gains, each (N,): dict beta1, beta2, beta3, L.");
+          ("The gains, each (N,): dict " + observer_gain_keys() + ".").c_str());
 }
 
 void bind_tracking_error(py::module_& m) {
@@ -574,9 +612,6 @@ void construct(py::detail::value_and_holder& self, const ClassSpec& spec, const 
       slots()[spec.slot].make(config, nominal, positive_arg(period, "control_period"), nullptr);
   self.value_ptr() = dynamic_cast<void*>(object);  // the most-derived object: the class's type
 }
-
-template <size_t>
-using GainArg = ArrayLike;  ///< one gain keyword (the index gives each its place)
 
 /// Defines cls.__init__(model=None, control_period=0.001, *, gain=default, ...) with the N
 /// gains of `spec`, as py::init would: one C++ signature per number of gains, so that help()

@@ -13,6 +13,8 @@
 #include "support/test_support.h"
 #include "uuvtrack/control/controller_factory.h"
 #include "uuvtrack/control/controller_registry.h"
+#include "uuvtrack/control/laws/fdo.h"
+#include "uuvtrack/control/laws/ntsmc.h"
 #include "uuvtrack/io/results_writer.h"
 #include "uuvtrack/simulation/simulation.h"
 
@@ -71,6 +73,56 @@ TEST(ControllerRegistry, RulesSayWhatTheyAllow) {
   EXPECT_FALSE(pos.allows(std::numeric_limits<double>::infinity()));
   EXPECT_EQ(pos.expected_text(), "a positive gain");
   EXPECT_EQ(nonneg.expected_text(), "a gain >= 0");
+}
+
+/// A law's gains, as a new law would describe them: the struct and its table, nothing else.
+struct TwoGains {
+  Vec6 a = Vec6::Constant(2.0);  ///< 1/s
+  Vec6 b = Vec6::Zero();         ///< 1/s^2
+};
+constexpr auto kTwoGainFields = std::to_array<GainField<TwoGains>>({
+    {"a", &TwoGains::a, GainRule::kPositive, "1/s", 0.5, 9, "", "first"},
+    {"b", &TwoGains::b, GainRule::kNonNegative, "1/s^2", 0, 4, "b >= 0, please", "second"},
+});
+
+TEST(ControllerRegistry, AGainsTableIsTheSectionAndItsReader) {
+  const GainSectionSpec section = gain_section("two", kTwoGainFields);
+  EXPECT_EQ(section.name, "two");
+  ASSERT_EQ(section.gains.size(), 2u);
+  EXPECT_EQ(section.gains[0].key, "a");
+  EXPECT_EQ(section.gains[0].default_value, 2.0);  // the struct's default
+  EXPECT_EQ(section.gains[0].unit, "1/s");
+  EXPECT_EQ(section.gains[0].upper, 9.0);
+  EXPECT_EQ(section.gains[0].expected_text(), "a positive gain");
+  EXPECT_EQ(section.gains[1].default_value, 0.0);
+  EXPECT_EQ(section.gains[1].rule, GainRule::kNonNegative);
+  EXPECT_EQ(section.gains[1].expected_text(), "b >= 0, please");
+  EXPECT_EQ(section.gains[1].description, "second");
+
+  GainValues values;
+  values.set("two", "a", Vec6::LinSpaced(1, 6));
+  values.set("two", "b", Vec6::Constant(0.25));
+  const TwoGains g = gains_from(values, "two", kTwoGainFields);
+  EXPECT_EQ(g.a, Vec6::LinSpaced(1, 6));
+  EXPECT_EQ(g.b, Vec6::Constant(0.25));
+}
+
+TEST(ControllerRegistry, EveryBuiltInSectionIsItsLawsTable) {
+  // The registry's sections are made from the tables next to the gains structs, key for key.
+  const auto keys = [](const GainSectionSpec& s) {
+    std::vector<std::string> out;
+    for (const GainSpec& g : s.gains) out.push_back(g.key);
+    return out;
+  };
+  const ControllerType* fdo_ntsmc = find_controller_type("fdo-ntsmc");
+  ASSERT_NE(fdo_ntsmc, nullptr);
+  ASSERT_EQ(fdo_ntsmc->sections.size(), 2u);
+  EXPECT_EQ(keys(fdo_ntsmc->sections[0]), keys(gain_section("ntsmc", kNtsmcGainFields)));
+  EXPECT_EQ(keys(fdo_ntsmc->sections[1]), keys(gain_section("fdo", kFdoGainFields)));
+  EXPECT_EQ(fdo_ntsmc->sections[1].gains[3].default_value, FdoGains{}.L[0]);
+  const GainValues d = fdo_ntsmc->defaults();
+  EXPECT_EQ(ntsmc_gains(d).kappa, NtsmcGains{}.kappa);
+  EXPECT_EQ(fdo_gains(d).beta3, FdoGains{}.beta3);
 }
 
 /// A user's controller: a computed-torque PD with its own section `pd: {kp, kd}`.

@@ -260,5 +260,22 @@ TEST(StudyFile, OneTreeReusedEqualsFreshTrees) {
   }
 }
 
+TEST(StudyFile, APerDofVaryReachesEveryDofOfASixDofGain) {
+  // The list length of a per-DOF gain is the vehicle's DOF count (6 for the BlueROV2 Heavy),
+  // not the paper's 5: L[5] (yaw) and kappa[3] (roll) vary, the other DOFs keep the scenario's.
+  const Study s = load_study_text(
+      "scenario: ../scenarios/bluerov2/helix.yaml\ncontrollers: [fdo-ntsmc]\nvary:\n"
+      "  - {key: \"controllers.fdo-ntsmc.fdo.L[5]\", values: [40]}\n"
+      "  - {key: \"controllers.fdo-ntsmc.ntsmc.kappa[3]\", values: [1.5]}\n",
+      "test.yaml", kStudies, {});
+  const Scenario scenario = study_run_scenario(s, study_run(s, 0));
+  const ControllerConfig* c = scenario.find_controller("fdo-ntsmc");
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->gains.at("fdo", "L")[5], 40.0);
+  EXPECT_EQ(c->gains.at("fdo", "L")[4], 30.0);
+  EXPECT_EQ(c->gains.at("ntsmc", "kappa")[3], 1.5);
+  EXPECT_EQ(c->gains.at("ntsmc", "kappa")[5], 2.0);
+}
+
 }  // namespace
 }  // namespace uuvtrack

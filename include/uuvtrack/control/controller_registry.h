@@ -5,6 +5,8 @@
 /// that adding a controller is one header/source pair (which defines its ControllerType) and
 /// one line in src/control/controller_registry.cpp (or one register_controller() call at run time).
 
+#include <array>
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -71,6 +73,43 @@ class GainValues {
  private:
   std::vector<Entry> entries_;
 };
+
+/// One gain of a law's gains struct, described once, in a table next to the struct (e.g.
+/// kNtsmcGainFields in control/laws/ntsmc.h): its key, the member that holds it, and what a
+/// GainSpec says of it. The struct's default (on the first DOF) is the gain's default. The
+/// registry's section (gain_section), the struct from a scenario's values (gains_from) and the
+/// Python classes all read this table: a new gain is a member and a row, nothing else.
+template <class Gains>
+struct GainField {
+  const char* key;
+  Vec6 Gains::*member;
+  GainRule rule;
+  const char* unit;
+  double lower;  ///< tuning bounds, within the rule
+  double upper;
+  const char* expected;  ///< as GainSpec::expected ("" for the rule's own text)
+  const char* description;
+};
+
+/// The registry's section `name` of a gains struct: one GainSpec per row of `fields`, in order.
+template <class Gains, size_t N>
+GainSectionSpec gain_section(std::string name, const std::array<GainField<Gains>, N>& fields) {
+  const Gains defaults{};
+  GainSectionSpec section{std::move(name), {}};
+  for (const GainField<Gains>& f : fields)
+    section.gains.push_back({f.key, f.rule, (defaults.*f.member)[0], f.unit, f.lower, f.upper,
+                             f.expected, f.description});
+  return section;
+}
+
+/// The gains struct of section `section` from a controller's gain values (all present).
+template <class Gains, size_t N>
+Gains gains_from(const GainValues& values, std::string_view section,
+                 const std::array<GainField<Gains>, N>& fields) {
+  Gains gains{};
+  for (const GainField<Gains>& f : fields) gains.*f.member = values.at(section, f.key);
+  return gains;
+}
 
 /// A rule between gains that a section check cannot express (NTSMC's 1 < q/p < 2).
 struct GainIssue {

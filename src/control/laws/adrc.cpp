@@ -37,21 +37,12 @@ void AdrcController::applied(const TrackingError& e, const Vec6& tau, double dt)
 }
 
 ControllerType adrc_controller_type() {
-  const AdrcGains d;
   return {"adrc",
           "active disturbance rejection: a linear extended state observer with a PD (Han "
           "2009, Gao 2003)",
-          {{"adrc",
-            {{"kp", GainRule::kPositive, d.kp[0], "1/s^2", 0.05, 50, "", "proportional gain"},
-             {"kd", GainRule::kPositive, d.kd[0], "1/s", 0.05, 50, "", "derivative gain"},
-             {"wo", GainRule::kPositive, d.wo[0], "rad/s", 1, 100, "",
-              "observer bandwidth (poles at -wo)"}}}},
+          {gain_section("adrc", kAdrcGainFields)},
           [](const GainValues& g) {
-            AdrcGains c;
-            c.kp = g.at("adrc", "kp");
-            c.kd = g.at("adrc", "kd");
-            c.wo = g.at("adrc", "wo");
-            return std::make_unique<AdrcController>(c);
+            return std::make_unique<AdrcController>(gains_from(g, "adrc", kAdrcGainFields));
           },
           nullptr,
           "ADRC",

@@ -23,23 +23,11 @@ Vec6 BsmcController::compute(const TrackingError& e) {
 namespace uuvtrack {
 
 ControllerType bsmc_controller_type() {
-  const BsmcGains d;
   return {"bsmc",
           "backstepping sliding mode, the paper's second baseline (docs/model.md, section 5)",
-          {{"bsmc",
-            {{"c1", GainRule::kPositive, d.c1[0], "1/s", 0.05, 20, "", "position error gain"},
-             {"c2", GainRule::kPositive, d.c2[0], "1/s", 0.05, 50, "", "velocity error gain"},
-             {"eps", GainRule::kNonNegative, d.eps[0], "m/s^2 and rad/s^2", 0, 20, "",
-              "switching gain"},
-             {"phi", GainRule::kNonNegative, d.phi[0], "m/s and rad/s", 0, 1,
-              "a boundary layer >= 0 (0: pure sign)", "boundary layer (0: pure sign)"}}}},
+          {gain_section("bsmc", kBsmcGainFields)},
           [](const GainValues& g) {
-            BsmcGains b;
-            b.c1 = g.at("bsmc", "c1");
-            b.c2 = g.at("bsmc", "c2");
-            b.eps = g.at("bsmc", "eps");
-            b.phi = g.at("bsmc", "phi");
-            return std::make_unique<BsmcController>(b);
+            return std::make_unique<BsmcController>(gains_from(g, "bsmc", kBsmcGainFields));
           },
           nullptr,
           "BSMC",

@@ -21,24 +21,16 @@ void ComputedTorqueController::applied(const TrackingError& e, const Vec6& tau, 
 }
 
 ControllerType computed_torque_controller_type() {
-  const ComputedTorqueGains d;
-  return {
-      "computed-torque",
-      "feedback linearisation in the controller's model plus PD (or PID)",
-      {{"computed-torque",
-        {{"kp", GainRule::kPositive, d.kp[0], "1/s^2", 0.05, 50, "", "proportional gain"},
-         {"kd", GainRule::kPositive, d.kd[0], "1/s", 0.05, 50, "", "derivative gain"},
-         {"ki", GainRule::kNonNegative, d.ki[0], "1/s^3", 0, 50, "", "integral gain (0: PD)"}}}},
-      [](const GainValues& g) {
-        ComputedTorqueGains c;
-        c.kp = g.at("computed-torque", "kp");
-        c.kd = g.at("computed-torque", "kd");
-        c.ki = g.at("computed-torque", "ki");
-        return std::make_unique<ComputedTorqueController>(c);
-      },
-      nullptr,
-      "Computed torque",
-      "uuvtrack"};
+  return {"computed-torque",
+          "feedback linearisation in the controller's model plus PD (or PID)",
+          {gain_section("computed-torque", kComputedTorqueGainFields)},
+          [](const GainValues& g) {
+            return std::make_unique<ComputedTorqueController>(
+                gains_from(g, "computed-torque", kComputedTorqueGainFields));
+          },
+          nullptr,
+          "Computed torque",
+          "uuvtrack"};
 }
 
 }  // namespace uuvtrack

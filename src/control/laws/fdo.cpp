@@ -45,23 +45,8 @@ void FiniteTimeDisturbanceObserver::update(const Vec6& omega_e, const Vec6& inpu
 
 namespace uuvtrack {
 
-GainSectionSpec fdo_gain_section() {
-  const FdoGains d;
-  return {"fdo",
-          {{"beta1", GainRule::kPositive, d.beta1[0], "1", 0.1, 10, "", "Eq. 18, z0 channel"},
-           {"beta2", GainRule::kPositive, d.beta2[0], "1", 0.1, 10, "", "Eq. 18, z1 channel"},
-           {"beta3", GainRule::kPositive, d.beta3[0], "1", 0.05, 10, "", "Eq. 18, z2 channel"},
-           {"L", GainRule::kPositive, d.L[0], "m/s^4 and rad/s^4", 1, 1000, "",
-            "Lipschitz bound of Eq. 18 (on the second derivative of delta)"}}};
-}
+GainSectionSpec fdo_gain_section() { return gain_section("fdo", kFdoGainFields); }
 
-FdoGains fdo_gains(const GainValues& g) {
-  FdoGains f;
-  f.beta1 = g.at("fdo", "beta1");
-  f.beta2 = g.at("fdo", "beta2");
-  f.beta3 = g.at("fdo", "beta3");
-  f.L = g.at("fdo", "L");
-  return f;
-}
+FdoGains fdo_gains(const GainValues& g) { return gains_from(g, "fdo", kFdoGainFields); }
 
 }  // namespace uuvtrack

@@ -34,29 +34,16 @@ void IsmcController::applied(const TrackingError& e, const Vec6& tau, double dt)
 }
 
 ControllerType ismc_controller_type() {
-  const IsmcGains d;
-  return {
-      "ismc",
-      "integral sliding mode (Utkin & Shi 1996) on a computed-torque PD, as in "
-      "auv_controllers",
-      {{"ismc",
-        {{"kp", GainRule::kPositive, d.kp[0], "1/s^2", 0.05, 50, "", "nominal proportional gain"},
-         {"kd", GainRule::kPositive, d.kd[0], "1/s", 0.05, 50, "", "nominal derivative gain"},
-         {"rho", GainRule::kNonNegative, d.rho[0], "m/s^2 and rad/s^2", 0, 20, "",
-          "switching gain"},
-         {"phi", GainRule::kNonNegative, d.phi[0], "m/s and rad/s", 0, 1,
-          "a boundary layer >= 0 (0: pure sign)", "tanh boundary layer (0: pure sign)"}}}},
-      [](const GainValues& g) {
-        IsmcGains c;
-        c.kp = g.at("ismc", "kp");
-        c.kd = g.at("ismc", "kd");
-        c.rho = g.at("ismc", "rho");
-        c.phi = g.at("ismc", "phi");
-        return std::make_unique<IsmcController>(c);
-      },
-      nullptr,
-      "ISMC",
-      "uuvtrack"};
+  return {"ismc",
+          "integral sliding mode (Utkin & Shi 1996) on a computed-torque PD, as in "
+          "auv_controllers",
+          {gain_section("ismc", kIsmcGainFields)},
+          [](const GainValues& g) {
+            return std::make_unique<IsmcController>(gains_from(g, "ismc", kIsmcGainFields));
+          },
+          nullptr,
+          "ISMC",
+          "uuvtrack"};
 }
 
 }  // namespace uuvtrack

@@ -62,20 +62,7 @@ namespace uuvtrack {
 
 namespace {
 
-GainSectionSpec ntsmc_section() {
-  const NtsmcGains d;
-  return {"ntsmc",
-          {{"p", GainRule::kOddPositiveInteger, d.p[0], "1", 0, 0, "",
-            "denominator of the surface power q/p (fixed when tuning)"},
-           {"q", GainRule::kOddPositiveInteger, d.q[0], "1", 0, 0, "",
-            "numerator of the surface power q/p, 1 < q/p < 2 (fixed when tuning)"},
-           {"k", GainRule::kPositive, d.k[0], "s^(q/p) (m or rad)^(1-q/p)", 0.1, 20, "",
-            "surface gain of Eq. 19"},
-           {"alpha", GainRule::kOpenUnitInterval, d.alpha[0], "1", 0.05, 0.95, "",
-            "reaching-law power of Eq. 23"},
-           {"kappa", GainRule::kPositive, d.kappa[0], "(m or rad)^(1-alpha)/s^2", 0.1, 50, "",
-            "reaching-law gain of Eq. 23"}}};
-}
+GainSectionSpec ntsmc_section() { return gain_section("ntsmc", kNtsmcGainFields); }
 
 std::optional<GainIssue> q_over_p_issue(const GainValues& values, DofSet dofs) {
   const NtsmcGains g = ntsmc_gains(values);
@@ -91,15 +78,7 @@ std::optional<GainIssue> q_over_p_issue(const GainValues& values, DofSet dofs) {
 
 }  // namespace
 
-NtsmcGains ntsmc_gains(const GainValues& g) {
-  NtsmcGains n;
-  n.p = g.at("ntsmc", "p");
-  n.q = g.at("ntsmc", "q");
-  n.k = g.at("ntsmc", "k");
-  n.alpha = g.at("ntsmc", "alpha");
-  n.kappa = g.at("ntsmc", "kappa");
-  return n;
-}
+NtsmcGains ntsmc_gains(const GainValues& g) { return gains_from(g, "ntsmc", kNtsmcGainFields); }
 
 ControllerType fdo_ntsmc_controller_type() {
   return {"fdo-ntsmc",

@@ -27,23 +27,12 @@ void PidController::applied(const TrackingError& e, const Vec6& tau, double dt) 
 }
 
 ControllerType pid_controller_type() {
-  const PidGains d;
   return {"pid",
           "PID in the pose error with acceleration feedforward and back-calculation "
           "anti-windup",
-          {{"pid",
-            {{"kp", GainRule::kPositive, d.kp[0], "1/s^2", 0.05, 50, "", "proportional gain"},
-             {"ki", GainRule::kNonNegative, d.ki[0], "1/s^3", 0, 50, "", "integral gain"},
-             {"kd", GainRule::kPositive, d.kd[0], "1/s", 0.05, 50, "", "derivative gain"},
-             {"kb", GainRule::kNonNegative, d.kb[0], "1/s", 0, 50, "",
-              "back-calculation anti-windup gain (0: none)"}}}},
+          {gain_section("pid", kPidGainFields)},
           [](const GainValues& g) {
-            PidGains p;
-            p.kp = g.at("pid", "kp");
-            p.ki = g.at("pid", "ki");
-            p.kd = g.at("pid", "kd");
-            p.kb = g.at("pid", "kb");
-            return std::make_unique<PidController>(p);
+            return std::make_unique<PidController>(gains_from(g, "pid", kPidGainFields));
           },
           nullptr,
           "PID",

@@ -26,21 +26,12 @@ void SuperTwistingController::applied(const TrackingError& e, const Vec6& tau, d
 }
 
 ControllerType super_twisting_controller_type() {
-  const SuperTwistingGains d;
   return {"super-twisting",
           "super-twisting second-order sliding mode (Levant 1993): a continuous control",
-          {{"super-twisting",
-            {{"c", GainRule::kPositive, d.c[0], "1/s", 0.05, 20, "", "surface gain"},
-             {"k1", GainRule::kPositive, d.k1[0], "m^(1/2)/s^(3/2) and rad^(1/2)/s^(3/2)", 0.05, 50,
-              "", "gain on sig^(1/2)(s)"},
-             {"k2", GainRule::kPositive, d.k2[0], "m/s^3 and rad/s^3", 0.01, 50, "",
-              "gain on the integral of sign(s)"}}}},
+          {gain_section("super-twisting", kSuperTwistingGainFields)},
           [](const GainValues& g) {
-            SuperTwistingGains c;
-            c.c = g.at("super-twisting", "c");
-            c.k1 = g.at("super-twisting", "k1");
-            c.k2 = g.at("super-twisting", "k2");
-            return std::make_unique<SuperTwistingController>(c);
+            return std::make_unique<SuperTwistingController>(
+                gains_from(g, "super-twisting", kSuperTwistingGainFields));
           },
           nullptr,
           "Super-twisting",

@@ -25,6 +25,14 @@ struct AdrcGains {
   Vec6 wo = Vec6::Constant(10.0);  ///< observer bandwidth, rad/s
 };
 
+/// The `adrc` section, one row per gain of AdrcGains (controller_registry.h's GainField).
+inline constexpr auto kAdrcGainFields = std::to_array<GainField<AdrcGains>>({
+    {"kp", &AdrcGains::kp, GainRule::kPositive, "1/s^2", 0.05, 50, "", "proportional gain"},
+    {"kd", &AdrcGains::kd, GainRule::kPositive, "1/s", 0.05, 50, "", "derivative gain"},
+    {"wo", &AdrcGains::wo, GainRule::kPositive, "rad/s", 1, 100, "",
+     "observer bandwidth (poles at -wo)"},
+});
+
 class AdrcController final : public Controller {
  public:
   explicit AdrcController(const AdrcGains& gains) : gains_(gains) {}

@@ -18,6 +18,16 @@ struct BsmcGains {
   Vec6 phi = Vec6::Zero();         ///< boundary layer, m/s and rad/s; 0 means pure sign
 };
 
+/// The `bsmc` section, one row per gain of BsmcGains (controller_registry.h's GainField).
+inline constexpr auto kBsmcGainFields = std::to_array<GainField<BsmcGains>>({
+    {"c1", &BsmcGains::c1, GainRule::kPositive, "1/s", 0.05, 20, "", "position error gain"},
+    {"c2", &BsmcGains::c2, GainRule::kPositive, "1/s", 0.05, 50, "", "velocity error gain"},
+    {"eps", &BsmcGains::eps, GainRule::kNonNegative, "m/s^2 and rad/s^2", 0, 20, "",
+     "switching gain"},
+    {"phi", &BsmcGains::phi, GainRule::kNonNegative, "m/s and rad/s", 0, 1,
+     "a boundary layer >= 0 (0: pure sign)", "boundary layer (0: pure sign)"},
+});
+
 class BsmcController final : public Controller {
  public:
   explicit BsmcController(const BsmcGains& gains) : gains_(gains) {}

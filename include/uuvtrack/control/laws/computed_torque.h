@@ -21,6 +21,16 @@ struct ComputedTorqueGains {
   Vec6 ki = Vec6::Zero();         ///< 1/s^3 (0: PD)
 };
 
+/// The `computed-torque` section, one row per gain of ComputedTorqueGains (controller_registry.h's
+/// GainField).
+inline constexpr auto kComputedTorqueGainFields = std::to_array<GainField<ComputedTorqueGains>>({
+    {"kp", &ComputedTorqueGains::kp, GainRule::kPositive, "1/s^2", 0.05, 50, "",
+     "proportional gain"},
+    {"kd", &ComputedTorqueGains::kd, GainRule::kPositive, "1/s", 0.05, 50, "", "derivative gain"},
+    {"ki", &ComputedTorqueGains::ki, GainRule::kNonNegative, "1/s^3", 0, 50, "",
+     "integral gain (0: PD)"},
+});
+
 class ComputedTorqueController final : public Controller {
  public:
   explicit ComputedTorqueController(const ComputedTorqueGains& gains) : gains_(gains) {}

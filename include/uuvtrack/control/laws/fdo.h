@@ -16,6 +16,16 @@ struct FdoGains {
   Vec6 L = Vec6::Constant(30.0);  ///< bound on |delta_ddot|-like excitation, 1/s^3 scale
 };
 
+/// The `fdo` section, one row per gain of FdoGains (controller_registry.h's GainField); the
+/// Python FiniteTimeDisturbanceObserver takes these keywords too.
+inline constexpr auto kFdoGainFields = std::to_array<GainField<FdoGains>>({
+    {"beta1", &FdoGains::beta1, GainRule::kPositive, "1", 0.1, 10, "", "Eq. 18, z0 channel"},
+    {"beta2", &FdoGains::beta2, GainRule::kPositive, "1", 0.1, 10, "", "Eq. 18, z1 channel"},
+    {"beta3", &FdoGains::beta3, GainRule::kPositive, "1", 0.05, 10, "", "Eq. 18, z2 channel"},
+    {"L", &FdoGains::L, GainRule::kPositive, "m/s^4 and rad/s^4", 1, 1000, "",
+     "Lipschitz bound of Eq. 18 (on the second derivative of delta)"},
+});
+
 class FiniteTimeDisturbanceObserver {
  public:
   explicit FiniteTimeDisturbanceObserver(const FdoGains& gains);

@@ -27,6 +27,16 @@ struct IsmcGains {
   Vec6 phi = Vec6::Constant(0.05);  ///< tanh boundary layer, m/s and rad/s (0: pure sign)
 };
 
+/// The `ismc` section, one row per gain of IsmcGains (controller_registry.h's GainField).
+inline constexpr auto kIsmcGainFields = std::to_array<GainField<IsmcGains>>({
+    {"kp", &IsmcGains::kp, GainRule::kPositive, "1/s^2", 0.05, 50, "", "nominal proportional gain"},
+    {"kd", &IsmcGains::kd, GainRule::kPositive, "1/s", 0.05, 50, "", "nominal derivative gain"},
+    {"rho", &IsmcGains::rho, GainRule::kNonNegative, "m/s^2 and rad/s^2", 0, 20, "",
+     "switching gain"},
+    {"phi", &IsmcGains::phi, GainRule::kNonNegative, "m/s and rad/s", 0, 1,
+     "a boundary layer >= 0 (0: pure sign)", "tanh boundary layer (0: pure sign)"},
+});
+
 class IsmcController final : public Controller {
  public:
   explicit IsmcController(const IsmcGains& gains) : gains_(gains) {}

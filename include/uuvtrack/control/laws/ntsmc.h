@@ -21,6 +21,20 @@ struct NtsmcGains {
   Vec6 kappa = Vec6::Constant(3.6);  ///< reaching-law gain
 };
 
+/// The `ntsmc` section, one row per gain of NtsmcGains (controller_registry.h's GainField).
+inline constexpr auto kNtsmcGainFields = std::to_array<GainField<NtsmcGains>>({
+    {"p", &NtsmcGains::p, GainRule::kOddPositiveInteger, "1", 0, 0, "",
+     "denominator of the surface power q/p (fixed when tuning)"},
+    {"q", &NtsmcGains::q, GainRule::kOddPositiveInteger, "1", 0, 0, "",
+     "numerator of the surface power q/p, 1 < q/p < 2 (fixed when tuning)"},
+    {"k", &NtsmcGains::k, GainRule::kPositive, "s^(q/p) (m or rad)^(1-q/p)", 0.1, 20, "",
+     "surface gain of Eq. 19"},
+    {"alpha", &NtsmcGains::alpha, GainRule::kOpenUnitInterval, "1", 0.05, 0.95, "",
+     "reaching-law power of Eq. 23"},
+    {"kappa", &NtsmcGains::kappa, GainRule::kPositive, "(m or rad)^(1-alpha)/s^2", 0.1, 50, "",
+     "reaching-law gain of Eq. 23"},
+});
+
 class NtsmcController final : public Controller {
  public:
   /// With `fdo` set this is FDO-NTSMC; without, plain NTSMC.

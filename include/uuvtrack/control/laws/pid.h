@@ -23,6 +23,15 @@ struct PidGains {
   Vec6 kb = Vec6::Constant(1.0);  ///< back-calculation anti-windup gain, 1/s (0: none)
 };
 
+/// The `pid` section, one row per gain of PidGains (controller_registry.h's GainField).
+inline constexpr auto kPidGainFields = std::to_array<GainField<PidGains>>({
+    {"kp", &PidGains::kp, GainRule::kPositive, "1/s^2", 0.05, 50, "", "proportional gain"},
+    {"ki", &PidGains::ki, GainRule::kNonNegative, "1/s^3", 0, 50, "", "integral gain"},
+    {"kd", &PidGains::kd, GainRule::kPositive, "1/s", 0.05, 50, "", "derivative gain"},
+    {"kb", &PidGains::kb, GainRule::kNonNegative, "1/s", 0, 50, "",
+     "back-calculation anti-windup gain (0: none)"},
+});
+
 class PidController final : public Controller {
  public:
   explicit PidController(const PidGains& gains) : gains_(gains) {}

@@ -24,6 +24,16 @@ struct SuperTwistingGains {
   Vec6 k2 = Vec6::Constant(2.0);  ///< integral-like gain, m/s^3 and rad/s^3
 };
 
+/// The `super-twisting` section, one row per gain of SuperTwistingGains (controller_registry.h's
+/// GainField).
+inline constexpr auto kSuperTwistingGainFields = std::to_array<GainField<SuperTwistingGains>>({
+    {"c", &SuperTwistingGains::c, GainRule::kPositive, "1/s", 0.05, 20, "", "surface gain"},
+    {"k1", &SuperTwistingGains::k1, GainRule::kPositive, "m^(1/2)/s^(3/2) and rad^(1/2)/s^(3/2)",
+     0.05, 50, "", "gain on sig^(1/2)(s)"},
+    {"k2", &SuperTwistingGains::k2, GainRule::kPositive, "m/s^3 and rad/s^3", 0.01, 50, "",
+     "gain on the integral of sign(s)"},
+});
+
 class SuperTwistingController final : public Controller {
  public:
   explicit SuperTwistingController(const SuperTwistingGains& gains) : gains_(gains) {}
