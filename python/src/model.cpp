@@ -11,6 +11,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "arrays.h"
@@ -56,11 +58,24 @@ std::shared_ptr<VehicleModel> make_vehicle(py::object source) {
 /// The vehicle's physical parameters as VehicleParameters holds them (SI units, Fossen's
 /// matrices: M_A, D_L positive semi-definite), in all six DOF whatever the DOF set.
 py::dict parameters_dict(const VehicleParameters& p) {
-  return py::dict("name"_a = p.name, "source"_a = p.source, "dofs"_a = dof_name_list(p.dofs),
-                  "m"_a = p.m, "W"_a = p.W, "B"_a = p.B, "r_G"_a = full_array(p.r_G),
-                  "r_B"_a = full_array(p.r_B), "I_o"_a = full_array(p.I_o),
-                  "M_A"_a = full_array(p.M_A), "D_L"_a = full_array(p.D_L),
-                  "D_quadratic"_a = full_array(p.D_quadratic));
+  py::dict out("name"_a = p.name, "source"_a = p.source, "dofs"_a = dof_name_list(p.dofs));
+  for (const VehicleField& f : kVehicleFields)
+    out[py::str(f.name)] = std::visit(
+        [&p](auto member) -> py::object {
+          if constexpr (std::is_same_v<decltype(member), double VehicleParameters::*>)
+            return py::float_(p.*member);
+          else
+            return full_array(p.*member);
+        },
+        f.member);
+  return out;
+}
+
+/// {name: unit} of every physical parameter (kVehicleFields), for the report.
+py::dict parameter_units() {
+  py::dict out;
+  for (const VehicleField& f : kVehicleFields) out[py::str(f.name)] = f.unit;
+  return out;
 }
 
 using VehicleClass = py::class_<VehicleModel, std::shared_ptr<VehicleModel>>;
@@ -111,6 +126,9 @@ eta = [x, y, z, theta, psi], nu = [u, v, w, q, r], tau = [X, Y, Z, M, N].)doc");
           "(6, 6) added mass and D_L (6, 6) linear damping (Fossen's matrices, positive "
           "semi-definite, so X_udot = -M_A[0, 0]), D_quadratic (6,) (D_NL = "
           "diag(D_quadratic) |nu|).")
+      .def_static("parameter_units", &parameter_units,
+                  "The unit of each physical parameter of `parameters` (dict name -> unit, "
+                  "UTF-8), as the report shows them.")
       .def_property_readonly(
           "M", [](const VehicleModel& v) { return to_array(v.M(), v.dofs()); },
           "M = M_RB + M_A on the DOF set, (N, N) (kg, kg m, kg m^2); symmetric positive "

@@ -72,6 +72,16 @@ def test_parameters_are_the_file_in_fossens_matrices(model):
     assert p["M_A"].shape == p["D_L"].shape == (6, 6) and p["I_o"].shape == (3, 3)
 
 
+def test_the_reports_parameter_units_are_the_librarys(model):
+    # The report (python/uuvtrack/report.py) runs without the extension, so it keeps its own
+    # copy of the units; it must be kVehicleFields' (include/uuvtrack/model/vehicle_model.h),
+    # one unit for each parameter VehicleModel.parameters gives.
+    from uuvtrack import report
+    units = uuvtrack.VehicleModel.parameter_units()
+    assert report.PARAMETER_UNITS == units
+    assert list(units) == [k for k in model.parameters if k not in ("name", "source", "dofs")]
+
+
 def test_M_is_diagonal_and_positive(model):
     M = model.M
     assert M.shape == (5, 5) and M.dtype == np.float64

@@ -51,7 +51,9 @@ VECTOR_FIELDS = [("eta0", "η(0) initial pose"), ("nu0", "ν(0) initial velocity
 SHOWN_SCENARIO_KEYS = ({k for k, _, _ in SCENARIO_FIELDS} | {k for k, _ in VECTOR_FIELDS}
                        | {"vehicle", "tau_d", "delta", "step_disturbances", "tau_limits",
                           "controllers", "dofs", "reference", "plant"})
-# Units of the vehicle parameters metrics.json lists (scenario.vehicle.parameters).
+# Units of the vehicle parameters metrics.json lists (scenario.vehicle.parameters): a copy of
+# kVehicleFields' (include/uuvtrack/model/vehicle_model.h), for a report drawn without the
+# extension; python/tests/test_pieces.py checks that the two agree.
 PARAMETER_UNITS = {"m": "kg", "W": "N", "B": "N", "r_G": "m", "r_B": "m", "I_o": "kg m²",
                    "M_A": "kg, kg m, kg m²", "D_L": "N s/m, N s, N m s/rad",
                    "D_quadratic": "N s²/m², N m s²/rad²"}

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <limits>
 #include <string_view>
+#include <variant>
 #include <array>
 
 #include "uuvtrack/control/controller_registry.h"
@@ -59,17 +60,18 @@ ordered_json dof_names_json(DofSet dofs) {
   return a;
 }
 
+/// One vehicle parameter as metrics.json writes it: a number, a list, or a list of rows.
+ordered_json field_json(double v) { return v; }
+ordered_json field_json(const Vec3& v) { return to_json(v); }
+ordered_json field_json(const Vec6& v) { return to_json(v, DofSet::all()); }
+ordered_json field_json(const Mat3& m) { return to_json<3>(m); }
+ordered_json field_json(const Mat6& m) { return to_json<6>(m); }
+
 ordered_json vehicle_json(const VehicleParameters& p) {
-  return ordered_json{{"dofs", dof_names_json(p.dofs)},
-                      {"m", p.m},
-                      {"W", p.W},
-                      {"B", p.B},
-                      {"r_G", to_json(p.r_G)},
-                      {"r_B", to_json(p.r_B)},
-                      {"I_o", to_json<3>(p.I_o)},
-                      {"M_A", to_json<6>(p.M_A)},
-                      {"D_L", to_json<6>(p.D_L)},
-                      {"D_quadratic", to_json(p.D_quadratic, DofSet::all())}};
+  ordered_json out{{"dofs", dof_names_json(p.dofs)}};
+  for (const VehicleField& f : kVehicleFields)
+    out[f.name] = std::visit([&p](auto member) { return field_json(p.*member); }, f.member);
+  return out;
 }
 
 /// The gains by section and key, in the registry's order.

@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <tuple>
+#include <variant>
 
 #include "io/auv_vehicle_loader.h"
 #include "io/plant_yaml.h"
@@ -20,6 +21,16 @@ namespace uuvtrack {
 using namespace yaml_reading;
 
 namespace {
+
+/// Every field read under its own key is a number.
+constexpr bool rules_are_on_numbers() {
+  for (const VehicleField& f : kVehicleFields)
+    if (f.rule != VehicleField::Rule::kNone &&
+        !std::holds_alternative<double VehicleParameters::*>(f.member))
+      return false;
+  return true;
+}
+static_assert(rules_are_on_numbers(), "kVehicleFields: a rule on a field that is not a number");
 
 // Per DOF (Fossen's order): the added-mass, linear and quadratic damping derivatives, and the
 // moment of inertia of the rotational DOFs.
@@ -161,10 +172,11 @@ VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& o
                                     std::vector<std::string>* warnings) {
   if (is_auv_vehicle(root)) return auv_vehicle_from_node(root, origin);  // docs/auv.md
   const Where w{origin, ""};
-  std::vector<std::string> allowed{"name", "source", "dofs", "m",       "W",        "B",
-                                   "r_G",  "r_B",    "z_B",  "inertia", "I_xy",     "I_xz",
-                                   "I_yz", "M_A",    "D_L",  "tau_max", "thrusters",
-                                   "W_differs_from_mg"};
+  std::vector<std::string> allowed{"name", "source", "dofs"};
+  for (const VehicleField& f : kVehicleFields)
+    if (f.rule != VehicleField::Rule::kNone) allowed.push_back(f.name);
+  allowed.insert(allowed.end(), {"r_G", "r_B", "z_B", "inertia", "I_xy", "I_xz", "I_yz", "M_A",
+                                 "D_L", "tau_max", "thrusters", "W_differs_from_mg"});
   for (const auto* list : {&kAddedMass, &kLinearDamping, &kQuadraticDamping})
     allowed.insert(allowed.end(), list->begin(), list->end());
   allowed.insert(allowed.end(), kInertia.begin(), kInertia.end());
@@ -204,9 +216,14 @@ VehicleParameters vehicle_from_node(const YAML::Node& root, const std::string& o
     out = required(k, ok, expected);
     return errors.size() == before;
   };
-  const bool m_read = read(p.m, "m", kPositive, "a positive mass in kg");
-  const bool W_read = read(p.W, "W", kNonNegative, "a weight >= 0 in N");
-  const bool B_read = read(p.B, "B", kNonNegative, "a buoyancy >= 0 in N");
+  // The numbers under their own keys, as kVehicleFields says (m, W, B), and whether each was read.
+  std::map<std::string, bool, std::less<>> was_read;
+  for (const VehicleField& f : kVehicleFields)
+    if (f.rule != VehicleField::Rule::kNone)
+      was_read[f.name] =
+          read(p.*std::get<double VehicleParameters::*>(f.member), f.name,
+               f.rule == VehicleField::Rule::kPositive ? kPositive : kNonNegative, f.expected);
+  const bool m_read = was_read["m"], W_read = was_read["W"], B_read = was_read["B"];
   // A force within 5 % of the mass's number is a mass in kg written where newtons are due
   // (W = 11.5 for a 11.5 kg vehicle whose weight is 112.8 N).
   // (Named copies, not structured bindings: clang 14, the fuzzers' compiler, cannot capture those.)

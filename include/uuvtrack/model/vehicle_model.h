@@ -9,9 +9,11 @@
 /// nu_r = nu - nu_c is the velocity relative to the water (nu_c: the ocean current,
 /// ocean_current.h).
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "uuvtrack/actuation/fin.h"
@@ -47,6 +49,38 @@ struct VehicleParameters {
   std::vector<FinParams> fins;              ///< in the file's order
   std::optional<PropellerParams> propeller;
 };
+
+/// One physical parameter of VehicleParameters, described once for every place that shows it:
+/// metrics.json's vehicle `parameters` (results_writer), Python's VehicleModel.parameters, the
+/// report's units, and, for a number read under its own key, the vehicle loader (its key, its
+/// rule and the message for a value that breaks it). A new parameter is a member and a row.
+struct VehicleField {
+  /// What a number read under the field's own key must be (kNone: the loader reads the field
+  /// its own way, e.g. M_A from a matrix or from the derivatives X_udot, ...).
+  enum class Rule { kNone, kPositive, kNonNegative };
+  using Member =
+      std::variant<double VehicleParameters::*, Vec3 VehicleParameters::*,
+                   Mat3 VehicleParameters::*, Vec6 VehicleParameters::*, Mat6 VehicleParameters::*>;
+  const char* name;  ///< its key in metrics.json, Python and (Rule != kNone) the vehicle file
+  Member member;
+  const char* unit;  ///< UTF-8, as the report shows it
+  Rule rule = Rule::kNone;
+  const char* expected = "";  ///< the loader's "expected ..." for a value that breaks the rule
+};
+
+/// VehicleParameters' physical parameters, in the order metrics.json and Python give them
+/// (all six DOF, whatever the DOF set; Fossen's M_A and D_L, positive semi-definite).
+inline constexpr auto kVehicleFields = std::to_array<VehicleField>({
+    {"m", &VehicleParameters::m, "kg", VehicleField::Rule::kPositive, "a positive mass in kg"},
+    {"W", &VehicleParameters::W, "N", VehicleField::Rule::kNonNegative, "a weight >= 0 in N"},
+    {"B", &VehicleParameters::B, "N", VehicleField::Rule::kNonNegative, "a buoyancy >= 0 in N"},
+    {"r_G", &VehicleParameters::r_G, "m"},
+    {"r_B", &VehicleParameters::r_B, "m"},
+    {"I_o", &VehicleParameters::I_o, "kg m²"},
+    {"M_A", &VehicleParameters::M_A, "kg, kg m, kg m²"},
+    {"D_L", &VehicleParameters::D_L, "N s/m, N s, N m s/rad"},
+    {"D_quadratic", &VehicleParameters::D_quadratic, "N s²/m², N m s²/rad²"},
+});
 
 /// Factors on a vehicle's parameters: a controller's model that is deliberately wrong.
 struct ParameterScale {
