@@ -2,10 +2,12 @@
 // scenarios/bluerov2/helix-nav.yaml (tests/support/navigation_sensor_set.h: IMU at the 100 Hz
 // control rate, DVL 5 Hz, depth and compass 10 Hz, USBL 1 Hz 0.5 s late, so one replay of 50
 // IMU steps a second) and the ESKF, on a vehicle turning at constant rates. One iteration is one control period; the average includes the
-// replays.
+// replays. BM_EstimatorControlPeriod<AidingBiasEskf> is the same with the DVL, depth and compass
+// biases as states (20 error states).
 
 #include <benchmark/benchmark.h>
 
+#include <type_traits>
 #include <vector>
 
 #include "uuvtrack/sensing/eskf.h"
@@ -16,10 +18,14 @@ namespace {
 
 using namespace uuvtrack;
 
+template <class Filter>
 void BM_EstimatorControlPeriod(benchmark::State& state) {
   const NavigationSensorParams sp = helix_nav_sensor_set();
   NavigationSensors sensors(sp, 1, 0);
-  Eskf filter(eskf_params_matching(sp), NominalState{});
+  const AidingBiasChoice aiding{std::is_same_v<Filter, AidingBiasEskf>,
+                                std::is_same_v<Filter, AidingBiasEskf>,
+                                std::is_same_v<Filter, AidingBiasEskf>};
+  Filter filter(eskf_params_matching(sp, aiding), NominalState{});
   std::vector<AidingMeasurement> arrived;
   arrived.reserve(16);
   NavigationTruth truth;
@@ -35,7 +41,8 @@ void BM_EstimatorControlPeriod(benchmark::State& state) {
     benchmark::DoNotOptimize(filter.nu());
   }
 }
-BENCHMARK(BM_EstimatorControlPeriod)->Iterations(200000);
+BENCHMARK_TEMPLATE(BM_EstimatorControlPeriod, Eskf)->Iterations(200000);
+BENCHMARK_TEMPLATE(BM_EstimatorControlPeriod, AidingBiasEskf)->Iterations(200000);
 
 }  // namespace
 

@@ -63,6 +63,41 @@ struct Timing {
   }
 };
 
+/// `aiding_biases: [dvl, depth, compass]` (any of them, each once, of a sensor present): the
+/// biases the filter estimates as states.
+AidingBiasChoice aiding_biases(const Where& w, const YAML::Node& node,
+                               const NavigationSensorParams& sensors) {
+  AidingBiasChoice choice;
+  if (!node || node.IsNull()) return choice;
+  if (!node.IsSequence())
+    fail(w, node, "a list of the aiding sensors whose bias the filter estimates: dvl, depth, "
+                  "compass");
+  for (size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node item = node[i];
+    const std::string name = item.IsScalar() ? item.Scalar() : std::string();
+    bool* chosen = nullptr;
+    bool present = false;
+    if (name == "dvl") {
+      chosen = &choice.dvl;
+      present = sensors.dvl.enabled;
+    } else if (name == "depth") {
+      chosen = &choice.depth;
+      present = sensors.depth.enabled;
+    } else if (name == "compass") {
+      chosen = &choice.compass;
+      present = sensors.compass.enabled;
+    }
+    if (!chosen) fail(w.index(i), item, "dvl, depth or compass");
+    if (*chosen) fail(w.index(i), item, "each sensor once (" + name + " is listed twice)");
+    if (!present)
+      fail(w.index(i), item,
+           "a sensor of the scenario (sensors." + name + " is absent: its bias cannot be "
+           "estimated)");
+    *chosen = true;
+  }
+  return choice;
+}
+
 }  // namespace
 
 NavigationSensorParams sensors(const Where& w, const YAML::Node& node, double control_period_s,
@@ -180,11 +215,15 @@ std::optional<EstimatorSpec> estimator(const Where& w, const YAML::Node& root,
            "no pose or velocity channel beside an estimator: the controller sees the "
            "estimate (remove sensors." + std::string(k) + ")");
   EstimatorSpec spec;
-  spec.eskf = eskf_params_matching(sensors);
   const YAML::Node e = node["eskf"];
   const Where wk = we.child("eskf");
-  if (!e || e.IsNull()) return spec;
-  check_keys(wk, e, {"gate_probability", "initial_sigma", "initial_error"});
+  if (!e || e.IsNull()) {
+    spec.eskf = eskf_params_matching(sensors);
+    return spec;
+  }
+  check_keys(wk, e, {"gate_probability", "initial_sigma", "initial_error", "aiding_biases"});
+  spec.eskf = eskf_params_matching(sensors, aiding_biases(wk.child("aiding_biases"),
+                                                          e["aiding_biases"], sensors));
   if (e["gate_probability"])
     spec.eskf.gate_probability = checked_number(
         wk.child("gate_probability"), e["gate_probability"],
@@ -192,13 +231,17 @@ std::optional<EstimatorSpec> estimator(const Where& w, const YAML::Node& root,
         "a probability within (0, 1] (1: no gate)");
   if (const YAML::Node s = e["initial_sigma"]) {
     const Where ws = wk.child("initial_sigma");
-    check_keys(ws, s, {"position", "velocity", "attitude", "accel_bias", "gyro_bias"});
+    check_keys(ws, s, {"position", "velocity", "attitude", "accel_bias", "gyro_bias", "dvl_bias",
+                       "depth_bias", "compass_bias"});
     for (const auto& [key, target, unit] :
          {std::tuple{"position", &spec.eskf.initial_position_sigma, "m"},
           std::tuple{"velocity", &spec.eskf.initial_velocity_sigma, "m/s"},
           std::tuple{"attitude", &spec.eskf.initial_attitude_sigma, "rad"},
           std::tuple{"accel_bias", &spec.eskf.initial_accel_bias_sigma, "m/s^2"},
-          std::tuple{"gyro_bias", &spec.eskf.initial_gyro_bias_sigma, "rad/s"}})
+          std::tuple{"gyro_bias", &spec.eskf.initial_gyro_bias_sigma, "rad/s"},
+          std::tuple{"dvl_bias", &spec.eskf.initial_dvl_bias_sigma, "m/s"},
+          std::tuple{"depth_bias", &spec.eskf.initial_depth_bias_sigma, "m"},
+          std::tuple{"compass_bias", &spec.eskf.initial_compass_bias_sigma, "rad"}})
       if (s[key])
         *target = checked_number(ws.child(key), s[key], kPositive,
                                  std::string("a standard deviation > 0 in ") + unit);

@@ -508,6 +508,20 @@ ordered_json estimation_json(const EstimationMetrics& m, DofSet dofs) {
     sensors[names[i]] = j;
   }
   e["sensors"] = sensors;
+  // The aiding sensors' biases the filter estimated (absent when it estimated none).
+  ordered_json biases = ordered_json::object();
+  const char* const bias_names[] = {"dvl", "depth", "compass"};
+  for (size_t i = 0; i < m.aiding_biases.size(); ++i) {
+    const AidingBiasResult& b = m.aiding_biases[i];
+    if (!b.estimated) continue;
+    const auto value = [&](const Vec3& v) {
+      if (b.axes == 1) return ordered_json(v.x());
+      return ordered_json(std::vector<double>{v.x(), v.y(), v.z()});
+    };
+    biases[bias_names[i]] = {{"estimate", value(b.estimate)}, {"sigma", value(b.sigma)},
+                             {"truth", value(b.truth)}};
+  }
+  if (!biases.empty()) e["aiding_biases"] = biases;
   return e;
 }
 

@@ -53,17 +53,27 @@ double chi_square_quantile(double probability, int dof) {
   return 0.5 * (lo + hi);
 }
 
-NominalState NominalState::plus(const Vec15& dx) const {
+template <int N>
+NominalState NominalState::folded(const Eigen::Matrix<double, N, 1>& dx) const {
   NominalState out = *this;
-  out.p += dx.segment<3>(kDp);
-  out.v += dx.segment<3>(kDv);
-  out.q = (q * quaternion_of_rotation_vector(dx.segment<3>(kDtheta))).normalized();
-  out.b_a += dx.segment<3>(kDba);
-  out.b_g += dx.segment<3>(kDbg);
+  out.p += dx.template segment<3>(kDp);
+  out.v += dx.template segment<3>(kDv);
+  out.q = (q * quaternion_of_rotation_vector(dx.template segment<3>(kDtheta))).normalized();
+  out.b_a += dx.template segment<3>(kDba);
+  out.b_g += dx.template segment<3>(kDbg);
+  if constexpr (N == kAidingBiasErrorStates) {
+    out.aiding.dvl += dx.template segment<3>(kDbDvl);
+    out.aiding.depth += dx[kDbDepth];
+    out.aiding.compass += dx[kDbCompass];
+  }
   return out;
 }
+template NominalState NominalState::folded(const Eigen::Matrix<double, kErrorStates, 1>&) const;
+template NominalState NominalState::folded(
+    const Eigen::Matrix<double, kAidingBiasErrorStates, 1>&) const;
 
-EskfParams eskf_params_matching(const NavigationSensorParams& s) {
+EskfParams eskf_params_matching(const NavigationSensorParams& s,
+                                const AidingBiasChoice& estimated) {
   // Floors keep the filter from trusting an ideal (noise-free) sensor without limit: an ideal
   // sensor in a simulation is still seen through the filter's own discretization.
   EskfParams p;
@@ -72,15 +82,24 @@ EskfParams eskf_params_matching(const NavigationSensorParams& s) {
   p.accel_bias_walk = std::max(s.imu.accel_bias.random_walk, 1e-5);
   p.gyro_bias_walk = std::max(s.imu.gyro_bias.random_walk, 1e-6);
   p.gravity = s.imu.gravity;
-  // The aiding sensors' biases are not states (docs/navigation.md): their constant part is
-  // added to the noise the filter assumes, so that it trusts a biased sensor less.
-  const auto with_bias = [](double noise, const BiasParams& b, int axes) {
+  // An aiding sensor's bias that is not a state (docs/navigation.md) has its constant part
+  // added to the noise the filter assumes, so that it trusts a biased sensor less; one that
+  // is a state walks as the sensor's does.
+  const auto with_bias = [](double noise, const BiasParams& b, int axes, bool state) {
+    if (state) return noise;
     const double b0 = b.constant.head(axes).cwiseAbs().maxCoeff();
     return std::sqrt(noise * noise + b0 * b0);
   };
-  p.dvl_noise = std::max(with_bias(s.dvl.noise, s.dvl.bias, 3), 1e-3);
-  p.depth_noise = std::max(with_bias(s.depth.noise, s.depth.bias, 1), 1e-3);
-  p.compass_noise = std::max(with_bias(s.compass.noise, s.compass.bias, 1), 1e-3);
+  p.dvl_noise = std::max(with_bias(s.dvl.noise, s.dvl.bias, 3, estimated.dvl), 1e-3);
+  p.depth_noise = std::max(with_bias(s.depth.noise, s.depth.bias, 1, estimated.depth), 1e-3);
+  p.compass_noise =
+      std::max(with_bias(s.compass.noise, s.compass.bias, 1, estimated.compass), 1e-3);
+  p.estimate_dvl_bias = estimated.dvl;
+  p.estimate_depth_bias = estimated.depth;
+  p.estimate_compass_bias = estimated.compass;
+  if (estimated.dvl) p.dvl_bias_walk = s.dvl.bias.random_walk;
+  if (estimated.depth) p.depth_bias_walk = s.depth.bias.random_walk;
+  if (estimated.compass) p.compass_bias_walk = s.compass.bias.random_walk;
   p.usbl_noise = std::max(s.usbl.noise, 1e-2);
   p.usbl_noise_per_metre = s.usbl.noise_per_metre;
   p.usbl_transceiver = s.usbl.transceiver;
@@ -90,7 +109,9 @@ EskfParams eskf_params_matching(const NavigationSensorParams& s) {
   return p;
 }
 
-Eskf::Eskf(const EskfParams& params, const NominalState& initial) : p_(params), x_(initial) {
+template <int N>
+BasicEskf<N>::BasicEskf(const EskfParams& params, const NominalState& initial)
+    : p_(params), x_(initial) {
   for (const auto& [value, name] :
        {std::pair{p_.accel_noise, "accel_noise"}, {p_.gyro_noise, "gyro_noise"},
         {p_.accel_bias_walk, "accel_bias_walk"}, {p_.gyro_bias_walk, "gyro_bias_walk"},
@@ -101,8 +122,16 @@ Eskf::Eskf(const EskfParams& params, const NominalState& initial) : p_(params), 
         {p_.initial_velocity_sigma, "initial_velocity_sigma"},
         {p_.initial_attitude_sigma, "initial_attitude_sigma"},
         {p_.initial_accel_bias_sigma, "initial_accel_bias_sigma"},
-        {p_.initial_gyro_bias_sigma, "initial_gyro_bias_sigma"}, {p_.history_s, "history_s"}})
+        {p_.initial_gyro_bias_sigma, "initial_gyro_bias_sigma"}, {p_.history_s, "history_s"},
+        {p_.dvl_bias_walk, "dvl_bias_walk"}, {p_.depth_bias_walk, "depth_bias_walk"},
+        {p_.compass_bias_walk, "compass_bias_walk"},
+        {p_.initial_dvl_bias_sigma, "initial_dvl_bias_sigma"},
+        {p_.initial_depth_bias_sigma, "initial_depth_bias_sigma"},
+        {p_.initial_compass_bias_sigma, "initial_compass_bias_sigma"}})
     require_non_negative(value, name);
+  if (N == kErrorStates && p_.estimates_aiding_biases())
+    throw std::invalid_argument(
+        "eskf: the aiding sensors' biases are states of AidingBiasEskf, not of Eskf");
   if (!(std::isfinite(p_.gravity) && p_.gravity > 0))
     throw std::invalid_argument("eskf: gravity must be finite and > 0");
   if (!(std::isfinite(p_.imu_rate_hz) && p_.imu_rate_hz > 0))
@@ -112,17 +141,32 @@ Eskf::Eskf(const EskfParams& params, const NominalState& initial) : p_(params), 
   if (!p_.usbl_transceiver.allFinite())
     throw std::invalid_argument("eskf: usbl_transceiver must be finite");
   for (int d = 1; d <= 3; ++d) gate_[d] = chi_square_quantile(p_.gate_probability, d);
-  Vec15 sigma;
-  sigma << Vec3::Constant(p_.initial_position_sigma), Vec3::Constant(p_.initial_velocity_sigma),
-      Vec3::Constant(p_.initial_attitude_sigma), Vec3::Constant(p_.initial_accel_bias_sigma),
-      Vec3::Constant(p_.initial_gyro_bias_sigma);
+  Vec sigma = Vec::Zero();
+  sigma.template head<kErrorStates>() << Vec3::Constant(p_.initial_position_sigma),
+      Vec3::Constant(p_.initial_velocity_sigma), Vec3::Constant(p_.initial_attitude_sigma),
+      Vec3::Constant(p_.initial_accel_bias_sigma), Vec3::Constant(p_.initial_gyro_bias_sigma);
+  for (int i = 0; i < kErrorStates; ++i) estimated_[static_cast<size_t>(estimated_count_++)] = i;
+  if constexpr (N == kAidingBiasErrorStates) {
+    // A bias not chosen keeps a zero variance (and walk): it stays zero.
+    const auto choose = [&](bool chosen, int first, int count, double sigma0) {
+      if (!chosen) return;
+      for (int i = first; i < first + count; ++i) {
+        sigma[i] = sigma0;
+        estimated_[static_cast<size_t>(estimated_count_++)] = i;
+      }
+    };
+    choose(p_.estimate_dvl_bias, kDbDvl, 3, p_.initial_dvl_bias_sigma);
+    choose(p_.estimate_depth_bias, kDbDepth, 1, p_.initial_depth_bias_sigma);
+    choose(p_.estimate_compass_bias, kDbCompass, 1, p_.initial_compass_bias_sigma);
+  }
   P_ = sigma.cwiseAbs2().asDiagonal();
   for (Kind kind : {Kind::Dvl, Kind::Depth, Kind::Compass, Kind::Usbl})
     stats_[static_cast<size_t>(kind)].dimension = dimension_of(kind);
   history_.resize(static_cast<size_t>(std::ceil(p_.history_s * p_.imu_rate_hz)) + 2);
 }
 
-NominalState Eskf::propagate_nominal(const NominalState& x, const ImuSample& imu,
+template <int N>
+NominalState BasicEskf<N>::propagate_nominal(const NominalState& x, const ImuSample& imu,
                                      double dt) const {
   // The specific force is rotated with the attitude of the step's middle (second order in
   // dt, as the transition is).
@@ -136,22 +180,25 @@ NominalState Eskf::propagate_nominal(const NominalState& x, const ImuSample& imu
   return out;
 }
 
-Mat15 Eskf::transition(const NominalState& x, const Vec3& f, const Vec3& w, double dt) const {
+template <int N>
+typename BasicEskf<N>::Mat BasicEskf<N>::transition(const NominalState& x, const Vec3& f,
+                                                    const Vec3& w, double dt) const {
   // F at the step's middle attitude: with F frozen at its start, the velocity rows would be
   // only first-order accurate (R turns with w over the step).
   const Mat3 R = (x.q * quaternion_of_rotation_vector(0.5 * dt * w)).toRotationMatrix();
-  Mat15 F = Mat15::Zero();
-  F.block<3, 3>(kDp, kDv).setIdentity();
-  F.block<3, 3>(kDv, kDtheta) = -R * skew(f);
-  F.block<3, 3>(kDv, kDba) = -R;
-  F.block<3, 3>(kDtheta, kDtheta) = -skew(w);
-  F.block<3, 3>(kDtheta, kDbg) = -Mat3::Identity();
-  const Mat15 Fdt = F * dt;
-  return Mat15::Identity() + Fdt + 0.5 * Fdt * Fdt;
+  Mat F = Mat::Zero();
+  F.template block<3, 3>(kDp, kDv).setIdentity();
+  F.template block<3, 3>(kDv, kDtheta) = -R * skew(f);
+  F.template block<3, 3>(kDv, kDba) = -R;
+  F.template block<3, 3>(kDtheta, kDtheta) = -skew(w);
+  F.template block<3, 3>(kDtheta, kDbg) = -Mat3::Identity();
+  const Mat Fdt = F * dt;
+  return Mat::Identity() + Fdt + 0.5 * Fdt * Fdt;
 }
 
-void Eskf::predict_covariance(const NominalState& x, const ImuSample& imu, double dt) {
-  const Mat15 Phi =
+template <int N>
+void BasicEskf<N>::predict_covariance(const NominalState& x, const ImuSample& imu, double dt) {
+  const Mat Phi =
       transition(x, imu.specific_force - x.b_a, imu.angular_rate - x.b_g, dt);
   P_ = Phi * P_ * Phi.transpose();
   const double sa = p_.accel_noise * dt, sg = p_.gyro_noise * dt;
@@ -161,13 +208,21 @@ void Eskf::predict_covariance(const NominalState& x, const ImuSample& imu, doubl
     P_(kDba + i, kDba + i) += p_.accel_bias_walk * p_.accel_bias_walk * dt;
     P_(kDbg + i, kDbg + i) += p_.gyro_bias_walk * p_.gyro_bias_walk * dt;
   }
+  if constexpr (N == kAidingBiasErrorStates) {
+    for (int i = 0; i < 3; ++i)
+      P_(kDbDvl + i, kDbDvl + i) += p_.dvl_bias_walk * p_.dvl_bias_walk * dt;
+    P_(kDbDepth, kDbDepth) += p_.depth_bias_walk * p_.depth_bias_walk * dt;
+    P_(kDbCompass, kDbCompass) += p_.compass_bias_walk * p_.compass_bias_walk * dt;
+  }
 }
 
-Eskf::Step& Eskf::step_at(size_t age) {
+template <int N>
+typename BasicEskf<N>::Step& BasicEskf<N>::step_at(size_t age) {
   return history_[(head_ + history_.size() - age) % history_.size()];
 }
 
-void Eskf::push_step() {
+template <int N>
+void BasicEskf<N>::push_step() {
   head_ = (head_ + 1) % history_.size();
   filled_ = std::min(filled_ + 1, history_.size());
   Step& s = history_[head_];
@@ -178,7 +233,8 @@ void Eskf::push_step() {
   s.count = 0;
 }
 
-void Eskf::propagate_to(const ImuSample& imu) {
+template <int N>
+void BasicEskf<N>::propagate_to(const ImuSample& imu) {
   if (started_) {
     const double dt = imu.t - t_;
     if (!(dt > 0)) throw std::invalid_argument("Eskf::propagate_to: IMU samples out of order");
@@ -191,7 +247,8 @@ void Eskf::propagate_to(const ImuSample& imu) {
   push_step();
 }
 
-MeasurementVector Eskf::predict(const NominalState& x, Kind kind) const {
+template <int N>
+MeasurementVector BasicEskf<N>::predict(const NominalState& x, Kind kind) const {
   MeasurementVector y(dimension_of(kind));
   const Mat3 R = x.q.toRotationMatrix();
   switch (kind) {
@@ -200,16 +257,25 @@ MeasurementVector Eskf::predict(const NominalState& x, Kind kind) const {
     case Kind::Compass: y[0] = std::atan2(R(1, 0), R(0, 0)); break;
     case Kind::Usbl: y = x.p; break;
   }
+  if constexpr (N == kAidingBiasErrorStates) {
+    switch (kind) {
+      case Kind::Dvl: y += x.aiding.dvl; break;
+      case Kind::Depth: y[0] += x.aiding.depth; break;
+      case Kind::Compass: y[0] += x.aiding.compass; break;
+      case Kind::Usbl: break;
+    }
+  }
   return y;
 }
 
-MeasurementJacobian Eskf::jacobian(const NominalState& x, Kind kind) const {
-  MeasurementJacobian H = MeasurementJacobian::Zero(dimension_of(kind), kErrorStates);
+template <int N>
+typename BasicEskf<N>::Jacobian BasicEskf<N>::jacobian(const NominalState& x, Kind kind) const {
+  Jacobian H = Jacobian::Zero(dimension_of(kind), N);
   const Mat3 R = x.q.toRotationMatrix();
   switch (kind) {
     case Kind::Dvl:
-      H.block<3, 3>(0, kDv) = R.transpose();
-      H.block<3, 3>(0, kDtheta) = skew(R.transpose() * x.v);
+      H.template block<3, 3>(0, kDv) = R.transpose();
+      H.template block<3, 3>(0, kDtheta) = skew(R.transpose() * x.v);
       break;
     case Kind::Depth: H(0, kDp + 2) = 1; break;
     case Kind::Compass: {
@@ -220,15 +286,24 @@ MeasurementJacobian Eskf::jacobian(const NominalState& x, Kind kind) const {
       H(0, kDtheta + 2) = (R(0, 0) * R(1, 1) - R(1, 0) * R(0, 1)) / den;
       break;
     }
-    case Kind::Usbl: H.block<3, 3>(0, kDp).setIdentity(); break;
+    case Kind::Usbl: H.template block<3, 3>(0, kDp).setIdentity(); break;
+  }
+  if constexpr (N == kAidingBiasErrorStates) {
+    switch (kind) {
+      case Kind::Dvl: H.template block<3, 3>(0, kDbDvl).setIdentity(); break;
+      case Kind::Depth: H(0, kDbDepth) = 1; break;
+      case Kind::Compass: H(0, kDbCompass) = 1; break;
+      case Kind::Usbl: break;
+    }
   }
   return H;
 }
 
-void Eskf::apply(Correction& c, bool decide) {
+template <int N>
+void BasicEskf<N>::apply(Correction& c, bool decide) {
   const Kind kind = c.m.kind;
   const int d = dimension_of(kind);
-  const MeasurementJacobian H = jacobian(x_, kind);
+  const Jacobian H = jacobian(x_, kind);
   MeasurementVector innovation = c.m.value.head(d) - predict(x_, kind);
   if (kind == Kind::Compass) innovation[0] = wrap_to_pi(innovation[0]);
   double sigma = 0;
@@ -260,20 +335,20 @@ void Eskf::apply(Correction& c, bool decide) {
       ++st.rejected;
   }
   if (!c.accepted) return;
-  const Eigen::Matrix<double, kErrorStates, Eigen::Dynamic, 0, kErrorStates, 3> K =
-      P_ * H.transpose() * S_inv;
-  const Vec15 dx = K * innovation;
+  const Eigen::Matrix<double, N, Eigen::Dynamic, 0, N, 3> K = P_ * H.transpose() * S_inv;
+  const Vec dx = K * innovation;
   x_ = x_.plus(dx);
-  const Mat15 IKH = Mat15::Identity() - K * H;
+  const Mat IKH = Mat::Identity() - K * H;
   P_ = IKH * P_ * IKH.transpose() + K * Rm * K.transpose();
   // The reset: the attitude error is now measured from the corrected attitude.
-  Mat15 G = Mat15::Identity();
-  G.block<3, 3>(kDtheta, kDtheta) -= skew(0.5 * dx.segment<3>(kDtheta));
+  Mat G = Mat::Identity();
+  G.template block<3, 3>(kDtheta, kDtheta) -= skew(0.5 * dx.template segment<3>(kDtheta));
   P_ = G * P_ * G.transpose();
   P_ = 0.5 * (P_ + P_.transpose()).eval();
 }
 
-MeasurementOutcome Eskf::correct(const AidingMeasurement& m) {
+template <int N>
+MeasurementOutcome BasicEskf<N>::correct(const AidingMeasurement& m) {
   AidingStatistics& st = stats_[static_cast<size_t>(m.kind)];
   ++st.received;
   MeasurementOutcome too_late;
@@ -322,32 +397,61 @@ MeasurementOutcome Eskf::correct(const AidingMeasurement& m) {
   return decided_;
 }
 
-Vec6 Eskf::eta() const {
+template <int N>
+Vec6 BasicEskf<N>::eta() const {
   Vec6 eta;
   eta << x_.p, euler_zyx(x_.q.toRotationMatrix());
   return eta;
 }
 
-Vec6 Eskf::nu() const {
+template <int N>
+Vec6 BasicEskf<N>::nu() const {
   Vec6 nu;
   nu << x_.q.conjugate() * x_.v, last_imu_.angular_rate - x_.b_g;
   return nu;
 }
 
-Vec15 Eskf::error_to(const Vec3& p, const Vec3& v, const Mat3& R, const Vec3& b_a,
-                     const Vec3& b_g) const {
-  Vec15 e;
-  e << p - x_.p, v - x_.v, rotation_vector_of(x_.q.conjugate() * Eigen::Quaterniond(R)),
-      b_a - x_.b_a, b_g - x_.b_g;
+template <int N>
+typename BasicEskf<N>::Vec BasicEskf<N>::error_to(const Vec3& p, const Vec3& v, const Mat3& R,
+                                                  const Vec3& b_a, const Vec3& b_g,
+                                                  const AidingBiases& aiding) const {
+  Vec e;
+  if constexpr (N == kErrorStates) {
+    e << p - x_.p, v - x_.v, rotation_vector_of(x_.q.conjugate() * Eigen::Quaterniond(R)),
+        b_a - x_.b_a, b_g - x_.b_g;
+  } else {
+    e << p - x_.p, v - x_.v, rotation_vector_of(x_.q.conjugate() * Eigen::Quaterniond(R)),
+        b_a - x_.b_a, b_g - x_.b_g, aiding.dvl - x_.aiding.dvl, aiding.depth - x_.aiding.depth,
+        aiding.compass - x_.aiding.compass;
+  }
   return e;
 }
 
-double Eskf::nees(const Vec15& error, int dimension) const {
-  using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 15, 15>;
-  using Column = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 15, 1>;
+template <int N>
+double BasicEskf<N>::nees(const Vec& error, int dimension) const {
+  using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, N, N>;
+  using Column = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, N, 1>;
   const Square P = P_.topLeftCorner(dimension, dimension);
   const Column e = error.head(dimension);
   return e.dot(P.ldlt().solve(e));
 }
+
+template <int N>
+double BasicEskf<N>::nees_estimated(const Vec& error) const {
+  using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, N, N>;
+  using Column = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, N, 1>;
+  const int d = estimated_count_;
+  Square P(d, d);
+  Column e(d);
+  for (int i = 0; i < d; ++i) {
+    const int si = estimated_[static_cast<size_t>(i)];
+    e[i] = error[si];
+    for (int j = 0; j < d; ++j) P(i, j) = P_(si, estimated_[static_cast<size_t>(j)]);
+  }
+  return e.dot(P.ldlt().solve(e));
+}
+
+template class BasicEskf<kErrorStates>;
+template class BasicEskf<kAidingBiasErrorStates>;
 
 }  // namespace uuvtrack

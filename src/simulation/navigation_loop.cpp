@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "uuvtrack/sensing/attitude_math.h"
 
@@ -22,13 +23,18 @@ NominalState initial_estimate(const Vec6& eta0, const Vec6& nu0, const Vec15& er
   return x.plus(error);
 }
 
+std::variant<Eskf, AidingBiasEskf> make_filter(const EskfParams& p, const NominalState& x0) {
+  if (p.estimates_aiding_biases()) return AidingBiasEskf(p, x0);
+  return Eskf(p, x0);
+}
+
 }  // namespace
 
 NavigationLoop::NavigationLoop(const NavigationSensorParams& sensors, const EstimatorSpec& spec,
                                std::uint64_t seed, std::uint64_t run_index, const Vec6& eta0,
                                const Vec6& nu0, double horizon_s)
     : sensors_(sensors, seed, run_index),
-      filter_(spec.eskf, initial_estimate(eta0, nu0, spec.initial_error)) {
+      filter_(make_filter(spec.eskf, initial_estimate(eta0, nu0, spec.initial_error))) {
   arrived_.reserve(16);
   // At most one sample per sensor every 1/rate s from t = 0, the last at the horizon.
   double samples = 0;
@@ -40,24 +46,37 @@ NavigationLoop::NavigationLoop(const NavigationSensorParams& sensors, const Esti
   add(sensors.compass.enabled, sensors.compass.rate_hz);
   add(sensors.usbl.enabled, sensors.usbl.rate_hz);
   records_.reserve(static_cast<size_t>(samples));
-  eta_hat_ = filter_.eta();
-  nu_hat_ = filter_.nu();
+  std::visit(
+      [&](const auto& filter) {
+        eta_hat_ = filter.eta();
+        nu_hat_ = filter.nu();
+      },
+      filter_);
 }
 
 void NavigationLoop::step(double t, const NavigationTruth& truth) {
-  if (std::optional<ImuSample> imu = sensors_.sample_imu(t, truth)) filter_.propagate_to(*imu);
+  std::visit([&](auto& filter) { step_with(filter, t, truth); }, filter_);
+}
+
+template <class Filter>
+void NavigationLoop::step_with(Filter& filter, double t, const NavigationTruth& truth) {
+  if (std::optional<ImuSample> imu = sensors_.sample_imu(t, truth)) filter.propagate_to(*imu);
   sensors_.sample_aiding(t, truth, arrived_);
   for (const AidingMeasurement& m : arrived_) {
-    MeasurementRecord record{m, filter_.correct(m)};
+    MeasurementRecord record{m, filter.correct(m)};
     record.measurement.t_arrival = t;  // the control instant it reached the filter
     records_.push_back(record);
   }
-  eta_hat_ = filter_.eta();
-  nu_hat_ = filter_.nu();
+  eta_hat_ = filter.eta();
+  nu_hat_ = filter.nu();
   const Mat3 R = rotation_zyx(truth.eta[kPhi], truth.eta[kTheta], truth.eta[kPsi]);
-  const Vec15 e = filter_.error_to(truth.eta.head<3>(), R * truth.nu.head<3>(), R,
-                                   sensors_.accel_bias(), sensors_.gyro_bias());
-  nees_ = filter_.nees(e, kErrorStates);
+  const typename Filter::Vec e =
+      filter.error_to(truth.eta.head<3>(), R * truth.nu.head<3>(), R, sensors_.accel_bias(),
+                      sensors_.gyro_bias(), sensors_.aiding_biases());
+  if constexpr (std::is_same_v<Filter, Eskf>)
+    nees_ = filter.nees(e, kErrorStates);
+  else
+    nees_ = filter.nees_estimated(e);
   nees_sum_ += nees_;
   Vec6 de = eta_hat_ - truth.eta;
   for (int i = kPhi; i <= kPsi; ++i) de[i] = wrap_to_pi(de[i]);
@@ -67,10 +86,17 @@ void NavigationLoop::step(double t, const NavigationTruth& truth) {
 }
 
 void NavigationLoop::fill(EstimationLog& row) const {
-  row.variance = filter_.covariance().diagonal();
+  std::visit(
+      [&](const auto& filter) {
+        row.variance = filter.covariance().diagonal().template head<kErrorStates>();
+      },
+      filter_);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const auto latest = [&](Kind kind, int i) {
-    const AidingStatistics& s = filter_.statistics(kind);
+    const AidingStatistics& s =
+        std::visit([&](const auto& filter) -> const AidingStatistics& {
+          return filter.statistics(kind);
+        }, filter_);
     return s.last_innovation.size() > i ? s.last_innovation[i] : nan;
   };
   row.innovation << latest(Kind::Dvl, 0), latest(Kind::Dvl, 1), latest(Kind::Dvl, 2),
@@ -85,9 +111,35 @@ EstimationMetrics NavigationLoop::finish() const {
   m.rms_eta = (sum_sq_eta_ / n).cwiseSqrt();
   m.rms_nu = (sum_sq_nu_ / n).cwiseSqrt();
   m.mean_nees = nees_sum_ / n;
-  m.nees_dimension = kErrorStates;
-  for (Kind kind : {Kind::Dvl, Kind::Depth, Kind::Compass, Kind::Usbl})
-    m.sensors[static_cast<size_t>(kind)] = filter_.statistics(kind);
+  std::visit(
+      [&](const auto& filter) {
+        m.nees_dimension = filter.estimated_dimension();
+        for (Kind kind : {Kind::Dvl, Kind::Depth, Kind::Compass, Kind::Usbl})
+          m.sensors[static_cast<size_t>(kind)] = filter.statistics(kind);
+      },
+      filter_);
+  if (const auto* filter = std::get_if<AidingBiasEskf>(&filter_)) {
+    const EskfParams& p = filter->params();
+    const NominalState& x = filter->state();
+    const AidingBiasEskf::Mat& P = filter->covariance();
+    const AidingBiases truth = sensors_.aiding_biases();
+    const auto result = [&](bool chosen, int first, int axes, const Vec3& estimate,
+                            const Vec3& true_value) {
+      AidingBiasResult r;
+      r.estimated = chosen;
+      r.axes = axes;
+      r.estimate = estimate;
+      r.truth = true_value;
+      for (int i = 0; i < axes; ++i) r.sigma[i] = std::sqrt(P(first + i, first + i));
+      return r;
+    };
+    m.aiding_biases[0] = result(p.estimate_dvl_bias, kDbDvl, 3, x.aiding.dvl, truth.dvl);
+    m.aiding_biases[1] = result(p.estimate_depth_bias, kDbDepth, 1, Vec3(x.aiding.depth, 0, 0),
+                                Vec3(truth.depth, 0, 0));
+    m.aiding_biases[2] =
+        result(p.estimate_compass_bias, kDbCompass, 1, Vec3(x.aiding.compass, 0, 0),
+               Vec3(truth.compass, 0, 0));
+  }
   return m;
 }
 

@@ -2,9 +2,11 @@
 /// The navigation of one run with an estimator: the navigation sensors sample the true motion
 /// at each control instant, the ESKF fuses them, and the controller is given its estimate of
 /// eta and nu. Also keeps the estimation metrics (RMS error per DOF, NEES, NIS, rejections).
-/// Internal to the simulation.
+/// The filter is the 15-state Eskf, or AidingBiasEskf when the spec estimates an aiding
+/// sensor's bias. Internal to the simulation.
 
 #include <cstdint>
+#include <variant>
 #include <vector>
 
 #include "uuvtrack/sensing/eskf.h"
@@ -33,8 +35,11 @@ class NavigationLoop {
   const std::vector<MeasurementRecord>& measurements() const { return records_; }
 
  private:
+  template <class Filter>
+  void step_with(Filter& filter, double t, const NavigationTruth& truth);
+
   NavigationSensors sensors_;
-  Eskf filter_;
+  std::variant<Eskf, AidingBiasEskf> filter_;
   std::vector<AidingMeasurement> arrived_;
   std::vector<MeasurementRecord> records_;
   Vec6 eta_hat_ = Vec6::Zero(), nu_hat_ = Vec6::Zero();

@@ -64,6 +64,24 @@ TEST(NavigationLoader, EstimatorNoneIsTheDefault) {
   EXPECT_FALSE(load(text + "estimator: none\n").estimator);
 }
 
+TEST(NavigationLoader, AidingBiasesAreStatesOnlyWhenChosen) {
+  // Not chosen (the shipped file): no aiding bias is a state. Chosen: those listed, with the
+  // sensor's walk and bare noise, and their initial sigma from initial_sigma.
+  const EskfParams shipped_params = load(shipped()).estimator->eskf;
+  EXPECT_FALSE(shipped_params.estimates_aiding_biases());
+  const Scenario s = load(edited(
+      "    gate_probability: 0.999",
+      "    gate_probability: 0.999\n    aiding_biases: [dvl, compass]"));
+  const EskfParams& p = s.estimator->eskf;
+  EXPECT_TRUE(p.estimate_dvl_bias);
+  EXPECT_FALSE(p.estimate_depth_bias);
+  EXPECT_TRUE(p.estimate_compass_bias);
+  const Scenario sigma = load(edited(
+      "gyro_bias: 0.005}", "gyro_bias: 0.005, depth_bias: 0.2}\n    aiding_biases: [depth]"));
+  EXPECT_EQ(sigma.estimator->eskf.initial_depth_bias_sigma, 0.2);
+  EXPECT_TRUE(sigma.estimator->eskf.estimate_depth_bias);
+}
+
 TEST(NavigationLoader, MistakesGetClearErrors) {
   const auto expect_error = [](const std::string& text, const std::string& key,
                                const std::string& expected) {
@@ -86,6 +104,18 @@ TEST(NavigationLoader, MistakesGetClearErrors) {
                "estimator.eskf.gate_probability", "(0, 1]");
   expect_error(edited("transceiver: [0, 0, 0]", "transceiver: [0, 0]"), "sensors.usbl.transceiver",
                "a list of 3 numbers");
+  const std::string gate = "    gate_probability: 0.999";
+  expect_error(edited(gate, gate + "\n    aiding_biases: [dvl, usbl]"),
+               "estimator.eskf.aiding_biases[1]", "dvl, depth or compass");
+  expect_error(edited(gate, gate + "\n    aiding_biases: [depth, depth]"),
+               "estimator.eskf.aiding_biases[1]", "depth is listed twice");
+  expect_error(edited(gate, gate + "\n    aiding_biases: dvl"), "estimator.eskf.aiding_biases",
+               "a list of the aiding sensors");
+  std::string no_compass = edited("  compass: {rate: 10, noise: 0.01}", "");
+  no_compass.replace(no_compass.find(gate), gate.size(), gate + "\n    aiding_biases: [compass]");
+  expect_error(no_compass, "estimator.eskf.aiding_biases[0]", "sensors.compass is absent");
+  expect_error(edited(gate, gate + "\n    aiding_biases: [{dvl: 1}]"),
+               "estimator.eskf.aiding_biases[0]", "dvl, depth or compass");
   // An ESKF without an IMU; the pose channel beside the estimate; sensors without a filter.
   std::string no_imu = shipped();
   const size_t imu = no_imu.find("  imu:"), dvl = no_imu.find("  dvl:");

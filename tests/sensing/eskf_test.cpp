@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <functional>
+#include <type_traits>
 #include <vector>
 
 #include "uuvtrack/sensing/attitude_math.h"
@@ -94,20 +95,31 @@ NominalState true_state(const NavigationTruth& tr, const NavigationSensors& s) {
   return x;
 }
 
-Vec15 error_of(const Eskf& f, const NavigationTruth& tr, const NavigationSensors& s) {
+template <class Filter>
+typename Filter::Vec error_of(const Filter& f, const NavigationTruth& tr,
+                              const NavigationSensors& s) {
   const Mat3 R = rotation_zyx(tr.eta[kPhi], tr.eta[kTheta], tr.eta[kPsi]);
-  return f.error_to(tr.eta.head<3>(), R * tr.nu.head<3>(), R, s.accel_bias(), s.gyro_bias());
+  return f.error_to(tr.eta.head<3>(), R * tr.nu.head<3>(), R, s.accel_bias(), s.gyro_bias(),
+                    s.aiding_biases());
 }
+
+using Vec20 = AidingBiasEskf::Vec;
 
 struct RunSummary {
   double mean_nees9 = 0, mean_nees15 = 0;
+  double mean_nees_estimated = 0;  ///< over the filter's estimated states
+  int estimated_dimension = 0;
   Vec15 final_error = Vec15::Zero();
   Vec15 final_sigma = Vec15::Zero();
+  /// The aiding biases' final errors and sigmas (AidingBiasEskf; zero for Eskf).
+  Eigen::Matrix<double, 5, 1> final_aiding_error = Eigen::Matrix<double, 5, 1>::Zero();
+  Eigen::Matrix<double, 5, 1> final_aiding_sigma = Eigen::Matrix<double, 5, 1>::Zero();
   long usbl_rejected = 0, usbl_received = 0;
 };
 
 /// Runs sensors and filter over `horizon_s`; the filter starts at the truth plus
 /// `initial_error`. `inject` may alter each arriving measurement.
+template <class Filter = Eskf>
 RunSummary run(const NavigationSensorParams& sp, std::uint64_t seed, double horizon_s,
                const Vec15& initial_error, const EskfParams& ep_in,
                const std::function<void(AidingMeasurement&)>& inject = {}) {
@@ -119,10 +131,11 @@ RunSummary run(const NavigationSensorParams& sp, std::uint64_t seed, double hori
   NominalState x0 = true_state(traj.truth(), sensors).plus(initial_error);
   x0.b_a.setZero();  // the biases unknown at the start
   x0.b_g.setZero();
-  Eskf filter(ep, x0);
+  Filter filter(ep, x0);
   std::vector<AidingMeasurement> out;
   out.reserve(8);
   RunSummary r;
+  r.estimated_dimension = filter.estimated_dimension();
   long counted = 0;
   const double period = 0.01;
   const long steps = std::lround(horizon_s / period);
@@ -136,19 +149,27 @@ RunSummary run(const NavigationSensorParams& sp, std::uint64_t seed, double hori
       filter.correct(m);
     }
     if (t >= 30.0) {
-      const Vec15 e = error_of(filter, tr, sensors);
+      const typename Filter::Vec e = error_of(filter, tr, sensors);
       r.mean_nees9 += filter.nees(e, 9);
       r.mean_nees15 += filter.nees(e, 15);
+      r.mean_nees_estimated += filter.nees_estimated(e);
       ++counted;
     }
     if (k == steps) {
-      r.final_error = error_of(filter, tr, sensors);
-      r.final_sigma = filter.covariance().diagonal().cwiseSqrt();
+      const typename Filter::Vec e = error_of(filter, tr, sensors);
+      const typename Filter::Vec sigma = filter.covariance().diagonal().cwiseSqrt();
+      r.final_error = e.template head<15>();
+      r.final_sigma = sigma.template head<15>();
+      if constexpr (std::is_same_v<Filter, AidingBiasEskf>) {
+        r.final_aiding_error = e.template tail<5>();
+        r.final_aiding_sigma = sigma.template tail<5>();
+      }
     }
     traj.advance(period);
   }
   r.mean_nees9 /= static_cast<double>(counted);
   r.mean_nees15 /= static_cast<double>(counted);
+  r.mean_nees_estimated /= static_cast<double>(counted);
   r.usbl_rejected = filter.statistics(Kind::Usbl).rejected;
   r.usbl_received = filter.statistics(Kind::Usbl).received;
   return r;
@@ -185,6 +206,26 @@ TEST(Eskf, MeasurementJacobiansMatchFiniteDifferences) {
       for (int r = 0; r < H.rows(); ++r)
         EXPECT_NEAR(H(r, i), fd[r], 1e-7) << "kind " << static_cast<int>(kind) << " row " << r
                                           << " column " << i;
+    }
+  }
+}
+
+TEST(Eskf, TheAidingBiasColumnsOfTheJacobiansMatchFiniteDifferences) {
+  EskfParams p;
+  p.estimate_dvl_bias = p.estimate_depth_bias = p.estimate_compass_bias = true;
+  const AidingBiasEskf f(p, some_state());
+  NominalState x = some_state();
+  x.aiding.dvl = Vec3(0.02, -0.01, 0.03);
+  x.aiding.depth = 0.04;
+  x.aiding.compass = -0.01;
+  for (Kind kind : {Kind::Dvl, Kind::Depth, Kind::Compass, Kind::Usbl}) {
+    const AidingBiasEskf::Jacobian H = f.jacobian(x, kind);
+    for (int i = 0; i < kAidingBiasErrorStates; ++i) {
+      const double eps = 1e-6;
+      const Vec20 e = Vec20::Unit(i) * eps;
+      const MeasurementVector fd = (f.predict(x.plus(e), kind) - f.predict(x.plus(-e), kind)) / (2 * eps);
+      for (int r = 0; r < H.rows(); ++r)
+        EXPECT_NEAR(H(r, i), fd[r], 1e-6) << static_cast<int>(kind) << " " << r << " " << i;
     }
   }
 }
@@ -259,6 +300,68 @@ TEST(Eskf, ABiasedDvlDepthAndCompassAreTrustedLess) {
   std::printf("biased aiding sensors: mean NEES (d = 9) %.1f widened, %.1f with the bare noise\n",
               w.mean_nees9, n.mean_nees9);
   EXPECT_LT(w.mean_nees9, 0.5 * n.mean_nees9);
+}
+
+/// The biased aiding sensors of the next tests: a DVL biased (3, -2, 1) cm/s, depth 5 cm, the
+/// compass 0.02 rad (each about three times its noise), constant.
+NavigationSensorParams biased_aiding_sensors() {
+  NavigationSensorParams sp = realistic_sensors();
+  sp.dvl.bias.constant = Vec3(0.03, -0.02, 0.01);
+  sp.depth.bias.constant.x() = 0.05;
+  sp.compass.bias.constant.x() = 0.02;
+  return sp;
+}
+
+TEST(Eskf, WithTheAidingBiasesAsStatesABiasedDvlDepthAndCompassAreConsistent) {
+  // The same biased sensors as above, now with the DVL, depth and compass biases as states
+  // (AidingBiasEskf, 20 error states): the mean NEES of the 9 navigation states over 30..300 s
+  // is within [d/2, 2d] (and that of all 20) for each of two seeds, and each estimated bias
+  // ends within 3 sigma of the truth and within a stated tolerance after 300 s: DVL 5 mm/s (of
+  // 1-3 cm/s), depth 3 cm (of 5 cm: only the USBL's down component tells it from the depth, its
+  // sigma is 1.9 cm after 300 fixes), compass 6 mrad (of 20 mrad; sigma 2.2 mrad). The 15-state
+  // filter (main's, the biases only widening the noise) gives 214 on seed 1.
+  const NavigationSensorParams sp = biased_aiding_sensors();
+  const EskfParams ep = eskf_params_matching(sp, AidingBiasChoice{true, true, true});
+  EXPECT_TRUE(ep.estimate_dvl_bias && ep.estimate_depth_bias && ep.estimate_compass_bias);
+  EXPECT_EQ(ep.dvl_noise, 0.01);  // the bare noise: the bias is a state, not noise
+  const double tolerance[5] = {0.005, 0.005, 0.005, 0.03, 0.006};
+  for (std::uint64_t seed : {1u, 2u}) {
+    const RunSummary r = run<AidingBiasEskf>(sp, seed, 300, Vec15::Zero(), ep);
+    std::printf("seed %d: mean NEES %.2f (d = 9), %.2f (d = %d); final aiding bias errors "
+                "%.4f %.4f %.4f m/s, %.4f m, %.4f rad (sigma %.4f %.4f %.4f, %.4f, %.4f)\n",
+                static_cast<int>(seed), r.mean_nees9, r.mean_nees_estimated,
+                r.estimated_dimension, r.final_aiding_error[0], r.final_aiding_error[1],
+                r.final_aiding_error[2], r.final_aiding_error[3], r.final_aiding_error[4],
+                r.final_aiding_sigma[0], r.final_aiding_sigma[1], r.final_aiding_sigma[2],
+                r.final_aiding_sigma[3], r.final_aiding_sigma[4]);
+    EXPECT_EQ(r.estimated_dimension, 20);
+    EXPECT_GT(r.mean_nees9, 0.5 * 9) << seed;
+    EXPECT_LT(r.mean_nees9, 2.0 * 9) << seed;
+    EXPECT_GT(r.mean_nees_estimated, 0.5 * 20) << seed;
+    EXPECT_LT(r.mean_nees_estimated, 2.0 * 20) << seed;
+    for (int i = 0; i < 5; ++i) {
+      EXPECT_LT(std::abs(r.final_aiding_error[i]), tolerance[i]) << seed << " " << i;
+      EXPECT_LT(std::abs(r.final_aiding_error[i]), 3 * r.final_aiding_sigma[i]) << seed << " " << i;
+    }
+  }
+  // The 15-state filter on the same sensors: far outside [d/2, 2d].
+  const RunSummary widened = run(sp, 1, 300, Vec15::Zero(), eskf_params_matching(sp));
+  EXPECT_GT(widened.mean_nees9, 2.0 * 9);
+}
+
+TEST(Eskf, AnAidingBiasNotChosenStaysZeroAndChangesNothing) {
+  // AidingBiasEskf choosing no bias gives Eskf's estimate to the last bit, and the 15-state
+  // filter refuses parameters that ask for an aiding bias.
+  const NavigationSensorParams sp = realistic_sensors();
+  const EskfParams ep = eskf_params_matching(sp);
+  const RunSummary a = run<Eskf>(sp, 9, 40, Vec15::Zero(), ep);
+  const RunSummary b = run<AidingBiasEskf>(sp, 9, 40, Vec15::Zero(), ep);
+  EXPECT_EQ(b.estimated_dimension, 15);
+  for (int i = 0; i < 15; ++i) EXPECT_NEAR(a.final_error[i], b.final_error[i], 1e-12) << i;
+  EXPECT_EQ(b.final_aiding_sigma.norm(), 0.0);
+  EskfParams chosen = ep;
+  chosen.estimate_depth_bias = true;
+  EXPECT_THROW(Eskf(chosen, NominalState{}), std::invalid_argument);
 }
 
 TEST(Eskf, ConvergesFromAStatedInitialError) {

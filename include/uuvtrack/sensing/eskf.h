@@ -6,6 +6,12 @@
 /// into the nominal state after each correction. The attitude error is a small rotation in the
 /// body frame: R_true = R (I + S(dtheta)).
 ///
+/// The aiding sensors' biases as states (BasicEskf<20>, AidingBiasEskf): five more error
+/// states [db_dvl (3, m/s, body), db_depth (m), db_compass (rad)], random walks
+/// (db' = n_b) that the measurements see as y = h(x) + b. Which of them the filter estimates
+/// is EskfParams' choice; one not chosen keeps a zero variance and walk, so that it stays at
+/// zero and changes nothing. BasicEskf<15> (Eskf) has no such states.
+///
 /// Error dynamics between IMU samples (f, w the bias-corrected readings, held over dt):
 ///     dp' = dv,  dv' = -R S(f) dtheta - R db_a - R n_a,  dtheta' = -S(w) dtheta - db_g - n_g,
 ///     db_a' = n_ba, db_g' = n_bg;
@@ -35,14 +41,20 @@
 namespace uuvtrack {
 
 inline constexpr int kErrorStates = 15;
+/// With the aiding sensors' biases: DVL 3, depth 1, compass 1.
+inline constexpr int kAidingBiasErrorStates = 20;
 using Mat15 = Eigen::Matrix<double, kErrorStates, kErrorStates>;
 using Vec15 = Eigen::Matrix<double, kErrorStates, 1>;
 /// A measurement of up to three components, without allocation.
 using MeasurementVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
 using MeasurementJacobian = Eigen::Matrix<double, Eigen::Dynamic, kErrorStates, 0, 3, kErrorStates>;
 
-/// The error-state blocks' first indices.
-enum ErrorBlock : int { kDp = 0, kDv = 3, kDtheta = 6, kDba = 9, kDbg = 12 };
+/// The error-state blocks' first indices (the last three only in BasicEskf<20>).
+enum ErrorBlock : int {
+  kDp = 0, kDv = 3, kDtheta = 6, kDba = 9, kDbg = 12, kDbDvl = 15, kDbDepth = 18,
+  kDbCompass = 19
+};
+
 
 /// The log's names of the error states' variances (the covariance diagonal), in error-state
 /// order: position NED m^2, velocity NED (m/s)^2, attitude rad^2, accelerometer bias
@@ -63,9 +75,18 @@ struct NominalState {
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  ///< body to NED
   Vec3 b_a = Vec3::Zero();  ///< accelerometer bias, m/s^2
   Vec3 b_g = Vec3::Zero();  ///< gyro bias, rad/s
+  AidingBiases aiding;      ///< estimated by BasicEskf<20> only (else zero)
 
-  /// The state with the error dx folded in (p + dp, ..., q (x) exp(dtheta)).
-  NominalState plus(const Vec15& dx) const;
+  /// The state with the error dx folded in (p + dp, ..., q (x) exp(dtheta)); N = 20 also
+  /// folds in the aiding biases.
+  template <class Derived>
+  NominalState plus(const Eigen::MatrixBase<Derived>& dx) const {
+    constexpr int n = Derived::RowsAtCompileTime;
+    static_assert(n == kErrorStates || n == kAidingBiasErrorStates);
+    return folded<n>(dx.eval());
+  }
+  template <int N>
+  NominalState folded(const Eigen::Matrix<double, N, 1>& dx) const;
 };
 
 struct EskfParams {
@@ -91,10 +112,31 @@ struct EskfParams {
   double gate_probability = 0.999;  ///< chi-square gate; 1 gates nothing
   double history_s = 2;             ///< how far back a delayed measurement may be replayed, s
   double imu_rate_hz = 100;         ///< sizes the history
+  // The aiding sensors' biases as states (BasicEskf<20> only): which, their walks and their
+  // initial uncertainty (one standard deviation).
+  bool estimate_dvl_bias = false, estimate_depth_bias = false, estimate_compass_bias = false;
+  double dvl_bias_walk = 0;      ///< m/s/sqrt(s)
+  double depth_bias_walk = 0;    ///< m/sqrt(s)
+  double compass_bias_walk = 0;  ///< rad/sqrt(s)
+  double initial_dvl_bias_sigma = 0.05;      ///< m/s
+  double initial_depth_bias_sigma = 0.1;     ///< m
+  double initial_compass_bias_sigma = 0.05;  ///< rad
+
+  bool estimates_aiding_biases() const {
+    return estimate_dvl_bias || estimate_depth_bias || estimate_compass_bias;
+  }
 };
 
-/// The filter's parameters matching these sensors (noise, walks, rates, transceiver).
-EskfParams eskf_params_matching(const NavigationSensorParams& sensors);
+/// Which aiding sensors' biases a filter estimates.
+struct AidingBiasChoice {
+  bool dvl = false, depth = false, compass = false;
+};
+
+/// The filter's parameters matching these sensors (noise, walks, rates, transceiver). An
+/// aiding bias in `estimated` becomes a state with the sensor's own walk; any other one's
+/// constant part widens that sensor's assumed noise (docs/navigation.md).
+EskfParams eskf_params_matching(const NavigationSensorParams& sensors,
+                                const AidingBiasChoice& estimated = {});
 
 /// The chi-square quantile of probability `probability` for `dof` = 1, 2 or 3 degrees of
 /// freedom (bisection on the closed-form distribution functions).
@@ -116,10 +158,18 @@ struct MeasurementOutcome {
   double nis = 0;                ///< nu^T S^-1 nu (NaN when too late)
 };
 
-class Eskf {
+/// N = 15 (Eskf) or 20 (AidingBiasEskf, with the aiding sensors' biases).
+template <int N>
+class BasicEskf {
  public:
-  /// Throws std::invalid_argument on a non-finite or negative parameter.
-  Eskf(const EskfParams& params, const NominalState& initial);
+  static_assert(N == kErrorStates || N == kAidingBiasErrorStates);
+  using Mat = Eigen::Matrix<double, N, N>;
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Jacobian = Eigen::Matrix<double, Eigen::Dynamic, N, 0, 3, N>;
+
+  /// Throws std::invalid_argument on a non-finite or negative parameter, or (N = 15) when
+  /// the parameters ask for an aiding bias to be estimated.
+  BasicEskf(const EskfParams& params, const NominalState& initial);
 
   /// Starts a filter step at the IMU sample's time: propagates from the previous sample to it
   /// (with the previous sample held), then keeps the new sample for the next step.
@@ -130,18 +180,24 @@ class Eskf {
   MeasurementOutcome correct(const AidingMeasurement& m);
 
   const NominalState& state() const { return x_; }
-  const Mat15& covariance() const { return P_; }
+  const Mat& covariance() const { return P_; }
+  const EskfParams& params() const { return p_; }
   double time() const { return t_; }
   /// eta_hat = [p; ZYX Euler angles of q] and nu_hat = [R^T v; w - b_g] (the latest IMU
   /// rate, bias corrected).
   Vec6 eta() const;
   Vec6 nu() const;
   /// The error dx of this estimate against a true position, NED velocity and attitude (the
-  /// first nine components; the bias errors against the true biases given).
-  Vec15 error_to(const Vec3& p, const Vec3& v, const Mat3& R, const Vec3& b_a,
-                 const Vec3& b_g) const;
+  /// first nine components; the bias errors against the true biases given; N = 20: the
+  /// aiding biases' against `aiding`).
+  Vec error_to(const Vec3& p, const Vec3& v, const Mat3& R, const Vec3& b_a, const Vec3& b_g,
+               const AidingBiases& aiding = {}) const;
   /// NEES of the first `dimension` error components (9: position, velocity, attitude; 15: all).
-  double nees(const Vec15& error, int dimension) const;
+  double nees(const Vec& error, int dimension) const;
+  /// NEES of the estimated error states: the first 15 and the aiding biases chosen.
+  double nees_estimated(const Vec& error) const;
+  /// How many error states are estimated (15 plus the aiding biases' components chosen).
+  int estimated_dimension() const { return estimated_count_; }
 
   const AidingStatistics& statistics(AidingMeasurement::Kind kind) const {
     return stats_[static_cast<size_t>(kind)];
@@ -150,9 +206,9 @@ class Eskf {
   /// The measurement model h(x) and its Jacobian H = dh/ddx at x (for a USBL fix the
   /// noise depends on the measured value `y`); public for the tests.
   MeasurementVector predict(const NominalState& x, AidingMeasurement::Kind kind) const;
-  MeasurementJacobian jacobian(const NominalState& x, AidingMeasurement::Kind kind) const;
+  Jacobian jacobian(const NominalState& x, AidingMeasurement::Kind kind) const;
   /// The error-state transition over dt with the bias-corrected IMU readings f, w.
-  Mat15 transition(const NominalState& x, const Vec3& f, const Vec3& w, double dt) const;
+  Mat transition(const NominalState& x, const Vec3& f, const Vec3& w, double dt) const;
   /// The nominal state after dt with raw IMU readings held over dt.
   NominalState propagate_nominal(const NominalState& x, const ImuSample& imu, double dt) const;
 
@@ -164,7 +220,7 @@ class Eskf {
   struct Step {
     double t = 0;
     NominalState x_before;  ///< before this step's corrections
-    Mat15 P_before;
+    Mat P_before;
     ImuSample imu;  ///< the sample that propagates from this step to the next
     std::array<Correction, 8> corrections;
     int count = 0;
@@ -180,7 +236,9 @@ class Eskf {
   EskfParams p_;
   double gate_[4] = {0, 0, 0, 0};  ///< chi-square thresholds for dimensions 1..3
   NominalState x_;
-  Mat15 P_;
+  Mat P_;
+  std::array<int, N> estimated_{};  ///< the estimated error states' indices, first count_
+  int estimated_count_ = 0;
   double t_ = 0;
   bool started_ = false;
   ImuSample last_imu_;
@@ -188,5 +246,13 @@ class Eskf {
   size_t head_ = 0, filled_ = 0;
   std::array<AidingStatistics, 4> stats_;
 };
+
+/// The 15-state filter: navigation and IMU biases.
+using Eskf = BasicEskf<kErrorStates>;
+/// The filter with the aiding sensors' biases as states.
+using AidingBiasEskf = BasicEskf<kAidingBiasErrorStates>;
+
+extern template class BasicEskf<kErrorStates>;
+extern template class BasicEskf<kAidingBiasErrorStates>;
 
 }  // namespace uuvtrack

@@ -86,6 +86,13 @@ struct UsblParams {
   double outlier_size = 0;              ///< an outlier's offset, m, in a random direction
 };
 
+/// The aiding sensors' biases: what a measurement reads above the truth.
+struct AidingBiases {
+  Vec3 dvl = Vec3::Zero();  ///< body, m/s
+  double depth = 0;         ///< m
+  double compass = 0;       ///< rad
+};
+
 struct NavigationSensorParams {
   ImuParams imu;
   DvlParams dvl;
@@ -171,6 +178,10 @@ class NavigationSensors {
   const NavigationSensorParams& params() const { return p_; }
   const Vec3& accel_bias() const { return accel_bias_.value(); }  ///< the true one, m/s^2
   const Vec3& gyro_bias() const { return gyro_bias_.value(); }    ///< the true one, rad/s
+  /// The aiding sensors' true biases now (as of each one's latest sample).
+  AidingBiases aiding_biases() const {
+    return {dvl_bias_.value(), depth_bias_.value().x(), compass_bias_.value().x()};
+  }
   bool bottom_lock() const { return dvl_locked_; }
   long usbl_fixes() const { return usbl_fixes_; }
   long usbl_outliers() const { return usbl_outliers_; }

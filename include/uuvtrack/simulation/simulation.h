@@ -38,7 +38,14 @@ struct EstimationLog {
   /// USBL n e d (m); NaN before its first measurement.
   Eigen::Matrix<double, kLoggedInnovations, 1> innovation =
       Eigen::Matrix<double, kLoggedInnovations, 1>::Zero();
-  double nees = 0;  ///< of all 15 error states against the truth
+  double nees = 0;  ///< of the estimated error states against the truth (15, or 15 + aiding biases)
+};
+
+/// An aiding sensor's bias as the filter estimated it, at the run's end.
+struct AidingBiasResult {
+  bool estimated = false;  ///< a state of the filter (estimator.eskf.aiding_biases)
+  int axes = 1;            ///< DVL 3 (body u v w, m/s); depth 1 (m), compass 1 (rad)
+  Vec3 estimate = Vec3::Zero(), sigma = Vec3::Zero(), truth = Vec3::Zero();
 };
 
 /// What the estimator did over a run.
@@ -50,6 +57,8 @@ struct EstimationMetrics {
   /// Per aiding sensor (dvl, depth, compass, usbl): measurements received, rejected by the
   /// gate, too late for the history, and the mean NIS of the accepted ones (NaN for none).
   std::array<AidingStatistics, 4> sensors{};
+  /// The DVL's, depth sensor's and compass's biases (in that order), when estimated.
+  std::array<AidingBiasResult, 3> aiding_biases{};
 };
 
 /// One aiding measurement as the run's estimator received it: when it was valid and when it
