@@ -142,3 +142,26 @@ def test_a_study_varies_sensor_and_wave_keys(tmp_path):
     at = {(float(r[hs]), float(r[dropout])): float(r[rms_z]) for r in rows}
     assert at[(1.0, 0.0)] > 1.5 * at[(0.1, 0.0)]  # the rougher sea
     assert at[(0.1, 2.0)] != at[(0.1, 0.0)]        # the DVL's losses reached the run
+
+
+@needs_cli
+def test_the_aiding_biases_chosen_are_states_and_reported(tmp_path):
+    # helix-nav-biased.yaml estimates the DVL, depth and compass biases (20 error states);
+    # the same file with aiding_biases=[] estimates none (15) and metrics.json has no
+    # aiding_biases. 40 s: the DVL bias is then within 3 sigma and 1 cm/s of the truth.
+    biased = ROOT / "scenarios" / "bluerov2" / "helix-nav-biased.yaml"
+    short = ("--controller", "fdo-ntsmc", "--set", "simulation.horizon=40")
+    states = run_cli(biased, tmp_path / "states", *short)["controllers"]["fdo-ntsmc"]
+    e = states["estimation"]
+    assert e["nees_dimension"] == 20
+    assert set(e["aiding_biases"]) == {"dvl", "depth", "compass"}
+    dvl = e["aiding_biases"]["dvl"]
+    assert len(dvl["estimate"]) == 3
+    error = np.abs(np.array(dvl["estimate"]) - np.array(dvl["truth"]))
+    assert np.all(error < 3 * np.array(dvl["sigma"]))
+    assert np.all(error < 0.01)
+    none = run_cli(biased, tmp_path / "none", *short,
+                   "--set", "estimator.eskf.aiding_biases=[]")["controllers"]["fdo-ntsmc"]
+    assert none["estimation"]["nees_dimension"] == 15
+    assert "aiding_biases" not in none["estimation"]
+    assert none["estimation"]["mean_nees"] > e["mean_nees"]
