@@ -93,19 +93,15 @@ void run_group(const std::vector<SimulationLoop*>& group, double h) {
     law->compute(std::span(errors_of).first(slots), std::span(tau_cmd_of).first(slots), law_slots);
     each_active([](SimulationLoop& s, ControlPeriod& p) { s.apply_force(p); });
     bool truth_needed[kRunLanes];
-    int first_needing = -1;
-    for (int l = 0; l < kRunLanes; ++l) {
+    for (int l = 0; l < kRunLanes; ++l)
       truth_needed[l] = truths_in_lanes && active[l] &&
                         group[static_cast<size_t>(l)]->needs_observer_truth();
-      if (truth_needed[l] && first_needing < 0) first_needing = l;
-    }
-    if (first_needing >= 0) {
+    int truth_from[kRunLanes];  // a lane nobody reads computes a needing lane's (finite) inputs
+    if (lane_moves::lane_sources(truth_needed, truth_from) >= 0) {
       ObserverTruthInputs truth_inputs[kRunLanes];
-      for (int l = 0; l < kRunLanes; ++l) {
-        const int from = truth_needed[l] ? l : first_needing;  // a lane nobody reads: finite inputs
-        truth_inputs[l] =
-            group[static_cast<size_t>(from)]->observer_truth_inputs(period[from]);
-      }
+      for (int l = 0; l < kRunLanes; ++l)
+        truth_inputs[l] = group[static_cast<size_t>(truth_from[l])]->observer_truth_inputs(
+            period[truth_from[l]]);
       truths.compute(truth_inputs, delta_true);
     }
     for (int l = 0; l < kRunLanes; ++l)
