@@ -26,6 +26,18 @@ pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 # NLopt (Debian libnlopt-cxx-dev): the tuner's optimisers (src/study/tuner.cpp).
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 
+# Unity build: the library's sources compiled in groups of 8 (CMake's UNITY_BUILD), so that the
+# templates they share (Eigen, yaml-cpp, fmt) are parsed and instantiated once per group, not once
+# per file: a fresh build takes much less CPU time (README, "Building"), an edit recompiles its
+# group. On by default for a build from scratch (scripts/setup.sh, CI); off under a compiler
+# launcher such as ccache, which caches file by file.
+if(CMAKE_CXX_COMPILER_LAUNCHER)
+  set(uuvtrack_unity_default OFF)
+else()
+  set(uuvtrack_unity_default ON)
+endif()
+option(UUVTRACK_UNITY_BUILD "Compile the library's sources in groups (a faster build from scratch)"
+       ${uuvtrack_unity_default})
 set(UUVTRACK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Werror)
 if(UUVTRACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -118,6 +130,17 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/src/simulation/tracking_error_la
                             ${CMAKE_SOURCE_DIR}/src/simulation/simulation_lanes.cpp PROPERTIES
                             COMPILE_OPTIONS -Wno-psabi)
 target_compile_options(uuvtrack PRIVATE ${UUVTRACK_WARNINGS})
+# In a unity build (UUVTRACK_UNITY_BUILD, above) the files with flags of their own compile alone,
+# with their flags.
+set_source_files_properties(
+  ${CMAKE_SOURCE_DIR}/src/core/fractional_powers.cpp ${CMAKE_SOURCE_DIR}/src/control/laws/fdo.cpp
+  ${CMAKE_SOURCE_DIR}/src/simulation/plant_lanes.cpp ${CMAKE_SOURCE_DIR}/src/control/laws/ntsmc_batch.cpp
+  ${CMAKE_SOURCE_DIR}/src/control/laws/fdo_batch.cpp
+  ${CMAKE_SOURCE_DIR}/src/simulation/tracking_error_lanes.cpp
+  ${CMAKE_SOURCE_DIR}/src/simulation/observer_truth_lanes.cpp
+  ${CMAKE_SOURCE_DIR}/src/simulation/oscillator_lanes.cpp
+  ${CMAKE_SOURCE_DIR}/src/simulation/simulation_lanes.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+set_target_properties(uuvtrack PROPERTIES UNITY_BUILD ${UUVTRACK_UNITY_BUILD})
 
 set(uuvtrack_cli_sources apps/uuvtrack.cpp apps/progress.cpp apps/figures.cpp
                          apps/study_command.cpp apps/interrupt.cpp apps/tune_command.cpp

@@ -8,20 +8,15 @@
 
 namespace uuvtrack {
 
-namespace {
-
-constexpr double kG = 9.81;  // m/s^2
-}  // namespace
-
 WaveSpectrumParams pierson_moskowitz_from_wind(double wind_speed) {
   // B = 0.74 (g/U)^4 = (5/4) wp^4 and A = 8.1e-3 g^2 = B Hs^2 / 4.
   if (!(wind_speed > 0) || !std::isfinite(wind_speed))
     throw std::invalid_argument("Pierson-Moskowitz: the wind speed must be positive (m/s)");
-  const double B = 0.74 * std::pow(kG / wind_speed, 4);
+  const double B = 0.74 * std::pow(kGravity / wind_speed, 4);
   WaveSpectrumParams p;
   p.kind = WaveSpectrumKind::PiersonMoskowitz;
   p.Tp = 2 * kPi / std::pow(0.8 * B, 0.25);
-  p.Hs = std::sqrt(4 * 8.1e-3 * kG * kG / B);
+  p.Hs = std::sqrt(4 * 8.1e-3 * kGravity * kGravity / B);
   return p;
 }
 
@@ -134,7 +129,7 @@ void WaveSpectrum::make_torsethaugen() {
   const double N = 0.5 * std::sqrt(Hs) + 3.2;
   // The enhancement of a wind sea of height H peaking at period T (Torsethaugen's fit).
   const auto wind_gamma = [&](double H, double T) {
-    return 35.0 * (1 + 3.5 * std::exp(-Hs)) * std::pow(2 * kPi / kG * H / (T * T), 0.857);
+    return 35.0 * (1 + 3.5 * std::exp(-Hs)) * std::pow(2 * kPi / kGravity * H / (T * T), 0.857);
   };
   if (Tp < Tf) {  // a wind sea, with a swell beside it
     const double Tl = 2.0 * std::sqrt(Hs);

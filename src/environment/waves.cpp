@@ -8,11 +8,6 @@
 
 namespace uuvtrack {
 
-namespace {
-
-constexpr double kG = 9.81;  // m/s^2
-}  // namespace
-
 Waves::Waves(const WavesParams& params, std::uint64_t seed, std::uint64_t run_index)
     : spectrum_(params.spectrum),
       omega_min_(params.omega_min > 0 ? params.omega_min
@@ -33,7 +28,7 @@ Waves::Waves(const WavesParams& params, std::uint64_t seed, std::uint64_t run_in
     Component c;
     c.omega = omega_min_ + (i + unit(rng)) * d_omega;
     c.amplitude = std::sqrt(2.0 * spectrum_.density(c.omega) * d_omega);
-    c.k = c.omega * c.omega / kG;
+    c.k = c.omega * c.omega / kGravity;
     c.phase = 2.0 * kPi * unit(rng);
     double beta = params.direction;
     if (params.spreading) {

@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "uuvtrack/core/input_error.h"
+#include "io/read_input.h"
 
 namespace uuvtrack {
 
@@ -81,6 +82,18 @@ std::optional<std::string> read_regular_file(const std::filesystem::path& path,
     if (text.size() > limit) fail_size(path, what, limit);  // it grew while being read
   }
   return text;
+}
+
+std::string read_input_or_fail(const std::filesystem::path& path, const FileReader& reader,
+                               const std::string& what) {
+  check_input_path(path, what);  // a FIFO or /dev/zero is refused here, before any reading
+  std::optional<std::string> text = reader(path);
+  std::error_code ec;
+  if (!text)
+    throw InputError(fmt::format(
+        "{}: cannot read the {}: {}", path.string(), what,
+        std::filesystem::exists(path, ec) ? "permission denied or unreadable" : "no such file"));
+  return *text;
 }
 
 }  // namespace uuvtrack

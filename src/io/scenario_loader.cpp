@@ -27,6 +27,7 @@
 #include "io/value_checks.h"
 #include "io/yaml_checks.h"
 #include "io/yaml_reading.h"
+#include "io/read_input.h"
 
 namespace uuvtrack {
 
@@ -430,17 +431,6 @@ YAML::Node parse_yaml(const std::string& text, const std::string& origin) {
   return root;
 }
 
-std::string read_or_fail(const std::filesystem::path& path, const FileReader& reader,
-                         const std::string& what) {
-  check_input_path(path, what);  // a FIFO or /dev/zero is refused here, before any reading
-  std::optional<std::string> text = reader(path);
-  std::error_code ec;
-  if (!text)
-    throw InputError(fmt::format(
-        "{}: cannot read the {}: {}", path.string(), what,
-        std::filesystem::exists(path, ec) ? "permission denied or unreadable" : "no such file"));
-  return *text;
-}
 
 VehicleParameters vehicle_at(const Where& w, const YAML::Node& node,
                              const std::filesystem::path& base_dir, const FileReader& reader,
@@ -449,7 +439,7 @@ VehicleParameters vehicle_at(const Where& w, const YAML::Node& node,
     const std::filesystem::path path = (base_dir / node.Scalar()).lexically_normal();
     file = path.string();
     try {
-      return vehicle_from_node(parse_yaml(read_or_fail(path, reader, "vehicle file"), file), file,
+      return vehicle_from_node(parse_yaml(read_input_or_fail(path, reader, "vehicle file"), file), file,
                                warnings);
     } catch (const InputError& e) {
       throw InputError(each_line_with(e.what(), fmt::format(" (vehicle of {})", location(w, node))));
@@ -502,7 +492,7 @@ VehicleParameters load_vehicle_text(const std::string& text, const std::string& 
 
 VehicleParameters load_vehicle_file(const std::filesystem::path& path,
                                     std::vector<std::string>* warnings) {
-  return load_vehicle_text(read_or_fail(path, read_text_file, "vehicle file"), path.string(),
+  return load_vehicle_text(read_input_or_fail(path, read_text_file, "vehicle file"), path.string(),
                            warnings);
 }
 
@@ -687,12 +677,12 @@ Scenario load_scenario_node(const YAML::Node& root, const std::string& text,
 }
 
 Scenario load_scenario_file(const std::filesystem::path& path) {
-  return load_scenario_text(read_or_fail(path, read_text_file, "scenario file"), path.string(),
+  return load_scenario_text(read_input_or_fail(path, read_text_file, "scenario file"), path.string(),
                             path.parent_path());
 }
 
 std::string detect_file_kind(const std::filesystem::path& path) {
-  const YAML::Node root = parse_yaml(read_or_fail(path, read_text_file, "file"), path.string());
+  const YAML::Node root = parse_yaml(read_input_or_fail(path, read_text_file, "file"), path.string());
   if (root["scenario"]) return "study";  // a scenario has no such key; a study names one
   if (root["controllers"] || root["reference"] || root["initial"]) return "scenario";
   if (root["m"] || root["X_udot"] || root["W"] || root["hull"]) return "vehicle";

@@ -5,6 +5,7 @@
 #include "uuvtrack/core/input_error.h"
 #include "uuvtrack/io/key_path.h"
 #include "io/yaml_reading.h"
+#include "io/read_input.h"
 
 namespace uuvtrack {
 
@@ -19,19 +20,6 @@ YAML::Node parse(const std::string& text, const std::string& origin) {
   }
 }
 
-std::string read_or_fail(const std::filesystem::path& path, const FileReader& reader,
-                         const std::string& what) {
-  std::error_code ec;
-  std::optional<std::string> text;
-  if (!std::filesystem::is_directory(path, ec)) text = reader(path);
-  if (!text)
-    throw InputError(fmt::format("{}: cannot read the {}: {}", path.string(), what,
-                                 std::filesystem::is_directory(path, ec) ? "it is a directory"
-                                 : std::filesystem::exists(path, ec)
-                                     ? "permission denied or unreadable"
-                                     : "no such file"));
-  return *text;
-}
 
 }  // namespace
 
@@ -41,7 +29,7 @@ void inline_vehicle_file(YAML::Node& tree, const std::string& origin,
   const YAML::Node vehicle = tree["vehicle"];
   if (!vehicle || !vehicle.IsScalar()) return;
   const std::filesystem::path path = (base_dir / vehicle.Scalar()).lexically_normal();
-  const std::string vehicle_text = read_or_fail(path, reader, "vehicle file");
+  const std::string vehicle_text = read_input_or_fail(path, reader, "vehicle file");
   try {
     load_vehicle_text(vehicle_text, path.string());  // its own messages, naming its file
   } catch (const InputError& e) {
@@ -64,7 +52,7 @@ YAML::Node self_contained_scenario_tree(const std::string& text, const std::stri
 }
 
 YAML::Node scenario_tree_file(const std::filesystem::path& path) {
-  return self_contained_scenario_tree(read_or_fail(path, read_text_file, "scenario file"),
+  return self_contained_scenario_tree(read_input_or_fail(path, read_text_file, "scenario file"),
                                       path.string(), path.parent_path());
 }
 

@@ -44,7 +44,6 @@ const std::array<const char*, 3> kInertia{"I_x", "I_y", "I_z"};
 const std::string kSee = "(see README, Vehicle files)";
 
 /// Standard gravity for the checks of W against m g, m/s^2.
-constexpr double kGravity = 9.81;
 
 /// A square matrix of n x n numbers, row by row.
 template <int N>

@@ -6,22 +6,18 @@
 
 namespace uuvtrack {
 
-namespace {
-bool finite(double v) { return std::isfinite(v); }
-}  // namespace
-
 HelixTrajectory::HelixTrajectory(const HelixParameters& parameters) : p_(parameters) {
   const char* what = "helix";
   require_parameter(p_.center.allFinite(), what, "center (one coordinate)", p_.center.sum(),
                     "finite numbers (m)");
-  require_parameter(finite(p_.radius) && p_.radius > 0, what, "radius", p_.radius, "> 0 m");
-  require_parameter(finite(p_.period) && p_.period > 0, what, "period", p_.period, "> 0 s");
-  require_parameter(finite(p_.vertical_speed), what, "vertical_speed", p_.vertical_speed,
+  require_parameter(std::isfinite(p_.radius) && p_.radius > 0, what, "radius", p_.radius, "> 0 m");
+  require_parameter(std::isfinite(p_.period) && p_.period > 0, what, "period", p_.period, "> 0 s");
+  require_parameter(std::isfinite(p_.vertical_speed), what, "vertical_speed", p_.vertical_speed,
                     "a finite speed (m/s)");
-  require_parameter(finite(p_.start_phase), what, "start_phase", p_.start_phase,
+  require_parameter(std::isfinite(p_.start_phase), what, "start_phase", p_.start_phase,
                     "a finite angle (rad)");
-  require_parameter(finite(p_.ramp) && p_.ramp >= 0, what, "ramp", p_.ramp, ">= 0 s");
-  require_parameter(finite(p_.attitude.psi) && finite(p_.attitude.theta) && finite(p_.attitude.phi),
+  require_parameter(std::isfinite(p_.ramp) && p_.ramp >= 0, what, "ramp", p_.ramp, ">= 0 s");
+  require_parameter(std::isfinite(p_.attitude.psi) && std::isfinite(p_.attitude.theta) && std::isfinite(p_.attitude.phi),
                     what, "attitude angle", p_.attitude.psi + p_.attitude.theta + p_.attitude.phi,
                     "finite angles (rad)");
   const double sigma = turn_sign(p_.turn);
@@ -73,8 +69,8 @@ std::string HelixTrajectory::describe() const {
 }
 
 double HelixTrajectory::period_for_speed(double radius, double vertical_speed, double speed) {
-  require_parameter(finite(radius) && radius > 0, "helix", "radius", radius, "> 0 m");
-  require_parameter(finite(speed) && finite(vertical_speed) && speed > std::abs(vertical_speed),
+  require_parameter(std::isfinite(radius) && radius > 0, "helix", "radius", radius, "> 0 m");
+  require_parameter(std::isfinite(speed) && std::isfinite(vertical_speed) && speed > std::abs(vertical_speed),
                     "helix", "speed", speed, "a speed above |vertical_speed| (m/s)");
   const double horizontal = std::sqrt(speed * speed - vertical_speed * vertical_speed);
   return 2.0 * kPi * radius / horizontal;

@@ -8,8 +8,6 @@ namespace uuvtrack {
 
 namespace {
 
-bool finite(double v) { return std::isfinite(v); }
-
 /// The curve in its own axes and its derivatives with respect to theta, up to the third.
 struct LocalCurve {
   double x[4];
@@ -30,14 +28,14 @@ LemniscateTrajectory::LemniscateTrajectory(const LemniscateParameters& parameter
   const char* what = "lemniscate";
   require_parameter(p_.center.allFinite(), what, "center (one coordinate)", p_.center.sum(),
                     "finite numbers (m)");
-  require_parameter(finite(p_.size) && p_.size > 0, what, "size", p_.size, "> 0 m");
-  require_parameter(finite(p_.period) && p_.period > 0, what, "period", p_.period, "> 0 s");
-  require_parameter(finite(p_.orientation), what, "orientation", p_.orientation,
+  require_parameter(std::isfinite(p_.size) && p_.size > 0, what, "size", p_.size, "> 0 m");
+  require_parameter(std::isfinite(p_.period) && p_.period > 0, what, "period", p_.period, "> 0 s");
+  require_parameter(std::isfinite(p_.orientation), what, "orientation", p_.orientation,
                     "a finite angle (rad)");
-  require_parameter(finite(p_.start_phase), what, "start_phase", p_.start_phase,
+  require_parameter(std::isfinite(p_.start_phase), what, "start_phase", p_.start_phase,
                     "a finite angle (rad)");
-  require_parameter(finite(p_.ramp) && p_.ramp >= 0, what, "ramp", p_.ramp, ">= 0 s");
-  require_parameter(finite(p_.attitude.psi) && finite(p_.attitude.theta) && finite(p_.attitude.phi),
+  require_parameter(std::isfinite(p_.ramp) && p_.ramp >= 0, what, "ramp", p_.ramp, ">= 0 s");
+  require_parameter(std::isfinite(p_.attitude.psi) && std::isfinite(p_.attitude.theta) && std::isfinite(p_.attitude.phi),
                     what, "attitude angle", p_.attitude.psi + p_.attitude.theta + p_.attitude.phi,
                     "finite angles (rad)");
   omega_ = 2.0 * kPi / p_.period;
@@ -106,7 +104,7 @@ std::string LemniscateTrajectory::describe() const {
 }
 
 double LemniscateTrajectory::length(double size) {
-  require_parameter(finite(size) && size > 0, "lemniscate", "size", size, "> 0 m");
+  require_parameter(std::isfinite(size) && size > 0, "lemniscate", "size", size, "> 0 m");
   constexpr int n = 1024;
   double sum = 0;
   for (int i = 0; i < n; ++i) {

@@ -28,8 +28,7 @@ Vec6 linear(const Vec3& v) {
   return out;
 }
 
-const Vec6 kNan = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
-constexpr double kGravity = 9.81;  // m/s^2, as the waves' dispersion relation
+const Vec6 kNanVector = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
 
 }  // namespace
 
@@ -474,7 +473,7 @@ void SimulationLoop::log_row(double t, const TrackingError& e, const Vec6& tau_c
   row.delta = delta;
   row.delta_true = delta_true;
   const Vec6* z1 = controller_->disturbance_estimate();
-  row.z1 = z1 ? *z1 : kNan;
+  row.z1 = z1 ? *z1 : kNanVector;
   row.s = controller_->s();
   row.f = actuation_.force();
   if (actuation_.has_thrusters()) row.residual = actuation_.allocation().residual;

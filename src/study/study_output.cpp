@@ -21,7 +21,6 @@ namespace {
 
 using nlohmann::ordered_json;
 
-constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr int kFormatVersion = 1;  // of study.json and runs.csv
 
 // The fixed columns of runs.csv before the drawn values, and after them before the metrics.

@@ -34,11 +34,10 @@ bool same_value(const std::string& field, double expected) {
 }
 
 Variation::Kind kind_from_name(const std::string& name, const std::string& origin) {
-  using Kind = Variation::Kind;
-  const std::pair<const char*, Kind> kinds[] = {
-      {"values", Kind::Values},   {"linspace", Kind::Linspace},
-      {"uniform", Kind::Uniform}, {"normal", Kind::Normal},
-      {"truncated_normal", Kind::TruncatedNormal}, {"log_uniform", Kind::LogUniform}};
+  const std::pair<const char*, Variation::Kind> kinds[] = {
+      {"values", Variation::Kind::Values},   {"linspace", Variation::Kind::Linspace},
+      {"uniform", Variation::Kind::Uniform}, {"normal", Variation::Kind::Normal},
+      {"truncated_normal", Variation::Kind::TruncatedNormal}, {"log_uniform", Variation::Kind::LogUniform}};
   for (const auto& [n, k] : kinds)
     if (name == n) return k;
   throw InputError(fmt::format("{}: vary: unknown kind '{}'", origin, name));

@@ -15,7 +15,6 @@ namespace uuvtrack {
 
 namespace {
 
-constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kLowerTail = 0.025;  // a 95 % interval
 constexpr double kUpperTail = 0.975;
 

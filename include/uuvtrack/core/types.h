@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string_view>
 
 namespace uuvtrack {
@@ -31,6 +32,10 @@ inline constexpr std::array<std::string_view, kMaxDofs> kVelocityNames{"u", "v",
 inline constexpr std::array<std::string_view, kMaxDofs> kForceNames{"X", "Y", "Z", "K", "M", "N"};
 
 inline constexpr double kPi = 3.14159265358979323846;
+/// Standard gravity, m/s^2 (the value Fossen's MSS and PythonVehicleSimulator use).
+inline constexpr double kGravity = 9.81;
+/// A quiet NaN: "no value" in a statistic or a log column.
+inline constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 /// True for the rotational DOFs phi, theta, psi.
 inline constexpr bool is_angle(int dof) { return dof >= kPhi; }
