@@ -18,7 +18,8 @@
 
 namespace uuvtrack {
 
-namespace {
+// Not in an anonymous namespace: Expression, declared in signal.h, holds it.
+namespace signal_detail {
 
 /// One muParser parser of one text (in the variable t when allowed), compiled once. A parser
 /// keeps its variable t and its evaluation stack inside itself: it serves one thread at a time.
@@ -46,6 +47,12 @@ class CompiledExpression {
   double t_ = 0;
   mu::Parser parser_;
 };
+
+}  // namespace signal_detail
+
+using signal_detail::CompiledExpression;
+
+namespace {
 
 /// The value of a number written plainly ("40", "-2.0943951023931957", "1.2e-05"), or nullopt
 /// for anything else (pi, 0.2*pi, +1, 1e999, a subnormal, text around it). The same value
