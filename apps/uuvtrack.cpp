@@ -122,11 +122,12 @@ std::vector<ControllerConfig> selected_controllers(Scenario& s,
 }
 
 /// Runs each controller on `jobs` threads (the results do not depend on it: each run is its
-/// own, and they share only the precomputed reference and disturbance); prints a line as each
-/// finishes and one line per diverged run. The results are in the controllers' order.
+/// own, and several share only the reference and disturbance, computed once for all of them);
+/// prints a line as each finishes and one line per diverged run. The results are in the
+/// controllers' order.
 std::vector<RunResult> run_all(const Scenario& s, const std::vector<ControllerConfig>& controllers,
                                int jobs, cli::Progress& progress, bool& any_diverged) {
-  const SharedInputs shared = make_shared_inputs(s);
+  const SharedInputs shared = shared_inputs_for_controllers(s, controllers.size());
   std::vector<RunResult> results(controllers.size());
   std::vector<std::exception_ptr> errors(controllers.size());
   std::mutex print_mutex;

@@ -187,7 +187,7 @@ std::vector<std::shared_ptr<PyRun>> simulate_scenario(
     const std::lock_guard<std::mutex> lock(*s.lock);
     // The reference and disturbance once for all controllers (shared_inputs.h)
     const SharedInputs shared =
-        configs.size() + custom.size() > 1 ? make_shared_inputs(*scenario) : SharedInputs{};
+        shared_inputs_for_controllers(*scenario, configs.size() + custom.size());
     for (const ControllerConfig& c : configs)
       runs.push_back(
           std::make_shared<PyRun>(PyRun{scenario, simulate_interruptibly(*scenario, c, shared)}));

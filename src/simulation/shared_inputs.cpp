@@ -132,4 +132,8 @@ SharedInputs make_shared_inputs(const Scenario& s) {
   return {make_shared_reference(s), make_shared_disturbance(s), nullptr};
 }
 
+SharedInputs shared_inputs_for_controllers(const Scenario& s, std::size_t controllers) {
+  return controllers > 1 ? make_shared_inputs(s) : SharedInputs{};
+}
+
 }  // namespace uuvtrack

@@ -9,7 +9,6 @@
 
 #include <Eigen/Geometry>
 
-#include "core/cpu_features.h"
 #include "model/vehicle_dynamics.h"
 #include "model/vehicle_rhs.h"
 #include "simulation/auv_loop.h"
@@ -100,18 +99,6 @@ SimulationLoop::SimulationLoop(const Scenario& scenario, const ControllerConfig&
     if (oscillator_disturbance_->times() != static_cast<size_t>(2 * control_steps_ * substeps_ + 1))
       throw std::invalid_argument("Simulation: shared inputs of another horizon or step");
   }
-  // Only with AVX2: with SSE2, two used lanes of four cost what the two steps cost alone, and
-  // the run measured slower (README, Performance). Only for a diagonal vehicle without roll
-  // (the paper's kind), where it was measured faster.
-  const VehicleShape& shape = plant_.shape();
-  if (!trajectory_ && !shared_reference_ && plant_steps_in_lanes() && !actuation_.has_thrusters() &&
-      reference_model_.shape() == shape && shape.diagonal && shape.roll_held &&
-      !shape.output_mask_needed && processor_has_avx2()) {
-    reference_lanes_ = std::make_unique<ReferenceBesidePlant>();
-    for (int lane = 0; lane < kRunLanes; ++lane)
-      reference_lanes_->lanes.set_vehicle(lane, lane % 2 == 0 ? plant_ : reference_model_);
-    reference_lanes_->reference.tau_varies = true;
-  }
   if (check_divergence(0, 0.0))
     metrics_.add_error(0.0, pose_error(x_.head<6>(), eta_d_at(0, 0.0)));
 }
@@ -142,30 +129,8 @@ bool SimulationLoop::step() {
   if (finished_) return false;
   ControlPeriod p;
   p.attitude = Attitude(Vec6(x_.head<6>()));
-  if (reference_lanes_) return step_beside_reference(p);
   control(p);
   return finish_period(integrate_period(p.tau, p.attitude));
-}
-
-bool SimulationLoop::step_beside_reference(ControlPeriod& p) {
-  control(p);
-  PlantStepInputs& plant = reference_lanes_->plant;
-  begin_plant_step(p, plant);
-  // eq11_reference_step's inputs: its attitude is the control's attitude_d (the same x_d).
-  const detail::PlantStepTimes t = detail::plant_step_times(k_, 0, substeps_, period_, h_);
-  PlantStepInputs& reference = reference_lanes_->reference;
-  reference.attitude = p.attitude_d;
-  reference.x = x_d_;
-  reference.tau = tau_d_now_;
-  reference.tau_mid = scenario_.reference.tau_d(t.mid).cwiseProduct(mask_);
-  reference.tau_end = scenario_.reference.tau_d(t.end).cwiseProduct(mask_);
-  // Lanes 2 and 3 repeat 0 and 1, so that they take the same branches as the used ones.
-  const PlantStepInputs* const in[kRunLanes] = {&plant, &reference, &plant, &reference};
-  Vec12 x_next[kRunLanes];
-  reference_lanes_->lanes.rk4_step(in, h_, x_next);
-  x_d_ = x_next[1];
-  tau_d_now_ = reference.tau_end;
-  return end_plant_step(x_next[0], true);
 }
 
 // Runs alone: several plant steps per control period, a current or waves (their forces are not
@@ -204,16 +169,12 @@ void SimulationLoop::begin_plant_step(const ControlPeriod& p, PlantStepInputs& i
 bool SimulationLoop::end_period(const Vec12& x_next) {
   if (!delta_end_of_begun_period_)
     throw std::logic_error("SimulationLoop::end_period: no plant step begun");
-  return end_plant_step(x_next, false);
-}
-
-bool SimulationLoop::end_plant_step(const Vec12& x_next, bool reference_stepped) {
   const Vec6 delta_end = *delta_end_of_begun_period_;
   delta_end_of_begun_period_.reset();
   x_ = x_next;
   return finish_period(after_plant_step(k_ * substeps_,
                                         detail::plant_step_times(k_, 0, substeps_, period_, h_),
-                                        delta_end, reference_stepped));
+                                        delta_end));
 }
 
 void SimulationLoop::control(ControlPeriod& p) {
@@ -444,9 +405,9 @@ void SimulationLoop::disturbance_over(long n, const detail::PlantStepTimes& time
 }
 
 bool SimulationLoop::after_plant_step(long n, const detail::PlantStepTimes& times,
-                                  const Vec6& delta_end, bool reference_stepped) {
+                                  const Vec6& delta_end) {
   delta_now_ = delta_end;
-  if (!trajectory_ && !shared_reference_ && !reference_stepped)
+  if (!trajectory_ && !shared_reference_)
     detail::eq11_reference_step(reference_model_, scenario_.reference.tau_d, mask_, h_,
                                 times.mid, times.end, x_d_, tau_d_now_);
   if (!check_divergence(n + 1, times.end)) return false;

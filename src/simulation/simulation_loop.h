@@ -157,17 +157,9 @@ class SimulationLoop {
   /// delta at the middle and end of plant step n (times: its times).
   void disturbance_over(long n, const detail::PlantStepTimes& times, Vec6& delta_mid,
                         Vec6& delta_end) const;
-  /// A run alone (step()) whose Eq. 11 reference steps beside its plant, in two lanes of one
-  /// vector (reference_lanes_): the period's control, then both steps at once.
-  bool step_beside_reference(ControlPeriod& p);
-  /// end_period's work once the begun plant step reached x_next (reference_stepped: the Eq. 11
-  /// reference has already stepped beside it).
-  bool end_plant_step(const Vec12& x_next, bool reference_stepped);
-  /// After plant step n reached x_: delta moves on, the Eq. 11 reference steps (unless it
-  /// already has, beside the plant), the state is checked and the errors taken. Returns false
-  /// when the run diverged.
-  bool after_plant_step(long n, const detail::PlantStepTimes& times, const Vec6& delta_end,
-                        bool reference_stepped = false);
+  /// After plant step n reached x_: delta moves on, the Eq. 11 reference steps (unless it is
+  /// shared), the state is checked and the errors taken. Returns false when the run diverged.
+  bool after_plant_step(long n, const detail::PlantStepTimes& times, const Vec6& delta_end);
   /// The period's end: the force held, k_ moves on, the final row at the horizon. `ok`: the
   /// period did not diverge. Returns what step() returns.
   bool finish_period(bool ok);
@@ -181,14 +173,6 @@ class SimulationLoop {
   std::shared_ptr<const SharedReference> shared_reference_;      ///< or nullptr: computed here
   std::shared_ptr<const SharedDisturbance> shared_disturbance_;  ///< or nullptr: computed here
   std::optional<OscillatorDisturbance> oscillator_disturbance_;   ///< delta from shared oscillators
-  /// For step(): the plant in lanes 0 and 2 and its Eq. 11 reference in lanes 1 and 3, with
-  /// their steps' inputs (the reference's deltas stay zero), when both are of the paper's kind
-  /// and the plant can step in lanes; else nullptr.
-  struct ReferenceBesidePlant {
-    PlantLanes lanes;
-    PlantStepInputs plant, reference;
-  };
-  std::unique_ptr<ReferenceBesidePlant> reference_lanes_;
   VehicleModel plant_;            ///< the truth
   VehicleModel nominal_;          ///< the controller's own model
   VehicleModel reference_model_;  ///< the model tau_d drives (Eq. 11 references)

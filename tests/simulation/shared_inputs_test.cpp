@@ -1,9 +1,9 @@
 // Shared inputs (the precomputed reference and disturbance, or the disturbance's oscillators)
 // change nothing: a run that reads them gives the same bits as one that computes them itself,
 // for Eq. 11 and geometric references, with one or several plant steps per control period,
-// with the real plant's noise and current, and up to the same divergence. (A run alone with an
-// Eq. 11 reference steps it beside its plant, in vector lanes, where the processor has AVX2:
-// against the shared reference, which make_shared_inputs steps alone, that is checked too.)
+// with the real plant's noise and current, and up to the same divergence. The inputs that
+// `uuvtrack run`, `paper` and Python give a scenario's controllers (shared_inputs_for_controllers)
+// are computed once for all of them, and only when there are several.
 
 #include "simulation/shared_input_tables.h"
 
@@ -57,9 +57,11 @@ void expect_same_run(const RunResult& a, const RunResult& b) {
   }
 }
 
-/// Every controller of `s`, without and with shared inputs: the same bits. Returns the runs.
+/// Every controller of `s`, without and with the inputs shared between them (as `uuvtrack
+/// run` shares them): the same bits. Returns the runs.
 std::vector<RunResult> expect_sharing_changes_nothing(const Scenario& s) {
-  const SharedInputs shared = make_shared_inputs(s);
+  EXPECT_GT(s.controllers.size(), 1u);
+  const SharedInputs shared = shared_inputs_for_controllers(s, s.controllers.size());
   EXPECT_TRUE(shared.reference && shared.disturbance);
   // oscillators, where the disturbance has periodic terms and no expression
   const std::shared_ptr<const SharedOscillators> oscillators = make_shared_oscillators(s);
@@ -116,6 +118,30 @@ TEST(SharedInputs, AReferenceThatDivergesStopsTheRunAtTheSameInstant) {
   EXPECT_EQ(runs[0].status, RunStatus::Diverged);
   EXPECT_NE(runs[0].divergence_cause.find("reference"), std::string::npos)
       << runs[0].divergence_cause;
+}
+
+TEST(SharedInputs, OneControllerComputesItsOwnAndSeveralShareOneReference) {
+  Scenario s = builtin_paper_scenario(1);
+  s.simulation.horizon_s = 2;
+  // One controller reads each value once: a table would cost more than it saves.
+  const SharedInputs alone = shared_inputs_for_controllers(s, 1);
+  EXPECT_EQ(alone.reference, nullptr);
+  EXPECT_EQ(alone.disturbance, nullptr);
+  // Several: one reference and one disturbance for all, which each run only reads (the run
+  // holds the tables, it does not copy or recompute them).
+  const SharedInputs shared = shared_inputs_for_controllers(s, s.controllers.size());
+  ASSERT_NE(shared.reference, nullptr);
+  ASSERT_NE(shared.disturbance, nullptr);
+  {
+    std::vector<Simulation> runs;
+    for (const ControllerConfig& c : s.controllers) runs.emplace_back(s, c, 0, shared);
+    EXPECT_EQ(shared.reference.use_count(), static_cast<long>(s.controllers.size()) + 1);
+    EXPECT_EQ(shared.disturbance.use_count(), static_cast<long>(s.controllers.size()) + 1);
+  }
+  EXPECT_EQ(shared.reference.use_count(), 1);
+  // A torpedo AUV computes its reference online: nothing to share.
+  const Scenario auv = load_scenario_file(kSource + "/scenarios/remus100/survey.yaml");
+  EXPECT_EQ(shared_inputs_for_controllers(auv, 3).reference, nullptr);
 }
 
 TEST(SharedInputs, InputsOfAnotherHorizonAreRefused) {

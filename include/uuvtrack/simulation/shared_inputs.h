@@ -11,9 +11,11 @@
 /// about 200 bytes per plant step; make_shared_inputs gives none when they would take over
 /// 512 MiB.
 /// Sharing pays where a value is read more than once: the reference of a study whose
-/// reference does not vary, the disturbance of a scenario run with several controllers. A
-/// single run computing its own inputs as it goes is as fast.
+/// reference does not vary, the reference and disturbance of a scenario run with several
+/// controllers. A single run computes its own inputs as it goes, faster: a table read once
+/// costs its fresh memory's page faults (about 60 ms of CPU for the paper's 60 s at 1 ms).
 
+#include <cstddef>
 #include <memory>
 
 #include "uuvtrack/simulation/scenario.h"
@@ -36,5 +38,10 @@ struct SharedInputs {
 
 /// Both, when they fit (shared_inputs_fit); otherwise none.
 SharedInputs make_shared_inputs(const Scenario& s);
+
+/// What the runs of `controllers` controllers on the scenario `s` share, computed once for all
+/// of them (`uuvtrack run` and `paper`, Python's Scenario.simulate): make_shared_inputs(s) for
+/// two or more, none for one (it computes its inputs as it goes).
+SharedInputs shared_inputs_for_controllers(const Scenario& s, std::size_t controllers);
 
 }  // namespace uuvtrack
