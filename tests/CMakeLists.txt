@@ -20,6 +20,7 @@ function(uuvtrack_test name)
     UUVTRACK_CLI="$<TARGET_FILE:uuvtrack_cli>"
     UUVTRACK_SANITIZED=$<BOOL:${UUVTRACK_SANITIZE}>)  # 1 in the ASan + UBSan build
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${UUVTRACK_UNITY_BUILD})
 endfunction()
 
 # The headers nearly every test parses (GoogleTest, Eigen, the library's scenario and simulation),

@@ -14,7 +14,6 @@ using ::testing::HasSubstr;
 
 namespace {
 
-constexpr int kBadInput = 2;
 
 enum class Edit { Scenario, Vehicle };  // which file the edit is made in
 

@@ -14,7 +14,6 @@ using ::testing::HasSubstr;
 
 namespace {
 
-constexpr int kBadInput = 2;
 
 /// The paper's vehicle with five independent mistakes.
 std::string five_mistake_vehicle() {

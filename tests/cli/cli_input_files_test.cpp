@@ -14,7 +14,6 @@ using ::testing::HasSubstr;
 
 namespace {
 
-constexpr int kBadInput = 2;
 
 /// Runs the CLI and returns its result and how long it took, s.
 std::pair<CliResult, double> timed(const std::vector<std::string>& args) {

@@ -12,7 +12,6 @@ using ::testing::HasSubstr;
 
 namespace {
 
-constexpr int kBadInput = 2;
 
 /// Every file under `dir`, recursively, as paths relative to it.
 std::vector<std::string> tree(const fs::path& dir) {
@@ -32,7 +31,7 @@ struct NameCase {
 
 // The controller key is written in YAML's double-quoted form so that "\0" and "\n" are the
 // bytes NUL and newline.
-const NameCase kCases[] = {
+const NameCase kNameCases[] = {
     {"parent_path", "  bsmc:\n", "  \"../../x\":\n    type: bsmc\n", "key 'controllers': controller name '../../x'"},
     {"absolute_path", "  bsmc:\n", "  \"/tmp/uuvtrack-abs-x\":\n    type: bsmc\n", "controller name '/tmp/uuvtrack-abs-x'"},
     {"trailing_nul", "  bsmc:\n", "  \"bsmc\\0\":\n    type: bsmc\n", "controller name 'bsmc\\x00'"},
@@ -66,8 +65,8 @@ TEST_P(BadName, IsRefusedAtLoadTimeAndWritesNothingAnywhere) {
   EXPECT_EQ(validate.err, run.err);
 }
 
-std::string case_name(const ::testing::TestParamInfo<NameCase>& c) { return c.param.name; }
-INSTANTIATE_TEST_SUITE_P(Cli, BadName, ::testing::ValuesIn(kCases), case_name);
+std::string name_case_name(const ::testing::TestParamInfo<NameCase>& c) { return c.param.name; }
+INSTANTIATE_TEST_SUITE_P(Cli, BadName, ::testing::ValuesIn(kNameCases), name_case_name);
 
 TEST(CliNames, IdentifiersWithDotsDashesAndUnderscoresAreFine) {
   TempDir tmp;

@@ -15,7 +15,6 @@ using ::testing::Not;
 
 namespace {
 
-constexpr int kBadInput = 2;
 constexpr int kDiverged = 3;
 
 std::string short_run(const std::string& from, const std::string& to) {
@@ -64,7 +63,7 @@ struct MagnitudeCase {
   const char* says;
 };
 
-const MagnitudeCase kCases[] = {
+const MagnitudeCase kMagnitudeCases[] = {
     {"eta_1e308", "eta: [15, 7.2", "eta: [1e308, 7.2", ":16: key 'initial.eta[0]': value '1e308': expected a magnitude of at most 1e+06 (m or rad)"},
     {"eta_d_psi", "0.044, 0.066]", "0.044, -1e7]", ":18: key 'initial.eta_d[4]': value '-1e7': expected a magnitude of at most 1e+06 (m or rad)"},
     {"nu", "nu: [0, 0, 0, 0, 0]", "nu: [0, 0, 0, 0, 2e3]", ":17: key 'initial.nu[4]': value '2e3': expected a magnitude of at most 1000 (m/s or rad/s)"},
@@ -86,7 +85,7 @@ TEST_P(Magnitude, ThatOverflowsTheModelIsRefusedAtLoadTime) {
   EXPECT_EQ(run_cli({"validate", s}).err, r.err);
 }
 
-std::string case_name(const ::testing::TestParamInfo<MagnitudeCase>& c) { return c.param.name; }
-INSTANTIATE_TEST_SUITE_P(Cli, Magnitude, ::testing::ValuesIn(kCases), case_name);
+std::string magnitude_case_name(const ::testing::TestParamInfo<MagnitudeCase>& c) { return c.param.name; }
+INSTANTIATE_TEST_SUITE_P(Cli, Magnitude, ::testing::ValuesIn(kMagnitudeCases), magnitude_case_name);
 
 }  // namespace

@@ -23,7 +23,6 @@ using Files = std::map<std::string, std::string>;  // name -> content
 
 namespace {
 
-constexpr int kBadInput = 2;
 constexpr int kWriteFailed = 4;
 
 /// Every file in `dir` (not recursive) with its bytes.

@@ -14,7 +14,6 @@ using ::testing::Not;
 
 namespace {
 
-constexpr int kBadInput = 2;
 
 struct BoundCase {
   const char* name;

@@ -18,7 +18,6 @@ using ::testing::Not;
 
 namespace {
 
-const fs::path kStudy = kSourceDir / "studies/paper-robustness.yaml";
 
 std::vector<std::string> study_args(const fs::path& out, std::vector<std::string> more = {}) {
   std::vector<std::string> args{"study",       kStudy.string(), "--out",    out.string(),

@@ -15,7 +15,6 @@ using ::testing::HasSubstr;
 
 namespace {
 
-const fs::path kStudy = kSourceDir / "studies/paper-robustness.yaml";
 
 std::vector<std::string> study_args(const fs::path& out, const std::string& runs) {
   return {"study", kStudy.string(),           "--out",       out.string(), "--runs",    runs,

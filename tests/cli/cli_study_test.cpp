@@ -24,7 +24,6 @@ using ::testing::HasSubstr;
 
 namespace {
 
-const fs::path kStudy = kSourceDir / "studies/paper-robustness.yaml";
 
 std::vector<std::string> study_args(const fs::path& out, const std::string& runs,
                                     const std::string& horizon) {

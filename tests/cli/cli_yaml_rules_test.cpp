@@ -15,7 +15,6 @@ using ::testing::HasSubstr;
 
 namespace {
 
-constexpr int kBadInput = 2;
 
 /// `run` and `validate` both exit 2 with `says` on stderr, and nothing is written.
 void expect_refused(const TempDir& tmp, const fs::path& scenario, const std::string& says) {

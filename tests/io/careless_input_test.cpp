@@ -33,7 +33,7 @@ std::string with_line(const std::string& key, const std::string& line) {
   return std::regex_replace(text, pattern, "$1" + line, std::regex_constants::format_first_only);
 }
 
-std::string error_of(const std::string& text) {
+std::string vehicle_error_of(const std::string& text) {
   try {
     load_vehicle_text(text, "v.yaml");
   } catch (const InputError& e) {
@@ -48,22 +48,22 @@ TEST(CarelessInput, TheFileAsShippedLoads) { EXPECT_NO_THROW(load_vehicle_text(p
 TEST(CarelessInput, AWeightWrittenInKilogramsIsRefusedNamingBoth) {
   // m = 185 kg: W = 185 (or 190, within 5 %) is a mass; the weight is 1815 N.
   for (const std::string w : {"W: 185", "W: 190"}) {
-    const std::string e = error_of(with_line("W", w));
+    const std::string e = vehicle_error_of(with_line("W", w));
     EXPECT_NE(e.find("key 'W'"), std::string::npos) << e;
     EXPECT_NE(e.find("m = 185 kg"), std::string::npos) << e;
     EXPECT_NE(e.find("1815 N"), std::string::npos) << e;
   }
-  const std::string b = error_of(with_line("B", "B: 180"));
+  const std::string b = vehicle_error_of(with_line("B", "B: 180"));
   EXPECT_NE(b.find("key 'B'"), std::string::npos) << b;
   // Outside 5 %: a light, positively buoyant vehicle is not refused.
   EXPECT_NO_THROW(load_vehicle_text(with_line("B", "B: 170"), "v.yaml"));
 }
 
 TEST(CarelessInput, AnUnknownKeySuggestsTheNearestKnownOne) {
-  const std::string e = error_of(with_line("X_uu", "X_uuu: -100"));
+  const std::string e = vehicle_error_of(with_line("X_uu", "X_uuu: -100"));
   EXPECT_NE(e.find("unknown key 'X_uuu': did you mean 'X_uu'?"), std::string::npos) << e;
   // Nothing near: no suggestion, the list as before.
-  const std::string far = error_of(paper_vehicle() + "colour: yellow\n");
+  const std::string far = vehicle_error_of(paper_vehicle() + "colour: yellow\n");
   EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
   EXPECT_NE(far.find("unknown key 'colour': expected one of:"), std::string::npos) << far;
 }
@@ -89,8 +89,8 @@ std::string five_mistakes() {
 }
 
 TEST(CarelessInput, AFileWithFiveMistakesGetsFiveMessagesInOneLoad) {
-  const std::vector<std::string> lines = lines_of(error_of(five_mistakes()));
-  ASSERT_EQ(lines.size(), 5u) << error_of(five_mistakes());
+  const std::vector<std::string> lines = lines_of(vehicle_error_of(five_mistakes()));
+  ASSERT_EQ(lines.size(), 5u) << vehicle_error_of(five_mistakes());
   const std::vector<std::string> keys{"key 'W'", "key 'B'", "key 'I_z'", "key 'X_u'",
                                       "unknown key 'X_uuu'"};
   for (const std::string& key : keys) {
@@ -112,7 +112,7 @@ TEST(CarelessInput, AFileWithFiveMistakesGetsFiveMessagesInOneLoad) {
 TEST(CarelessInput, AtMostTwentyErrorsAreListedAndTheRestCounted) {
   std::string text = paper_vehicle();
   for (int i = 0; i < 25; ++i) text += "colour" + std::to_string(i) + ": red\n";
-  const std::vector<std::string> lines = lines_of(error_of(text));
+  const std::vector<std::string> lines = lines_of(vehicle_error_of(text));
   ASSERT_EQ(lines.size(), 21u);
   EXPECT_EQ(lines.back(), "... and 5 more errors");
   EXPECT_NE(lines[0].find("unknown key 'colour0'"), std::string::npos) << lines[0];
@@ -180,7 +180,7 @@ TEST(CarelessInput, AWeightFarFromMgWarnsUnlessTheFileSaysWhy) {
                     "v.yaml", &warnings);
   EXPECT_TRUE(warnings.empty()) << warnings[0];
   // An empty reason is no reason.
-  EXPECT_NE(error_of(with_line("W", "W: 1500\nW_differs_from_mg: \" \"")).find("W_differs_from_mg"),
+  EXPECT_NE(vehicle_error_of(with_line("W", "W: 1500\nW_differs_from_mg: \" \"")).find("W_differs_from_mg"),
             std::string::npos);
 }
 

@@ -12,7 +12,7 @@
 namespace uuvtrack {
 namespace {
 
-std::string error_of(const std::string& text) {
+std::string pose_csv_error_of(const std::string& text) {
   try {
     parse_pose_csv(text, "path.csv");
   } catch (const InputError& e) {
@@ -47,56 +47,56 @@ TEST(PoseCsv, ReadsAllSevenColumns) {
 }
 
 TEST(PoseCsv, BadNumbersNameTheLineAndColumn) {
-  EXPECT_EQ(error_of("t,x,y\n0,1,2\n1,2,1.2.3\n"),
+  EXPECT_EQ(pose_csv_error_of("t,x,y\n0,1,2\n1,2,1.2.3\n"),
             "path.csv:3: column 3 'y': value '1.2.3': expected a finite number");
-  EXPECT_EQ(error_of("t,x\n0,1\n\n1,\n"),
+  EXPECT_EQ(pose_csv_error_of("t,x\n0,1\n\n1,\n"),
             "path.csv:4: column 2 'x': value '': expected a finite number");
-  EXPECT_EQ(error_of("t,x\n0,inf\n1,2\n"),
+  EXPECT_EQ(pose_csv_error_of("t,x\n0,inf\n1,2\n"),
             "path.csv:2: column 2 'x': value 'inf': expected a finite number");
-  EXPECT_EQ(error_of("t,x\n0,nan\n1,2\n"),
+  EXPECT_EQ(pose_csv_error_of("t,x\n0,nan\n1,2\n"),
             "path.csv:2: column 2 'x': value 'nan': expected a finite number");
-  EXPECT_EQ(error_of("t,x\n0,1e999\n1,2\n"),
+  EXPECT_EQ(pose_csv_error_of("t,x\n0,1e999\n1,2\n"),
             "path.csv:2: column 2 'x': value '1e999': expected a finite number");
-  EXPECT_EQ(error_of(std::string("t,x\n0,1\n1,2\x01") + "\n"),
+  EXPECT_EQ(pose_csv_error_of(std::string("t,x\n0,1\n1,2\x01") + "\n"),
             "path.csv:3: column 2 'x': value '2?': expected a finite number");
 }
 
 TEST(PoseCsv, TimesMustIncreaseStrictly) {
-  EXPECT_EQ(error_of("x,t\n0,0\n1,2\n# skipped\n2,2\n"),
+  EXPECT_EQ(pose_csv_error_of("x,t\n0,0\n1,2\n# skipped\n2,2\n"),
             "path.csv:5: column 2 't': value '2': expected a time after 2 s (line 3): times "
             "strictly increasing");
-  EXPECT_EQ(error_of("t\n0\n-1\n"),
+  EXPECT_EQ(pose_csv_error_of("t\n0\n-1\n"),
             "path.csv:3: column 1 't': value '-1': expected a time after 0 s (line 2): times "
             "strictly increasing");
 }
 
 TEST(PoseCsv, RowsMustMatchTheHeader) {
-  EXPECT_EQ(error_of("t,x,y\n0,1,2\n1,2\n"),
+  EXPECT_EQ(pose_csv_error_of("t,x,y\n0,1,2\n1,2\n"),
             "path.csv:3: 2 fields: expected 3, one per header column");
-  EXPECT_EQ(error_of("t,x,y\n0,1,2,3\n"),
+  EXPECT_EQ(pose_csv_error_of("t,x,y\n0,1,2,3\n"),
             "path.csv:2: 4 fields: expected 3, one per header column");
 }
 
 TEST(PoseCsv, HeaderNamesKnownColumnsOnceIncludingT) {
-  EXPECT_EQ(error_of("t,x,yaw\n"),
+  EXPECT_EQ(pose_csv_error_of("t,x,yaw\n"),
             "path.csv:1: column 3: header 'yaw': expected a column name among t, x, y, z, phi, "
             "theta, psi");
-  EXPECT_EQ(error_of("\n# c\nt,x,x\n"),
+  EXPECT_EQ(pose_csv_error_of("\n# c\nt,x,x\n"),
             "path.csv:3: column 3: header 'x': expected each column name once");
-  EXPECT_EQ(error_of("x,y\n1,2\n"),
+  EXPECT_EQ(pose_csv_error_of("x,y\n1,2\n"),
             "path.csv:1: header: no column 't': expected the time column t (s) and pose columns "
             "among x, y, z, phi, theta, psi");
-  EXPECT_EQ(error_of("0,1,2\n"),
+  EXPECT_EQ(pose_csv_error_of("0,1,2\n"),
             "path.csv:1: column 1: header '0': expected a column name among t, x, y, z, phi, "
             "theta, psi");
 }
 
 TEST(PoseCsv, NeedsAHeaderAndTwoRows) {
-  EXPECT_EQ(error_of(""),
+  EXPECT_EQ(pose_csv_error_of(""),
             "path.csv: no header: expected a line naming the columns (t, x, y, z, phi, theta, "
             "psi)");
-  EXPECT_EQ(error_of("t,x\n"), "path.csv:1: 0 data rows: expected at least 2 timed poses");
-  EXPECT_EQ(error_of("t,x\n0,1\n\n"), "path.csv:3: 1 data row: expected at least 2 timed poses");
+  EXPECT_EQ(pose_csv_error_of("t,x\n"), "path.csv:1: 0 data rows: expected at least 2 timed poses");
+  EXPECT_EQ(pose_csv_error_of("t,x\n0,1\n\n"), "path.csv:3: 1 data row: expected at least 2 timed poses");
 }
 
 TEST(PoseCsv, RefusesAFileOverTheSizeLimit) {

@@ -23,7 +23,7 @@ using nlohmann::json;
 // The fixture's suggested tolerance for algebraic functions: rel 1e-12. Entries of a matrix
 // can cancel to near zero (Rzyx's sums of products), so each entry is compared relative to
 // the largest entry of the expected matrix, not to itself.
-constexpr double kRel = 1e-12;
+constexpr double kGncRel = 1e-12;
 
 const json& fixture() {
   static const json j = [] {
@@ -98,8 +98,8 @@ TEST(GncFixture, MetaNamesTheSource) {
 TEST(GncFixture, SmtrxAndHmtrx) {
   for (const json& c : cases("Smtrx_Hmtrx")) {
     const Vec3 a = vec<3>(c.at("a"));
-    EXPECT_TRUE(close(Smtrx(a), mat<3>(c.at("S")), kRel, "Smtrx " + c.at("a").dump()));
-    EXPECT_TRUE(close(Hmtrx(a), mat<6>(c.at("H")), kRel, "Hmtrx " + c.at("a").dump()));
+    EXPECT_TRUE(close(Smtrx(a), mat<3>(c.at("S")), kGncRel, "Smtrx " + c.at("a").dump()));
+    EXPECT_TRUE(close(Hmtrx(a), mat<6>(c.at("H")), kGncRel, "Hmtrx " + c.at("a").dump()));
   }
 }
 
@@ -117,16 +117,16 @@ TEST(GncFixture, RzyxTzyxAndJ) {
     const double phi = c.at("phi"), theta = c.at("theta"), psi = c.at("psi");
     const std::string at =
         " at " + std::to_string(phi) + ", " + std::to_string(theta) + ", " + std::to_string(psi);
-    EXPECT_TRUE(close(Rzyx(phi, theta, psi), mat<3>(c.at("Rzyx")), kRel, "Rzyx" + at));
-    EXPECT_TRUE(close(Tzyx(phi, theta), mat<3>(c.at("Tzyx")), kRel, "Tzyx" + at));
-    EXPECT_TRUE(close(eulerang(phi, theta, psi), mat<6>(c.at("J")), kRel, "eulerang" + at));
+    EXPECT_TRUE(close(Rzyx(phi, theta, psi), mat<3>(c.at("Rzyx")), kGncRel, "Rzyx" + at));
+    EXPECT_TRUE(close(Tzyx(phi, theta), mat<3>(c.at("Tzyx")), kGncRel, "Tzyx" + at));
+    EXPECT_TRUE(close(eulerang(phi, theta, psi), mat<6>(c.at("J")), kGncRel, "eulerang" + at));
   }
 }
 
 TEST(GncFixture, AttitudeEuler) {
   for (const json& c : cases("attitudeEuler")) {
     const Vec6 next = attitudeEuler(vec<6>(c.at("eta")), vec<6>(c.at("nu")), c.at("sampleTime"));
-    EXPECT_TRUE(close(next, vec<6>(c.at("eta_next")), kRel, "attitudeEuler " + c.at("eta").dump()));
+    EXPECT_TRUE(close(next, vec<6>(c.at("eta_next")), kGncRel, "attitudeEuler " + c.at("eta").dump()));
   }
 }
 
@@ -135,10 +135,10 @@ TEST(GncFixture, M2cSixAndThreeDof) {
   for (const json& c : cases("m2c")) {
     const std::string what = "m2c " + c.at("kind").get<std::string>();
     if (c.at("nu").size() == 6) {
-      EXPECT_TRUE(close(m2c(mat<6>(c.at("M")), vec<6>(c.at("nu"))), mat<6>(c.at("C")), kRel, what));
+      EXPECT_TRUE(close(m2c(mat<6>(c.at("M")), vec<6>(c.at("nu"))), mat<6>(c.at("C")), kGncRel, what));
       ++six;
     } else {
-      EXPECT_TRUE(close(m2c(mat<3>(c.at("M")), vec<3>(c.at("nu"))), mat<3>(c.at("C")), kRel, what));
+      EXPECT_TRUE(close(m2c(mat<3>(c.at("M")), vec<3>(c.at("nu"))), mat<3>(c.at("C")), kGncRel, what));
       ++three;
     }
   }
@@ -151,7 +151,7 @@ TEST(GncFixture, Gvect) {
   for (const json& c : cases("gvect")) {
     const Vec6 g = gvect(c.at("W"), c.at("B"), c.at("theta"), c.at("phi"), vec<3>(c.at("r_bg")),
                          vec<3>(c.at("r_bb")));
-    EXPECT_TRUE(close(g, vec<6>(c.at("g")), kRel, "gvect " + c.dump()));
+    EXPECT_TRUE(close(g, vec<6>(c.at("g")), kGncRel, "gvect " + c.dump()));
   }
 }
 

@@ -18,13 +18,13 @@ using test::close_to_pvs;
 using test::json_vector;
 using test::pvs_remus100_cases;
 
-constexpr double kRel = 1e-12;
+constexpr double kHullRel = 1e-12;
 
 TEST(HullForces, HoernerMatchesPvs) {
   for (const auto& c : pvs_remus100_cases("Hoerner")) {
     const double expected = c.at("CY_2D").get<double>();
     EXPECT_NEAR(gnc::Hoerner(c.at("B").get<double>(), c.at("T").get<double>()), expected,
-                kRel * expected)
+                kHullRel * expected)
         << c.dump();
   }
 }
@@ -33,7 +33,7 @@ TEST(HullForces, CrossFlowDragMatchesPvs) {
   for (const auto& c : pvs_remus100_cases("crossFlowDrag")) {
     const Vec6 tau = gnc::crossFlowDrag(c.at("L").get<double>(), c.at("B").get<double>(),
                                         c.at("T").get<double>(), json_vector<6>(c.at("nu_r")));
-    EXPECT_TRUE(close_to_pvs(tau, json_vector<6>(c.at("tau")), kRel)) << c.dump();
+    EXPECT_TRUE(close_to_pvs(tau, json_vector<6>(c.at("tau")), kHullRel)) << c.dump();
   }
 }
 
@@ -42,7 +42,7 @@ TEST(HullForces, ForceLiftDragMatchesPvs) {
     const Vec6 tau = gnc::forceLiftDrag(c.at("b").get<double>(), c.at("S").get<double>(),
                                         c.at("CD_0").get<double>(), c.at("alpha").get<double>(),
                                         c.at("U_r").get<double>());
-    EXPECT_TRUE(close_to_pvs(tau, json_vector<6>(c.at("tau")), kRel)) << c.dump();
+    EXPECT_TRUE(close_to_pvs(tau, json_vector<6>(c.at("tau")), kHullRel)) << c.dump();
   }
 }
 
@@ -71,7 +71,7 @@ TEST(TorpedoHull, HullOnlyDynamicsMatchPvs) {
   for (const auto& c : pvs_remus100_cases("hull_only")) {
     const Vec6 nu_dot = hull.nu_dot(json_vector<6>(c.at("eta")), json_vector<6>(c.at("nu")),
                                     Vec6::Zero(), test::pvs_current(c));
-    EXPECT_TRUE(close_to_pvs(nu_dot, json_vector<6>(c.at("nu_dot")), kRel)) << c.dump();
+    EXPECT_TRUE(close_to_pvs(nu_dot, json_vector<6>(c.at("nu_dot")), kHullRel)) << c.dump();
   }
 }
 

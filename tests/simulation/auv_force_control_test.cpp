@@ -11,11 +11,12 @@
 #include "uuvtrack/io/results_writer.h"
 #include "uuvtrack/io/scenario_loader.h"
 #include "uuvtrack/simulation/simulation.h"
+#include "support/test_support.h"
 
 namespace uuvtrack {
 namespace {
 
-const std::string kSource = UUVTRACK_SOURCE_DIR;
+using test::kSource;
 
 Scenario survey() {
   return load_scenario_file(kSource + "/scenarios/remus100/survey-fdo-ntsmc.yaml");

@@ -12,11 +12,12 @@
 #include "uuvtrack/io/scenario_loader.h"
 #include "uuvtrack/model/auv_plant.h"
 #include "uuvtrack/simulation/simulation.h"
+#include "support/test_support.h"
 
 namespace uuvtrack {
 namespace {
 
-const std::string kSource = UUVTRACK_SOURCE_DIR;
+using test::kSource;
 
 // scenarios/remus100/depth-heading.yaml runs the loop of depth_heading_autopilot_test's
 // ClosedLoopReachesDepthAndHeading (PVS's demo): the same final state to the bit, and so
@@ -85,7 +86,7 @@ std::string remus_scenario(const std::string& reference, const std::string& cont
          reference + "\ncontrollers: " + controllers + "\n";
 }
 
-std::string load_error(const std::string& text) {
+std::string auv_load_error(const std::string& text) {
   try {
     (void)load_scenario_text(text, "remus-scenario.yaml", kSource);
   } catch (const InputError& e) {
@@ -97,7 +98,7 @@ std::string load_error(const std::string& text) {
 const char* kSetpoint = "{setpoint: {depth: 10, heading_deg: 0, rpm: 1000}}";
 
 TEST(AuvLoop, AFullPoseControllerIsRefusedNamingTheUnreachableDofs) {
-  const std::string m = load_error(remus_scenario(kSetpoint, "{pid: {type: pid}}"));
+  const std::string m = auv_load_error(remus_scenario(kSetpoint, "{pid: {type: pid}}"));
   EXPECT_NE(m.find("remus-scenario.yaml:6: key 'controllers.pid'"), std::string::npos) << m;
   EXPECT_NE(m.find("full-pose controller 'pid' on the torpedo AUV 'remus100'"), std::string::npos)
       << m;
@@ -106,7 +107,7 @@ TEST(AuvLoop, AFullPoseControllerIsRefusedNamingTheUnreachableDofs) {
 }
 
 TEST(AuvLoop, ATrajectoryOrTauDReferenceIsRefused) {
-  const std::string m = load_error(remus_scenario("{tau_d: [0, 0, 0, 0, 0, 0]}",
+  const std::string m = auv_load_error(remus_scenario("{tau_d: [0, 0, 0, 0, 0, 0]}",
                                                   "{ap: {type: depth-heading}}"));
   EXPECT_NE(m.find("tau_d"), std::string::npos) << m;
   EXPECT_NE(m.find("setpoint"), std::string::npos) << m;
@@ -118,7 +119,7 @@ TEST(AuvLoop, AnAutopilotOnAVehicleWithoutHullIsRefused) {
       "initial: {eta: [0, 0, 0, 0, 0, 0], nu: [0, 0, 0, 0, 0, 0], eta_d: [0, 0, 0, 0, 0, 0], "
       "nu_d: [0, 0, 0, 0, 0, 0]}\n"
       "reference: {tau_d: [0, 0, 0, 0, 0, 0]}\ncontrollers: {ap: {type: depth-heading}}\n";
-  const std::string m = load_error(text);
+  const std::string m = auv_load_error(text);
   EXPECT_NE(m.find("the autopilot 'depth-heading'"), std::string::npos) << m;
 }
 
@@ -127,7 +128,7 @@ TEST(AuvLoop, AnAutopilotGainIsReadAndChecked) {
       remus_scenario(kSetpoint, "{ap: {type: depth-heading, heading: {lambda: 0.2}}}"),
       "remus-scenario.yaml", kSource);
   EXPECT_EQ(s.controllers[0].gains.at("heading", "lambda")[0], 0.2);
-  const std::string m = load_error(
+  const std::string m = auv_load_error(
       remus_scenario(kSetpoint, "{ap: {type: depth-heading, depth: {Kp_z: -1}}}"));
   EXPECT_NE(m.find("controllers.ap.depth.Kp_z"), std::string::npos) << m;
 }

@@ -11,13 +11,14 @@
 #include <stdexcept>
 
 #include "uuvtrack/paper/builtin.h"
+#include "support/test_support.h"
 
 namespace uuvtrack {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-bool same_bits(const Vec6& a, const Vec6& b) { return std::memcmp(a.data(), b.data(), 48) == 0; }
+using test::same_bits;
 
 /// The disturbance times of a run, as the loop takes them (plant_step_times), by index.
 std::vector<double> disturbance_times(const SimulationOptions& o) {

@@ -10,11 +10,12 @@
 
 #include "uuvtrack/io/scenario_loader.h"
 #include "uuvtrack/simulation/simulation.h"
+#include "support/test_support.h"
 
 namespace uuvtrack {
 namespace {
 
-const std::string kSource = UUVTRACK_SOURCE_DIR;
+using test::kSource;
 
 using Kind = AidingMeasurement::Kind;
 

@@ -74,9 +74,7 @@ PlantStepInputs random_inputs(std::mt19937_64& rng, const Vec6& mask, double ang
   return s;
 }
 
-bool same_bits(const Vec12& a, const Vec12& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(double) * 12) == 0;
-}
+using test::same_bits;
 
 /// Four lanes of varied vehicles with random inputs (SSE2 or the widest build).
 struct RandomLanes {

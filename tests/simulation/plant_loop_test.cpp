@@ -18,7 +18,7 @@
 namespace uuvtrack {
 namespace {
 
-const std::string kSource = UUVTRACK_SOURCE_DIR;
+using test::kSource;
 
 /// Commands nothing: the vehicle moves under its own dynamics and the current alone.
 class ZeroController final : public Controller {

@@ -15,14 +15,15 @@
 #include "uuvtrack/paper/builtin.h"
 #include "uuvtrack/io/scenario_loader.h"
 #include "uuvtrack/simulation/simulation.h"
+#include "support/test_support.h"
 
 namespace uuvtrack {
 namespace {
 
-const std::string kSource = UUVTRACK_SOURCE_DIR;
+using test::kSource;
 
 /// Bit equality of two vectors (NaN equal to the same NaN).
-bool same_bits(const Vec6& a, const Vec6& b) { return std::memcmp(a.data(), b.data(), 48) == 0; }
+using test::same_bits;
 
 Signal constant(double a) {
   SignalTerm term;

@@ -26,18 +26,16 @@ namespace uuvtrack {
 namespace {
 
 template <typename T>
-bool same_bits(const T& a, const T& b) {
+bool same_object_bits(const T& a, const T& b) {
   return std::memcmp(&a, &b, sizeof(T)) == 0;
 }
 
-bool same_vector(const Vec6& a, const Vec6& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(double) * 6) == 0;
-}
+using test::same_bits;
 
 /// What differs between two results of one run, or "".
 std::string difference(const RunResult& a, const RunResult& b) {
   if (a.status != b.status) return "status";
-  if (!same_bits(a.diverged_at_s, b.diverged_at_s)) return "diverged_at_s";
+  if (!same_object_bits(a.diverged_at_s, b.diverged_at_s)) return "diverged_at_s";
   if (a.divergence_cause != b.divergence_cause) return "divergence_cause";
   const Metrics &m = a.metrics, &n = b.metrics;
   const std::pair<const char*, std::pair<const Vec6*, const Vec6*>> vectors[] = {
@@ -52,16 +50,16 @@ std::string difference(const RunResult& a, const RunResult& b) {
       {"max_abs_tau", {&m.max_abs_tau, &n.max_abs_tau}},
       {"fraction_at_limit", {&m.fraction_at_limit, &n.fraction_at_limit}}};
   for (const auto& [name, v] : vectors)
-    if (!same_vector(*v.first, *v.second)) return name;
+    if (!same_bits(*v.first, *v.second)) return name;
   if (m.fdo_rms_error.has_value() != n.fdo_rms_error.has_value() ||
-      (m.fdo_rms_error && !same_vector(*m.fdo_rms_error, *n.fdo_rms_error)))
+      (m.fdo_rms_error && !same_bits(*m.fdo_rms_error, *n.fdo_rms_error)))
     return "fdo_rms_error";
-  if (!same_bits(m.duration_s, n.duration_s)) return "duration_s";
+  if (!same_object_bits(m.duration_s, n.duration_s)) return "duration_s";
   const ThrusterMetrics &f = a.thruster_metrics, &g = b.thruster_metrics;
-  if (!same_bits(f.thrust_effort, g.thrust_effort) ||
-      !same_bits(f.max_residual_norm, g.max_residual_norm) ||
-      !same_bits(f.fraction_infeasible, g.fraction_infeasible) ||
-      !same_bits(f.fraction_saturated, g.fraction_saturated) ||
+  if (!same_object_bits(f.thrust_effort, g.thrust_effort) ||
+      !same_object_bits(f.max_residual_norm, g.max_residual_norm) ||
+      !same_object_bits(f.fraction_infeasible, g.fraction_infeasible) ||
+      !same_object_bits(f.fraction_saturated, g.fraction_saturated) ||
       f.max_abs_force.size() != g.max_abs_force.size() ||
       std::memcmp(f.max_abs_force.data(), g.max_abs_force.data(),
                   sizeof(double) * static_cast<size_t>(f.max_abs_force.size())) != 0)
@@ -69,11 +67,11 @@ std::string difference(const RunResult& a, const RunResult& b) {
   if (a.log.size() != b.log.size()) return "log size";
   for (size_t i = 0; i < a.log.size(); ++i) {
     const LogRow &r = a.log[i], &s = b.log[i];
-    if (!same_bits(r.t, s.t) || !same_vector(r.eta, s.eta) || !same_vector(r.nu, s.nu) ||
-        !same_vector(r.eta_d, s.eta_d) || !same_vector(r.tau, s.tau) ||
-        !same_vector(r.delta, s.delta) || !same_vector(r.delta_true, s.delta_true) ||
-        !same_vector(r.s, s.s) ||
-        (!std::isnan(r.z1[0]) && !same_vector(r.z1, s.z1)))
+    if (!same_object_bits(r.t, s.t) || !same_bits(r.eta, s.eta) || !same_bits(r.nu, s.nu) ||
+        !same_bits(r.eta_d, s.eta_d) || !same_bits(r.tau, s.tau) ||
+        !same_bits(r.delta, s.delta) || !same_bits(r.delta_true, s.delta_true) ||
+        !same_bits(r.s, s.s) ||
+        (!std::isnan(r.z1[0]) && !same_bits(r.z1, s.z1)))
       return "log row " + std::to_string(i);
   }
   return "";
@@ -379,9 +377,9 @@ TEST(NtsmcBatch, BothBuildsGiveEachControllerItsOwnBits) {
         SimulationLoop& s = *sims[l];
         p[l].tau_cmd = s.controller().compute(p[l].e);
         if (active[l]) {
-          ASSERT_TRUE(same_vector(mine[l].tau_cmd, p[l].tau_cmd))
+          ASSERT_TRUE(same_bits(mine[l].tau_cmd, p[l].tau_cmd))
               << "step " << step << " lane " << l;
-          ASSERT_TRUE(same_vector(twins[l]->s(), s.controller().s())) << "step " << step;
+          ASSERT_TRUE(same_bits(twins[l]->s(), s.controller().s())) << "step " << step;
         }
         s.actuate(p[l]);
         s.controller().applied(p[l].e, p[l].tau, s.control_period_s());
@@ -390,13 +388,13 @@ TEST(NtsmcBatch, BothBuildsGiveEachControllerItsOwnBits) {
       lanes.applied(errors, tau, active, sims[0]->control_period_s());
       for (int l = 0; l < kRunLanes; ++l) {
         if (active[l]) {
-          ASSERT_TRUE(same_vector(*twins[l]->disturbance_estimate(),
+          ASSERT_TRUE(same_bits(*twins[l]->disturbance_estimate(),
                                   *sims[l]->controller().disturbance_estimate()))
               << "step " << step << " lane " << l;
         }
         plant_step(*sims[l], p[l]);
       }
-      EXPECT_TRUE(same_vector(twins[2]->s(), Vec6::Zero()));  // the lane left out never moved
+      EXPECT_TRUE(same_bits(twins[2]->s(), Vec6::Zero()));  // the lane left out never moved
     }
     EXPECT_GT(sims[0]->controller().disturbance_estimate()->norm(), 0.0);
   }

@@ -9,13 +9,12 @@
 #include <random>
 
 #include "uuvtrack/paper/builtin.h"
+#include "support/test_support.h"
 
 namespace uuvtrack {
 namespace {
 
-bool same_vector(const Vec6& a, const Vec6& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(double) * 6) == 0;
-}
+using test::same_bits;
 
 TEST(TrackingErrorLanes, EachLaneGetsItsOwnTrackingErrorBits) {
   const Scenario paper = builtin_paper_scenario(1);
@@ -62,12 +61,12 @@ TEST(TrackingErrorLanes, EachLaneGetsItsOwnTrackingErrorBits) {
       lanes.compute(p, active);
       for (int l = 0; l < kRunLanes; ++l) {
         if (!active[l]) continue;
-        ASSERT_TRUE(same_vector(p[l].e.eta_e, own[l].eta_e)) << "draw " << draw << " lane " << l;
-        ASSERT_TRUE(same_vector(p[l].e.omega_e, own[l].omega_e)) << "draw " << draw;
-        ASSERT_TRUE(same_vector(p[l].e.Theta_e, own[l].Theta_e)) << "draw " << draw;
+        ASSERT_TRUE(same_bits(p[l].e.eta_e, own[l].eta_e)) << "draw " << draw << " lane " << l;
+        ASSERT_TRUE(same_bits(p[l].e.omega_e, own[l].omega_e)) << "draw " << draw;
+        ASSERT_TRUE(same_bits(p[l].e.Theta_e, own[l].Theta_e)) << "draw " << draw;
       }
       if (!active[1]) {
-        EXPECT_TRUE(same_vector(p[1].e.Theta_e, before.e.Theta_e));  // a lane left out: untouched
+        EXPECT_TRUE(same_bits(p[1].e.Theta_e, before.e.Theta_e));  // a lane left out: untouched
       }
     }
     EXPECT_GT(wrapped, 50);  // the case tests the wrap it says it does

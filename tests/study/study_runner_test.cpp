@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 using cli_test::read_text;
 using cli_test::TempDir;
 
-const fs::path kStudies = fs::path(UUVTRACK_SOURCE_DIR) / "studies";
+const fs::path kStudiesFolder = fs::path(UUVTRACK_SOURCE_DIR) / "studies";
 
 /// 2 grid points x 6 draws, 3 controllers, 0.4 s runs.
 Study small_study(std::uint64_t seed = 1) {
@@ -43,7 +43,7 @@ Study small_study(std::uint64_t seed = 1) {
       "  - {key: \"disturbance.delta[0].cos.phi\", uniform: [-pi, pi]}\n"
       "  - {key: vehicle.m, uniform: [0.8, 1.2], relative: true}\n"
       "  - {key: controllers.fdo-ntsmc.fdo.L, values: [20, 30]}\n",
-      "small.yaml", kStudies, o);
+      "small.yaml", kStudiesFolder, o);
 }
 
 std::vector<std::string> lines_of(const std::string& text) {

@@ -24,10 +24,10 @@ namespace uuvtrack {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kStudies = fs::path(UUVTRACK_SOURCE_DIR) / "studies";
+const fs::path kStudyFolder = fs::path(UUVTRACK_SOURCE_DIR) / "studies";
 
 /// Condition 1 for 1 s over plant and disturbance draws: 8 runs, BSMC and NTSMC.
-Study small_study(const std::string& extra_vary = "") {
+Study tuning_study(const std::string& extra_vary = "") {
   StudyOverrides o;
   o.assignments = {"simulation.horizon=1"};
   return load_study_text(
@@ -39,10 +39,10 @@ Study small_study(const std::string& extra_vary = "") {
       "  - {key: \"disturbance.delta[0].cos.phi\", uniform: [-pi, pi]}\n"
       "  - {key: vehicle.m, uniform: [0.7, 1.3], relative: true}\n" +
           extra_vary,
-      "small.yaml", kStudies, o);
+      "small.yaml", kStudyFolder, o);
 }
 
-TuneOptions small_budget() {
+TuneOptions tuning_budget() {
   TuneOptions o;
   o.budget = 6;
   return o;
@@ -58,7 +58,7 @@ std::string error_of(const std::function<void()>& f) {
 }
 
 TEST(StudyTuning, TheSplitIsDisjointAndReproducible) {
-  const Study s = small_study();
+  const Study s = tuning_study();
   const std::vector<TuneDraw> train = study_draws(s, 0, 3), test = study_draws(s, 3, 4);
   std::set<std::uint64_t> indices;
   for (const TuneDraw& d : train) indices.insert(d.run_index);
@@ -75,8 +75,8 @@ TEST(StudyTuning, TheSplitIsDisjointAndReproducible) {
     }
   EXPECT_EQ(masses.size(), 7u);
 
-  const HeldOutTuning a = tune_held_out(s, "bsmc", small_budget(), 3, 4);
-  const HeldOutTuning b = tune_held_out(s, "bsmc", small_budget(), 3, 4);
+  const HeldOutTuning a = tune_held_out(s, "bsmc", tuning_budget(), 3, 4);
+  const HeldOutTuning b = tune_held_out(s, "bsmc", tuning_budget(), 3, 4);
   EXPECT_EQ(a.result.draws, 3u);
   ASSERT_EQ(a.test_tuned.objectives.size(), 4u);
   EXPECT_EQ(a.test_default.objectives, b.test_default.objectives);
@@ -84,13 +84,13 @@ TEST(StudyTuning, TheSplitIsDisjointAndReproducible) {
   EXPECT_EQ(tune_history_csv(a.result), tune_history_csv(b.result));
   EXPECT_EQ(held_out_csv(a), held_out_csv(b));
   // Another training set gives another search.
-  const HeldOutTuning c = tune_held_out(s, "bsmc", small_budget(), 2, 4);
+  const HeldOutTuning c = tune_held_out(s, "bsmc", tuning_budget(), 2, 4);
   EXPECT_NE(tune_history_csv(a.result), tune_history_csv(c.result));
 }
 
 TEST(StudyTuning, TheHeldOutDefaultScoresAreTheStudysOwnRuns) {
-  const Study s = small_study();
-  const HeldOutTuning h = tune_held_out(s, "ntsmc", small_budget(), 3, 5);
+  const Study s = tuning_study();
+  const HeldOutTuning h = tune_held_out(s, "ntsmc", tuning_budget(), 3, 5);
   // `uuvtrack study` of the same study: the rows of runs 3-7 give the same ITAE sums.
   const fs::path dir = fs::temp_directory_path() / ("uuvtrack-study-tuning-" +
                                                     std::to_string(::getpid()));
@@ -129,14 +129,14 @@ TEST(StudyTuning, TheHeldOutDefaultScoresAreTheStudysOwnRuns) {
 }
 
 TEST(StudyTuning, BadSplitsAreRefusedByName) {
-  const Study s = small_study();
+  const Study s = tuning_study();
   EXPECT_EQ(error_of([&] { check_held_out_split(s, 0, 3); }),
             "--train 0: expected at least 1 draw");
   EXPECT_EQ(error_of([&] { check_held_out_split(s, 3, 0); }), "--test 0: expected at least 1 draw");
   EXPECT_EQ(error_of([&] { check_held_out_split(s, 5, 4); }),
             "--train 5 --test 4: 9 draws, but small.yaml has runs: 8: expected train + test <= 8 "
             "(or raise the study's `runs:`)");
-  const Study grid = small_study("  - {key: controllers.bsmc.bsmc.c1, values: [1, 2]}\n");
+  const Study grid = tuning_study("  - {key: controllers.bsmc.bsmc.c1, values: [1, 2]}\n");
   EXPECT_EQ(error_of([&] { check_held_out_split(grid, 2, 2); }),
             "small.yaml:8: `controllers.bsmc.bsmc.c1` is a grid axis: tuning out of sample needs "
             "draws of one distribution; expected `vary:` entries with uniform, normal, "

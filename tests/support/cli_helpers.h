@@ -22,6 +22,9 @@ namespace fs = std::filesystem;
 inline const fs::path kSourceDir = UUVTRACK_SOURCE_DIR;
 inline const fs::path kCondition1 = kSourceDir / "scenarios/paper/condition1.yaml";
 inline const fs::path kVehicle = kSourceDir / "vehicles/paper-auv.yaml";
+inline const fs::path kStudy = kSourceDir / "studies/paper-robustness.yaml";
+/// The exit status of an input error (bad file, key or value).
+inline constexpr int kBadInput = 2;
 
 inline std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

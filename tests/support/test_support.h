@@ -2,12 +2,26 @@
 // Small helpers shared by the tests.
 
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <string>
 
 #include "uuvtrack/paper/builtin.h"
 #include "uuvtrack/io/scenario_loader.h"
 
 namespace uuvtrack::test {
+
+/// The source tree (scenarios/, vehicles/, studies/), as CMake gives it.
+inline const std::string kSource = UUVTRACK_SOURCE_DIR;
+
+/// True when two Eigen vectors of one size hold the same bits (not only equal values: -0 and 0
+/// differ, a NaN equals itself).
+template <typename Vector>
+bool same_bits(const Vector& a, const Vector& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(),
+                     sizeof(typename Vector::Scalar) * static_cast<std::size_t>(a.size())) == 0;
+}
 
 /// The paper's vehicle (vehicles/paper-auv.yaml, built in).
 inline VehicleParameters paper_vehicle() {
