@@ -100,23 +100,9 @@ class DepthHeadingController final : public AuvAutopilot {
   bool started_ = false;
 };
 
-GainSpec gain(const char* key, GainRule rule, double value, const char* unit, const char* what) {
-  GainSpec g;
-  g.key = key;
-  g.rule = rule;
-  g.default_value = value;
-  g.unit = unit;
-  g.lower = value / 4;
-  g.upper = value * 4;
-  g.description = what;
-  return g;
-}
-
 }  // namespace
 
 AutopilotType depth_heading_autopilot_type() {
-  using R = GainRule;
-  const DepthHeadingAutopilotParams d;
   AutopilotType t;
   t.spec.name = "depth-heading";
   t.spec.display_name = "ISMC heading + PID depth (PVS)";
@@ -125,55 +111,10 @@ AutopilotType depth_heading_autopilot_type() {
       "model, PI depth to a pitch reference, PID pitch; outputs rudder, stern-plane and rpm "
       "commands";
   t.spec.defaults_by = "PythonVehicleSimulator";
-  t.spec.sections = {
-      {"heading",
-       {gain("T_nomoto", R::kPositive, d.T_nomoto, "s", "Nomoto time constant"),
-        gain("K_nomoto", R::kPositive, d.K_nomoto, "1/s", "Nomoto gain"),
-        gain("wn_d", R::kPositive, d.wn_d, "rad/s", "reference model natural frequency"),
-        gain("zeta_d", R::kPositive, d.zeta_d, "", "reference model damping"),
-        gain("r_max", R::kPositive, d.r_max, "rad/s", "reference model rate limit"),
-        gain("lambda", R::kPositive, d.lambda, "1/s", "sliding surface"),
-        gain("phi_b", R::kPositive, d.phi_b, "rad/s", "boundary layer"),
-        gain("K_d", R::kNonNegative, d.K_d, "1/s", "sliding-variable feedback"),
-        gain("K_sigma", R::kNonNegative, d.K_sigma, "rad/s^2", "switching gain")}},
-      {"depth",
-       {gain("wn_d_z", R::kPositive, d.wn_d_z, "rad/s", "depth command filter"),
-        gain("Kp_z", R::kPositive, d.Kp_z, "rad/m", "depth to pitch, proportional"),
-        gain("T_z", R::kPositive, d.T_z, "s", "depth loop integral time"),
-        gain("Kp_theta", R::kPositive, d.Kp_theta, "", "pitch, proportional"),
-        gain("Kd_theta", R::kNonNegative, d.Kd_theta, "s", "pitch, derivative"),
-        gain("Ki_theta", R::kNonNegative, d.Ki_theta, "1/s", "pitch, integral"),
-        gain("K_w", R::kNonNegative, d.K_w, "s/m", "heave velocity feedback")}},
-      {"speed",
-       {gain("rpm_per_speed", R::kNonNegative, d.rpm_per_speed, "rpm s/m", "feedforward"),
-        gain("Kp_u", R::kNonNegative, d.Kp_u, "rpm s/m", "speed, proportional"),
-        gain("Ki_u", R::kNonNegative, d.Ki_u, "rpm/m", "speed, integral"),
-        gain("max_rpm", R::kPositive, d.max_rpm, "rpm", "anti-windup limit")}}};
+  t.spec.sections = autopilot_sections(kDepthHeadingGainFields);
   t.make = [](const GainValues& g) -> std::unique_ptr<AuvAutopilot> {
-    // One number per gain: the loader reads a scalar onto every DOF; take the first.
-    const auto v = [&g](const char* section, const char* key) { return g.at(section, key)[0]; };
-    DepthHeadingAutopilotParams p;
-    p.T_nomoto = v("heading", "T_nomoto");
-    p.K_nomoto = v("heading", "K_nomoto");
-    p.wn_d = v("heading", "wn_d");
-    p.zeta_d = v("heading", "zeta_d");
-    p.r_max = v("heading", "r_max");
-    p.lambda = v("heading", "lambda");
-    p.phi_b = v("heading", "phi_b");
-    p.K_d = v("heading", "K_d");
-    p.K_sigma = v("heading", "K_sigma");
-    p.wn_d_z = v("depth", "wn_d_z");
-    p.Kp_z = v("depth", "Kp_z");
-    p.T_z = v("depth", "T_z");
-    p.Kp_theta = v("depth", "Kp_theta");
-    p.Kd_theta = v("depth", "Kd_theta");
-    p.Ki_theta = v("depth", "Ki_theta");
-    p.K_w = v("depth", "K_w");
-    p.rpm_per_speed = v("speed", "rpm_per_speed");
-    p.Kp_u = v("speed", "Kp_u");
-    p.Ki_u = v("speed", "Ki_u");
-    p.max_rpm = v("speed", "max_rpm");
-    return std::make_unique<DepthHeadingController>(p);
+    return std::make_unique<DepthHeadingController>(
+        autopilot_params_from(g, kDepthHeadingGainFields));
   };
   return t;
 }

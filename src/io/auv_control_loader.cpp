@@ -2,11 +2,26 @@
 
 #include <fmt/format.h>
 
+#include <string>
+#include <vector>
+
 #include "uuvtrack/actuation/fin_propeller_allocation.h"
 
 namespace uuvtrack {
 
 using namespace yaml_reading;
+
+namespace {
+
+/// kAuvControlFields' rules are the two the loader maps onto its checks.
+constexpr bool rules_are_signs() {
+  for (const AuvControlField& f : kAuvControlFields)
+    if (f.rule != GainRule::kPositive && f.rule != GainRule::kNonNegative) return false;
+  return true;
+}
+static_assert(rules_are_signs(), "kAuvControlFields: a rule other than kPositive, kNonNegative");
+
+}  // namespace
 
 DofSet auv_reachable_dofs(const VehicleParameters& v) {
   unsigned bits = v.propeller ? 1u << kX : 0u;
@@ -27,8 +42,9 @@ std::string auv_reach_text(DofSet dofs) {
 AuvControlSpec auv_control(const Where& w, const YAML::Node& node, const VehicleParameters& v,
                            const AuvReferenceSpec* reference) {
   require_map(w, node);
-  check_keys(w, node, {"dofs", "min_fin_speed", "heading_filter", "depth_gain",
-                       "depth_integral_time", "depth_filter"});
+  std::vector<std::string> keys{"dofs"};
+  for (const AuvControlField& f : kAuvControlFields) keys.emplace_back(f.key);
+  check_keys(w, node, keys);
   AuvControlSpec c;
   const Where wd = w.child("dofs");
   const YAML::Node dofs = node["dofs"];
@@ -59,16 +75,11 @@ AuvControlSpec auv_control(const Where& w, const YAML::Node& node, const Vehicle
                      "propeller reach {}; {} unreachable (y and z are reached through guidance, "
                      "phi not at all)",
                      v.name, auv_reach_text(reach), unreachable + (count > 1 ? " are" : " is")));
-  const auto number = [&](const char* key, double& out, const char* what) {
-    if (node[key]) out = checked_number(w.child(key), node[key], kPositive, what);
-  };
-  if (node["min_fin_speed"])
-    c.min_fin_speed = checked_number(w.child("min_fin_speed"), node["min_fin_speed"], kNonNegative,
-                                     "a speed >= 0 (m/s) below which the fins cannot act");
-  number("heading_filter", c.heading_filter, "a natural frequency > 0 (rad/s)");
-  number("depth_gain", c.depth_gain, "a gain > 0 (rad/m)");
-  number("depth_integral_time", c.depth_integral_time, "a time > 0 (s)");
-  number("depth_filter", c.depth_filter, "a natural frequency > 0 (rad/s)");
+  for (const AuvControlField& f : kAuvControlFields)
+    if (node[f.key])
+      c.*f.member = checked_number(w.child(f.key), node[f.key],
+                                   f.rule == GainRule::kNonNegative ? kNonNegative : kPositive,
+                                   f.expected);
   if (reference && reference->setpoint && !reference->setpoint->speed && c.dofs.contains(kX))
     fail(wd, dofs,
          "DOFs without x, or a setpoint with `speed` (m/s): the force controllers close x (the "

@@ -6,6 +6,9 @@
 /// force on a DOF set, and everything that lists them (tuner, bindings, baselines) runs them on
 /// any vehicle; an autopilot runs only on a torpedo AUV.
 
+#include <algorithm>
+#include <array>
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <string>
@@ -24,6 +27,51 @@ struct AutopilotType {
   /// An autopilot with these gains, in its initial state.
   std::function<std::unique_ptr<AuvAutopilot>(const GainValues&)> make;
 };
+
+/// One gain of an autopilot's parameters struct, described once, in a table next to the struct
+/// (kDepthHeadingGainFields in control/depth_heading_autopilot.h): its section and key, the
+/// member that holds it (one number: the loader reads a scalar onto every DOF, the autopilot
+/// takes the first), and what a GainSpec says of it. The struct's default is the gain's
+/// default, a quarter and four times that its tuning bounds. The registry's sections
+/// (autopilot_sections), the struct from a scenario's values (autopilot_params_from) and so
+/// metrics.json's gains read this table: a new gain is a member and a row, nothing else.
+template <class Params>
+struct AutopilotGainField {
+  const char* section;
+  const char* key;
+  double Params::*member;
+  GainRule rule;
+  const char* unit;
+  const char* description;
+};
+
+/// The registry's gain sections of an autopilot: one GainSpec per row of `fields`, the sections
+/// in the order their first rows come, the gains in their rows' order.
+template <class Params, size_t N>
+std::vector<GainSectionSpec> autopilot_sections(
+    const std::array<AutopilotGainField<Params>, N>& fields) {
+  const Params defaults{};
+  std::vector<GainSectionSpec> sections;
+  for (const AutopilotGainField<Params>& f : fields) {
+    auto section = std::find_if(sections.begin(), sections.end(),
+                                [&f](const GainSectionSpec& s) { return s.name == f.section; });
+    if (section == sections.end()) section = sections.insert(sections.end(), {f.section, {}});
+    const double value = defaults.*f.member;
+    section->gains.push_back({f.key, f.rule, value, f.unit, value / 4, value * 4, "",
+                              f.description});
+  }
+  return sections;
+}
+
+/// The parameters struct from an autopilot's gain values (all present): each gain's first DOF.
+template <class Params, size_t N>
+Params autopilot_params_from(const GainValues& values,
+                             const std::array<AutopilotGainField<Params>, N>& fields) {
+  Params params{};
+  for (const AutopilotGainField<Params>& f : fields)
+    params.*f.member = values.at(f.section, f.key)[0];
+  return params;
+}
 
 /// The built-in autopilots: "depth-heading" (depth_heading_autopilot.h).
 const std::vector<AutopilotType>& autopilot_registry();

@@ -20,6 +20,8 @@
 /// Kept as PVS has them: psi_ref is not wrapped (the reference model runs on the raw angle), the
 /// commands are not saturated (the actuators saturate), the integrals have no anti-windup.
 
+#include <array>
+
 #include "uuvtrack/control/autopilot_registry.h"
 #include "uuvtrack/core/types.h"
 
@@ -52,6 +54,52 @@ struct DepthHeadingAutopilotParams {
   double Ki_u = 20.0;          ///< rpm/m
   double max_rpm = 1525.0;     ///< rpm, the anti-windup limit
 };
+
+/// The registered autopilot's gains, one row per member of DepthHeadingAutopilotParams
+/// (autopilot_registry.h's AutopilotGainField): sections heading, depth and speed, PVS's names.
+inline constexpr auto kDepthHeadingGainFields =
+    std::to_array<AutopilotGainField<DepthHeadingAutopilotParams>>({
+        {"heading", "T_nomoto", &DepthHeadingAutopilotParams::T_nomoto, GainRule::kPositive, "s",
+         "Nomoto time constant"},
+        {"heading", "K_nomoto", &DepthHeadingAutopilotParams::K_nomoto, GainRule::kPositive,
+         "1/s", "Nomoto gain"},
+        {"heading", "wn_d", &DepthHeadingAutopilotParams::wn_d, GainRule::kPositive, "rad/s",
+         "reference model natural frequency"},
+        {"heading", "zeta_d", &DepthHeadingAutopilotParams::zeta_d, GainRule::kPositive, "",
+         "reference model damping"},
+        {"heading", "r_max", &DepthHeadingAutopilotParams::r_max, GainRule::kPositive, "rad/s",
+         "reference model rate limit"},
+        {"heading", "lambda", &DepthHeadingAutopilotParams::lambda, GainRule::kPositive, "1/s",
+         "sliding surface"},
+        {"heading", "phi_b", &DepthHeadingAutopilotParams::phi_b, GainRule::kPositive, "rad/s",
+         "boundary layer"},
+        {"heading", "K_d", &DepthHeadingAutopilotParams::K_d, GainRule::kNonNegative, "1/s",
+         "sliding-variable feedback"},
+        {"heading", "K_sigma", &DepthHeadingAutopilotParams::K_sigma, GainRule::kNonNegative,
+         "rad/s^2", "switching gain"},
+        {"depth", "wn_d_z", &DepthHeadingAutopilotParams::wn_d_z, GainRule::kPositive, "rad/s",
+         "depth command filter"},
+        {"depth", "Kp_z", &DepthHeadingAutopilotParams::Kp_z, GainRule::kPositive, "rad/m",
+         "depth to pitch, proportional"},
+        {"depth", "T_z", &DepthHeadingAutopilotParams::T_z, GainRule::kPositive, "s",
+         "depth loop integral time"},
+        {"depth", "Kp_theta", &DepthHeadingAutopilotParams::Kp_theta, GainRule::kPositive, "",
+         "pitch, proportional"},
+        {"depth", "Kd_theta", &DepthHeadingAutopilotParams::Kd_theta, GainRule::kNonNegative,
+         "s", "pitch, derivative"},
+        {"depth", "Ki_theta", &DepthHeadingAutopilotParams::Ki_theta, GainRule::kNonNegative,
+         "1/s", "pitch, integral"},
+        {"depth", "K_w", &DepthHeadingAutopilotParams::K_w, GainRule::kNonNegative, "s/m",
+         "heave velocity feedback"},
+        {"speed", "rpm_per_speed", &DepthHeadingAutopilotParams::rpm_per_speed,
+         GainRule::kNonNegative, "rpm s/m", "feedforward"},
+        {"speed", "Kp_u", &DepthHeadingAutopilotParams::Kp_u, GainRule::kNonNegative, "rpm s/m",
+         "speed, proportional"},
+        {"speed", "Ki_u", &DepthHeadingAutopilotParams::Ki_u, GainRule::kNonNegative, "rpm/m",
+         "speed, integral"},
+        {"speed", "max_rpm", &DepthHeadingAutopilotParams::max_rpm, GainRule::kPositive, "rpm",
+         "anti-windup limit"},
+    });
 
 /// The autopilots' internal states (PVS's: all zero at the start).
 struct DepthHeadingAutopilotState {
@@ -90,8 +138,8 @@ class DepthHeadingAutopilot {
   DepthHeadingAutopilotState s_;
 };
 
-/// Its registry entry, "depth-heading": gain sections heading, depth and speed with
-/// DepthHeadingAutopilotParams' fields as keys (PVS's names), defaults PVS's.
+/// Its registry entry, "depth-heading": gain sections heading, depth and speed as
+/// kDepthHeadingGainFields has them, defaults DepthHeadingAutopilotParams' (PVS's).
 AutopilotType depth_heading_autopilot_type();
 
 }  // namespace uuvtrack

@@ -1,6 +1,7 @@
 #pragma once
 /// A scenario: everything one comparison run needs, as plain validated data.
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -72,6 +73,32 @@ struct AuvControlSpec {
   double depth_integral_time = 100.0;  ///< s, T_z
   double depth_filter = 0.02;   ///< rad/s, the depth command's low-pass filter (z_d)
 };
+
+/// One number of AuvControlSpec, described once: its key under `control:`, its member, its
+/// unit, its rule (kPositive or kNonNegative) and the loader's "expected ..." for a value that
+/// breaks it. The loader takes its keys, checks and messages from kAuvControlFields: a new
+/// number is a member and a row.
+struct AuvControlField {
+  const char* key;
+  double AuvControlSpec::*member;
+  const char* unit;
+  GainRule rule;
+  const char* expected;
+};
+
+/// AuvControlSpec's numbers (all optional, at the struct's defaults), in the loader's order.
+inline constexpr auto kAuvControlFields = std::to_array<AuvControlField>({
+    {"min_fin_speed", &AuvControlSpec::min_fin_speed, "m/s", GainRule::kNonNegative,
+     "a speed >= 0 (m/s) below which the fins cannot act"},
+    {"heading_filter", &AuvControlSpec::heading_filter, "rad/s", GainRule::kPositive,
+     "a natural frequency > 0 (rad/s)"},
+    {"depth_gain", &AuvControlSpec::depth_gain, "rad/m", GainRule::kPositive,
+     "a gain > 0 (rad/m)"},
+    {"depth_integral_time", &AuvControlSpec::depth_integral_time, "s", GainRule::kPositive,
+     "a time > 0 (s)"},
+    {"depth_filter", &AuvControlSpec::depth_filter, "rad/s", GainRule::kPositive,
+     "a natural frequency > 0 (rad/s)"},
+});
 
 struct Scenario {
   std::string name;
