@@ -8,6 +8,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,10 +20,13 @@
 #include "arrays.h"
 #include "bindings.h"
 #include "input_args.h"
+#include "uuvtrack/actuation/fin_fields.h"
+#include "uuvtrack/actuation/propeller_fields.h"
 #include "uuvtrack/core/names.h"
 #include "uuvtrack/io/scenario_loader.h"
 #include "uuvtrack/model/auv_plant.h"
 #include "uuvtrack/model/gnc.h"
+#include "uuvtrack/model/torpedo_hull_fields.h"
 #include "uuvtrack/model/vehicle_model.h"
 #include "uuvtrack/paper/builtin.h"
 
@@ -133,6 +138,52 @@ py::array_t<double> any_nu_dot(const VehicleModel& v, py::handle eta_in, py::han
   return to_array(v.nu_dot(attitude, nu, nu - nu_c.cwiseProduct(dofs.mask()), tau, d), dofs);
 }
 
+/// A hull's, fin's or propeller's numbers as its table gives them (core/param_field.h):
+/// key -> value (a float, an int, a bool, a (3,) array or a text).
+template <class Params, size_t N>
+py::dict fields_dict(const Params& p, const std::array<ParamField<Params>, N>& fields) {
+  py::dict out;
+  for (const ParamField<Params>& f : fields)
+    out[py::str(f.key)] = std::visit(
+        [&p](auto member) -> py::object {
+          if constexpr (std::is_same_v<decltype(member), Vec3 Params::*>)
+            return full_array(p.*member);
+          else
+            return py::cast(p.*member);
+        },
+        f.member);
+  return out;
+}
+
+template <class Params, size_t N>
+py::dict field_units(const std::array<ParamField<Params>, N>& fields) {
+  py::dict out;
+  for (const ParamField<Params>& f : fields) out[py::str(f.key)] = f.unit;
+  return out;
+}
+
+py::object hull_dict(const VehicleModel& v) {
+  const auto& hull = v.parameters().hull;
+  return hull ? py::object(fields_dict(*hull, kTorpedoHullFields)) : py::none();
+}
+
+py::list fins_list(const VehicleModel& v) {
+  py::list out;
+  for (const FinParams& f : v.parameters().fins) out.append(fields_dict(f, kFinFields));
+  return out;
+}
+
+py::object propeller_dict(const VehicleModel& v) {
+  const auto& propeller = v.parameters().propeller;
+  return propeller ? py::object(fields_dict(*propeller, kPropellerFields)) : py::none();
+}
+
+/// {"hull": {key: unit}, "fin": {...}, "propeller": {...}}.
+py::dict auv_units() {
+  return py::dict("hull"_a = field_units(kTorpedoHullFields), "fin"_a = field_units(kFinFields),
+                  "propeller"_a = field_units(kPropellerFields));
+}
+
 using VehicleClass = py::class_<VehicleModel, std::shared_ptr<VehicleModel>>;
 
 /// VehicleModel: its constructor, its parameters and its mass matrices.
@@ -184,6 +235,22 @@ eta = [x, y, z, theta, psi], nu = [u, v, w, q, r], tau = [X, Y, Z, M, N].)doc");
       .def_static("parameter_units", &parameter_units,
                   "The unit of each physical parameter of `parameters` (dict name -> unit, "
                   "UTF-8), as the report shows them.")
+      .def_property_readonly(
+          "hull", &hull_dict,
+          "A torpedo AUV's hull as its vehicle file's `hull:` gives it (dict key -> value, SI "
+          "units, docs/auv.md; the slopes and limits as the loader derives them), or None.")
+      .def_property_readonly(
+          "fins", &fins_list,
+          "A torpedo AUV's fins, one dict each as the vehicle file's `fins:` gives them "
+          "(max_deflection in rad), [] for a vehicle without fins.")
+      .def_property_readonly(
+          "propeller", &propeller_dict,
+          "A torpedo AUV's propeller as the vehicle file's `propeller:` gives it (kt_slope, "
+          "kq_slope as given or derived from kt_max, kq_max at j_max), or None.")
+      .def_static("auv_units", &auv_units,
+                  "The unit of each key of `hull`, of a fin and of `propeller` (dict "
+                  "{'hull': {key: unit}, 'fin': {...}, 'propeller': {...}}, UTF-8, '' for a "
+                  "pure number).")
       .def_property_readonly(
           "M", [](const VehicleModel& v) { return to_array(v.M(), v.dofs()); },
           "M = M_RB + M_A on the DOF set, (N, N) (kg, kg m, kg m^2); symmetric positive "

@@ -87,3 +87,28 @@ def test_a_force_vehicle_keeps_its_nu_dot_and_takes_a_current():
     # Moving with a current at the vehicle's own speed: no drag.
     drifting = model.nu_dot(eta, nu, tau, V_c=0.5, beta_c=0.0)
     assert drifting[0] > calm[0]
+
+
+def test_hull_fins_and_propeller_are_the_vehicle_files():
+    # Read back through the tables beside the structs (kTorpedoHullFields, kFinFields,
+    # kPropellerFields): every key the file gives, with its value as the loader derives it.
+    model = uuvtrack.VehicleModel(REMUS)
+    hull = model.hull
+    assert hull["length"] == 1.6 and hull["diameter"] == 0.19
+    assert hull["zero_munk_terms"] is True and hull["cross_flow_strips"] == 20
+    np.testing.assert_array_equal(hull["r_G"], [0, 0, 0.02])
+    fins = model.fins
+    assert [f["name"] for f in fins] == ["rudder", "stern_plane"]
+    assert fins[1]["lift_slope"] == 0.7
+    assert fins[0]["max_deflection"] == pytest.approx(np.radians(15), rel=1e-15)
+    np.testing.assert_array_equal(fins[0]["axis"], [0, 0, -1])
+    propeller = model.propeller
+    assert propeller["kt_slope"] == pytest.approx((0.1798 - 0.4566) / 0.6632, rel=1e-15)
+    assert propeller["max_rpm"] == 1525 and propeller["wake_fraction"] == 0.056
+    units = uuvtrack.VehicleModel.auv_units()
+    assert list(units["hull"]) == list(hull) and units["hull"]["T_yaw"] == "s"
+    assert list(units["fin"]) == list(fins[0]) and units["fin"]["area"] == "m²"
+    assert list(units["propeller"]) == list(propeller) and units["propeller"]["max_rpm"] == "rpm"
+    # A vehicle without a hull has none of them.
+    rov = uuvtrack.VehicleModel(BLUEROV2)
+    assert rov.hull is None and rov.fins == [] and rov.propeller is None

@@ -2,14 +2,25 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <stdexcept>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <variant>
+#include <vector>
 
 #include "io/vehicle_loader.h"
 #include "io/yaml_reading.h"
+#include "uuvtrack/actuation/fin_fields.h"
+#include "uuvtrack/actuation/propeller_fields.h"
 #include "uuvtrack/model/auv_plant.h"
 #include "uuvtrack/model/torpedo_hull.h"
+#include "uuvtrack/model/torpedo_hull_fields.h"
 
 namespace uuvtrack {
 
@@ -52,46 +63,103 @@ struct MapReader {
 const Check kFraction = [](double v) { return v >= 0 && v < 1; };
 const Check kWhole = [](double v) { return v >= 1 && v <= 1000 && v == std::floor(v); };
 
+const Check& check_of(FieldRule rule) {
+  switch (rule) {
+    case FieldRule::kPositive: return kPositive;
+    case FieldRule::kNonNegative: return kNonNegative;
+    case FieldRule::kFraction: return kFraction;
+    case FieldRule::kWhole: return kWhole;
+    default: return kAny;
+  }
+}
+
+/// Every text field is read its own way (so read_fields' throw cannot happen).
+template <class Params, size_t N>
+constexpr bool texts_are_own(const std::array<ParamField<Params>, N>& fields) {
+  for (const ParamField<Params>& f : fields)
+    if (std::holds_alternative<std::string Params::*>(f.member) && f.rule != FieldRule::kOwn)
+      return false;
+  return true;
+}
+static_assert(texts_are_own(kTorpedoHullFields) && texts_are_own(kFinFields) &&
+              texts_are_own(kPropellerFields));
+
+/// The loader's "expected ..." of the row with key `key`.
+template <class Params, size_t N>
+constexpr const char* expected_of(const std::array<ParamField<Params>, N>& fields,
+                                  std::string_view key) {
+  for (const ParamField<Params>& f : fields)
+    if (key == f.key) return f.expected;
+  return "";
+}
+
+/// What the loader does beside a table's plain rows: the keys a row read its own way takes
+/// (by default its own key), and what runs after a row: the reading of a row read its own way,
+/// or a check against the rows before it. Both by the row's key.
+struct OwnReading {
+  std::map<std::string, std::vector<std::string>, std::less<>> keys;
+  std::map<std::string, std::function<void()>, std::less<>> after;
+};
+
+/// Reads the map r.node into `out` as `fields` say, row by row in the table's order (the order
+/// of the messages): first the keys it may have (an unknown one is named with the list), then
+/// each plain row by its rule, then the row's `after`.
+template <class Params, size_t N>
+void read_fields(const MapReader& r, Params& out, const std::array<ParamField<Params>, N>& fields,
+                 const OwnReading& own) {
+  require_map(r.w, r.node);
+  std::vector<std::string> keys;
+  for (const ParamField<Params>& f : fields) {
+    const auto given = own.keys.find(f.key);
+    if (given == own.keys.end())
+      keys.emplace_back(f.key);
+    else
+      keys.insert(keys.end(), given->second.begin(), given->second.end());
+  }
+  check_keys(r.w, r.node, keys);
+  for (const ParamField<Params>& f : fields) {
+    if (f.rule != FieldRule::kOwn)
+      std::visit(
+          [&](auto member) {
+            using T = std::remove_reference_t<decltype(out.*member)>;
+            if constexpr (std::is_same_v<T, Vec3>) {
+              out.*member = r.vec3(f.key, f.expected);
+            } else if constexpr (std::is_same_v<T, bool>) {
+              out.*member = r.flag(f.key, f.fallback != 0);
+            } else if constexpr (std::is_arithmetic_v<T>) {
+              const Check& ok = check_of(f.rule);
+              out.*member = static_cast<T>(f.optional ? r.get(f.key, ok, f.expected, f.fallback)
+                                                      : r.get(f.key, ok, f.expected));
+            } else {
+              throw std::logic_error(std::string("a text field read by rule: ") + f.key);
+            }
+          },
+          f.member);
+    const auto then = own.after.find(f.key);
+    if (then != own.after.end()) then->second();
+  }
+}
+
 TorpedoHullParams hull(const Where& w, const YAML::Node& node, double rho, double g) {
-  require_map(w, node);
-  check_keys(w, node,
-             {"length", "diameter", "r_G", "r_B", "added_roll_inertia_ratio", "zero_munk_terms",
-              "T_surge", "T_sway", "T_heave", "zeta_roll", "zeta_pitch", "T_yaw",
-              "linear_damping_fade", "wetted_area_ratio", "drag_coefficient",
-              "cross_flow_strips"});
   const MapReader r{w, node};
   TorpedoHullParams h;
   h.rho = rho;
   h.g = g;
-  h.length = r.get("length", kPositive, "the hull's length in m (> 0)");
-  h.diameter = r.get("diameter", kPositive, "the hull's diameter in m (> 0)");
-  if (!(h.diameter < h.length))
-    fail(w.child("diameter"), node["diameter"],
-         fmt::format("a diameter below the length ({} m): the hull is a prolate spheroid",
-                     h.length));
-  h.r_G = r.vec3("r_G", "the CG from the CO, [x, y, z] in m");
-  h.r_B = r.vec3("r_B", "the CB from the CO, [x, y, z] in m");
-  if (!(h.r_G[2] > h.r_B[2]))
-    fail(w.child("r_G"), node["r_G"],
-         fmt::format("a CG below the CB (z_G > z_B = {} m): the roll and pitch frequencies "
-                     "sqrt(W (z_G - z_B) / M) need it",
-                     h.r_B[2]));
-  h.added_roll_inertia_ratio =
-      r.get("added_roll_inertia_ratio", kNonNegative, "r44 >= 0 (A_44 = r44 I_x)");
-  h.zero_munk_terms = r.flag("zero_munk_terms", true);
-  h.T_surge = r.get("T_surge", kPositive, "a time constant in s (> 0)");
-  h.T_sway = r.get("T_sway", kPositive, "a time constant in s (> 0)");
-  h.T_heave = r.get("T_heave", kPositive, "a time constant in s (> 0)");
-  h.zeta_roll = r.get("zeta_roll", kNonNegative, "a relative damping ratio >= 0");
-  h.zeta_pitch = r.get("zeta_pitch", kNonNegative, "a relative damping ratio >= 0");
-  h.T_yaw = r.get("T_yaw", kPositive, "a time constant in s (> 0)");
-  h.linear_damping_fade =
-      r.get("linear_damping_fade", kNonNegative, "k >= 0 in s/m (D_L times exp(-k U_r))");
-  h.wetted_area_ratio =
-      r.get("wetted_area_ratio", kPositive, "S / (L d) > 0 (the lift-drag area's share)");
-  h.drag_coefficient = r.get("drag_coefficient", kNonNegative, "a drag coefficient C_d >= 0");
-  h.cross_flow_strips = static_cast<int>(
-      r.get("cross_flow_strips", kWhole, "a whole number of strips from 1 to 1000", 20));
+  OwnReading own;
+  own.after["diameter"] = [&] {
+    if (!(h.diameter < h.length))
+      fail(w.child("diameter"), node["diameter"],
+           fmt::format("a diameter below the length ({} m): the hull is a prolate spheroid",
+                       h.length));
+  };
+  own.after["r_B"] = [&] {
+    if (!(h.r_G[2] > h.r_B[2]))
+      fail(w.child("r_G"), node["r_G"],
+           fmt::format("a CG below the CB (z_G > z_B = {} m): the roll and pitch frequencies "
+                       "sqrt(W (z_G - z_B) / M) need it",
+                       h.r_B[2]));
+  };
+  read_fields(r, h, kTorpedoHullFields, own);
   return h;
 }
 
@@ -117,23 +185,20 @@ std::vector<FinParams> fins(const Where& w, const YAML::Node& node, double rho) 
   for (size_t i = 0; i < node.size(); ++i) {
     const Where wf = w.index(i);
     const YAML::Node f = node[i];
-    require_map(wf, f);
-    check_keys(wf, f,
-               {"name", "position", "axis", "area", "lift_slope", "max_deflection",
-                "max_deflection_deg", "time_constant"});
     const MapReader r{wf, f};
     FinParams p;
-    if (!f["name"]) fail_missing(wf, f, "name", "a name for the fin (e.g. rudder) " + kSee);
-    p.name = text_value(wf.child("name"), f["name"]);
-    for (const FinParams& other : out)
-      if (other.name == p.name)
-        fail(wf.child("name"), f["name"], "a name no other fin has (it names the log columns)");
-    p.position = r.vec3("position", "the fin's position from the CO, [x, y, z] in m");
-    p.axis = r.vec3("axis", "the hinge axis, a unit vector [x, y, z] perpendicular to x");
-    p.area = r.get("area", kPositive, "the fin's area in m^2 (> 0)");
-    p.lift_slope = r.get("lift_slope", kPositive, "C_L,delta in 1/rad (> 0)");
-    p.max_deflection = max_deflection(r);
-    p.time_constant = r.get("time_constant", kPositive, "a time constant in s (> 0)");
+    OwnReading own;
+    own.after["name"] = [&] {
+      if (!f["name"])
+        fail_missing(wf, f, "name", std::string(expected_of(kFinFields, "name")) + " " + kSee);
+      p.name = text_value(wf.child("name"), f["name"]);
+      for (const FinParams& other : out)
+        if (other.name == p.name)
+          fail(wf.child("name"), f["name"], "a name no other fin has (it names the log columns)");
+    };
+    own.keys["max_deflection"] = {"max_deflection", "max_deflection_deg"};
+    own.after["max_deflection"] = [&] { p.max_deflection = max_deflection(r); };
+    read_fields(r, p, kFinFields, own);
     try {
       (void)Fin(p, rho);
     } catch (const std::invalid_argument& e) {
@@ -151,36 +216,28 @@ std::vector<FinParams> fins(const Where& w, const YAML::Node& node, double rho) 
 
 std::optional<PropellerParams> propeller(const Where& w, const YAML::Node& node, double rho) {
   if (!node) return std::nullopt;
-  require_map(w, node);
-  check_keys(w, node,
-             {"diameter", "kt0", "kt_max", "kt_slope", "kq0", "kq_max", "kq_slope", "j_max",
-              "wake_fraction", "thrust_deduction", "roll_moment_factor", "max_rpm",
-              "time_constant"});
   const MapReader r{w, node};
   PropellerParams p;
-  p.diameter = r.get("diameter", kPositive, "the propeller's diameter in m (> 0)");
-  p.kt0 = r.get("kt0", kPositive, "K_T at J = 0 (> 0)");
-  p.kq0 = r.get("kq0", kNonNegative, "K_Q at J = 0 (>= 0)");
-  // The slopes: given, or from the coefficients at J = j_max (PVS's form).
-  const bool by_point = node["kt_max"] || node["kq_max"] || node["j_max"];
-  if (by_point && (node["kt_slope"] || node["kq_slope"]))
-    fail(w.child(node["kt_slope"] ? "kt_slope" : "kq_slope"),
-         node[node["kt_slope"] ? "kt_slope" : "kq_slope"],
-         "either the slopes kt_slope, kq_slope or the point kt_max, kq_max at j_max, not both");
-  if (by_point) {
-    const double j_max = r.get("j_max", kPositive, "the advance number of kt_max, kq_max (> 0)");
-    p.kt_slope = (r.get("kt_max", kAny, "K_T at j_max") - p.kt0) / j_max;
-    p.kq_slope = (r.get("kq_max", kAny, "K_Q at j_max") - p.kq0) / j_max;
-  } else {
-    p.kt_slope = r.get("kt_slope", kAny, "dK_T/dJ (or give kt_max, kq_max at j_max)");
-    p.kq_slope = r.get("kq_slope", kAny, "dK_Q/dJ (or give kt_max, kq_max at j_max)");
-  }
-  p.wake_fraction = r.get("wake_fraction", kFraction, "w in [0, 1) (V_a = (1 - w) U)", 0);
-  p.thrust_deduction = r.get("thrust_deduction", kFraction, "t in [0, 1) (X = (1 - t) T)", 0);
-  p.roll_moment_factor =
-      r.get("roll_moment_factor", kAny, "k_K, the share of the torque felt in roll (K = k_K Q)", 1);
-  p.max_rpm = r.get("max_rpm", kPositive, "the largest shaft speed in rpm (> 0)");
-  p.time_constant = r.get("time_constant", kPositive, "a time constant in s (> 0)");
+  OwnReading own;
+  own.keys["kt_slope"] = {"kt_max", "kt_slope"};
+  own.keys["kq_slope"] = {"kq_max", "kq_slope", "j_max"};
+  // The slopes, after kq0: given, or from the coefficients at J = j_max (PVS's form).
+  own.after["kq_slope"] = [&] {
+    const bool by_point = node["kt_max"] || node["kq_max"] || node["j_max"];
+    if (by_point && (node["kt_slope"] || node["kq_slope"]))
+      fail(w.child(node["kt_slope"] ? "kt_slope" : "kq_slope"),
+           node[node["kt_slope"] ? "kt_slope" : "kq_slope"],
+           "either the slopes kt_slope, kq_slope or the point kt_max, kq_max at j_max, not both");
+    if (by_point) {
+      const double j_max = r.get("j_max", kPositive, "the advance number of kt_max, kq_max (> 0)");
+      p.kt_slope = (r.get("kt_max", kAny, "K_T at j_max") - p.kt0) / j_max;
+      p.kq_slope = (r.get("kq_max", kAny, "K_Q at j_max") - p.kq0) / j_max;
+    } else {
+      p.kt_slope = r.get("kt_slope", kAny, expected_of(kPropellerFields, "kt_slope"));
+      p.kq_slope = r.get("kq_slope", kAny, expected_of(kPropellerFields, "kq_slope"));
+    }
+  };
+  read_fields(r, p, kPropellerFields, own);
   try {
     (void)Propeller(p, rho);
   } catch (const std::invalid_argument& e) {

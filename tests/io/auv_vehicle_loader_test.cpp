@@ -4,13 +4,18 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstddef>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <string>
 
+#include "uuvtrack/actuation/fin_fields.h"
+#include "uuvtrack/actuation/propeller_fields.h"
 #include "uuvtrack/core/input_error.h"
 #include "uuvtrack/io/scenario_loader.h"
+#include "uuvtrack/model/torpedo_hull_fields.h"
 
 namespace uuvtrack {
 namespace {
@@ -109,6 +114,50 @@ TEST(AuvVehicleLoader, AFullPoseControllerOnATorpedoAuvIsRefused) {
     EXPECT_NE(m.find("torpedo AUV"), std::string::npos) << m;
     EXPECT_NE(m.find("y, z and phi are unreachable"), std::string::npos) << m;
   }
+}
+
+/// Each positive number of a table (core/param_field.h) given as -1 in the shipped file, at
+/// its key (indented by `indent` spaces) after the line `section`: the loader names the key
+/// under `prefix` and says the table's expected text.
+template <class Params, size_t N>
+void expect_each_positive_row_checked(const std::array<ParamField<Params>, N>& fields,
+                                      const std::string& section, const std::string& indent,
+                                      const std::string& prefix) {
+  int checked = 0;
+  for (const ParamField<Params>& f : fields) {
+    if (f.rule != FieldRule::kPositive) continue;
+    const std::string line = "\n" + indent + f.key + ": ";
+    std::string text = remus100_text();
+    const size_t at = text.find(line, text.find("\n" + section));
+    ASSERT_NE(at, std::string::npos) << f.key;
+    const size_t end = text.find_first_of(" \n", at + line.size());
+    text.replace(at + line.size(), end - at - line.size(), "-1");
+    const std::string m = error_of(text);
+    EXPECT_NE(m.find("key '" + prefix + f.key + "'"), std::string::npos) << m;
+    EXPECT_NE(m.find(std::string("expected ") + f.expected), std::string::npos) << m;
+    ++checked;
+  }
+  EXPECT_GE(checked, 2);
+}
+
+TEST(AuvVehicleLoader, EachTableRowIsAKeyWithItsCheckAndMessage) {
+  // The loader takes keys, checks and messages from the tables beside the structs.
+  expect_each_positive_row_checked(kTorpedoHullFields, "hull:", "  ", "hull.");
+  expect_each_positive_row_checked(kFinFields, "fins:", "    ", "fins[0].");
+  expect_each_positive_row_checked(kPropellerFields, "propeller:", "  ", "propeller.");
+  // An unknown key's message lists the table's keys in order (with the ones read its own way).
+  const std::string m = error_of(edited("  kt0: 0.4566 ", "  kt00: 0.4566 "));
+  EXPECT_NE(m.find("expected one of: diameter, kt0, kt_max, kt_slope, kq0, kq_max, kq_slope, "
+                   "j_max, wake_fraction, thrust_deduction, roll_moment_factor, max_rpm, "
+                   "time_constant"),
+            std::string::npos)
+      << m;
+  // An optional row left out takes its table's default (the file has 0.056 and 0.1).
+  std::string text = edited("  wake_fraction: 0.056 ", "  # wake_fraction: 0.056 ");
+  text.insert(text.find("roll_moment_factor: 0.1 "), "# ");
+  const VehicleParameters v = load_vehicle_text(text, "remus.yaml");
+  EXPECT_EQ(v.propeller->wake_fraction, 0.0);
+  EXPECT_EQ(v.propeller->roll_moment_factor, 1.0);
 }
 
 }  // namespace
