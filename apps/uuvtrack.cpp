@@ -27,6 +27,7 @@
 #include "uuvtrack/io/results_writer.h"
 #include "uuvtrack/io/scenario_loader.h"
 #include "uuvtrack/io/scenario_tree.h"
+#include "uuvtrack/simulation/scalar_metrics.h"
 #include "uuvtrack/simulation/shared_inputs.h"
 #include "uuvtrack/simulation/simulation.h"
 #include "uuvtrack/control/controller_registry.h"
@@ -159,19 +160,22 @@ std::vector<RunResult> run_all(const Scenario& s, const std::vector<ControllerCo
   return results;
 }
 
-/// One line per controller: per-DOF IAE and ITAE, then the IAE of the position and attitude
-/// errors' norms (m s, rad s), each to 4 significant figures.
+/// One line per controller: per-DOF IAE and ITAE, then the scalar metrics (kScalarMetrics: the
+/// IAE of the position and attitude errors' norms, m s, rad s), each to 4 significant figures.
 void print_summary(const std::vector<RunResult>& results) {
   const auto list = [](const RunResult& r, const Vec6& v) {
     std::string out;
     for (int i : r.dofs) out += fmt::format("{}{}", out.empty() ? "" : " ", significant(v[i]));
     return out;
   };
-  for (const RunResult& r : results)
-    fmt::print("  {:<10} {:<8} IAE [{}]  ITAE [{}]  IAE |p-p_d| {}  IAE |att err| {}\n",
-               r.controller, r.status == RunStatus::Ok ? "ok" : "DIVERGED",
-               list(r, r.metrics.IAE), list(r, r.metrics.ITAE),
-               significant(r.metrics.IAE_position_norm), significant(r.metrics.IAE_attitude_norm));
+  for (const RunResult& r : results) {
+    std::string line = fmt::format("  {:<10} {:<8} IAE [{}]  ITAE [{}]", r.controller,
+                                   r.status == RunStatus::Ok ? "ok" : "DIVERGED",
+                                   list(r, r.metrics.IAE), list(r, r.metrics.ITAE));
+    for (const ScalarMetric& m : kScalarMetrics)
+      line += fmt::format("  {} {}", m.label, significant(r.metrics.*m.member));
+    fmt::print("{}\n", line);
+  }
 }
 
 int command_run(const fs::path& scenario_file, const fs::path& out,

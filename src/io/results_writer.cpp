@@ -14,6 +14,7 @@
 #include <array>
 
 #include "uuvtrack/control/controller_registry.h"
+#include "uuvtrack/simulation/scalar_metrics.h"
 #include "uuvtrack/model/vehicle_model.h"
 #include "uuvtrack/io/atomic_file.h"
 #include "uuvtrack/core/input_error.h"
@@ -599,8 +600,7 @@ std::string metrics_json(const Scenario& scenario, const std::vector<RunResult>&
     c["metrics_duration_s"] = r.metrics.duration_s;
     for (const PerDofMetric& m : per_dof_metrics(r.metrics))
       c[m.name] = m.values ? to_json(*m.values, r.dofs) : ordered_json(nullptr);
-    c["IAE_position_norm"] = r.metrics.IAE_position_norm;
-    c["IAE_attitude_norm"] = r.metrics.IAE_attitude_norm;
+    for (const ScalarMetric& m : kScalarMetrics) c[m.name] = r.metrics.*m.member;
     if (!scenario.vehicle.thrusters.empty()) {
       const ThrusterMetrics& t = r.thruster_metrics;
       ordered_json max_force = ordered_json::array();
@@ -679,10 +679,17 @@ std::string metrics_markdown(const Scenario& scenario, const std::vector<RunResu
   out += "\n## Error norms\n\n"
          "IAE of the position error's Euclidean norm ‖p - p_d‖ (x, y, z; m s) and of the "
          "attitude error's (rad s): one number each, beside the per-DOF IAE.\n\n"
-         "| controller | IAE of ‖p - p_d‖ | IAE of ‖attitude error‖ |\n|---|---|---|\n";
-  for (const RunResult& r : results)
-    out += fmt::format("| {} | {} | {} |\n", r.controller, significant(r.metrics.IAE_position_norm),
-                       significant(r.metrics.IAE_attitude_norm));
+         "| controller |";
+  for (const ScalarMetric& m : kScalarMetrics) out += fmt::format(" {} |", m.column);
+  out += "\n|---|";
+  for (size_t i = 0; i < kScalarMetrics.size(); ++i) out += "---|";
+  out += "\n";
+  for (const RunResult& r : results) {
+    out += "| " + r.controller + " |";
+    for (const ScalarMetric& m : kScalarMetrics)
+      out += fmt::format(" {} |", significant(r.metrics.*m.member));
+    out += "\n";
+  }
   bool path = false;
   for (const RunResult& r : results) path = path || (r.auv && r.auv->path);
   if (path) {
