@@ -270,12 +270,17 @@ def csv_header(path) -> list:
     return [name.strip() for name in line.strip().split(",") if name.strip()]
 
 
-def folder_figures(folder, metrics: dict) -> list:
-    """The plant figures the CSVs of one run folder can give (every CSV must have the
-    columns), in FIGURES' order."""
-    headers = [set(csv_header(Path(folder) / entry["csv"]))
+def folder_columns(folder, metrics: dict) -> list:
+    """The columns every CSV of one run folder has, in the first CSV's order."""
+    headers = [csv_header(Path(folder) / entry["csv"])
                for entry in metrics.get("controllers", {}).values() if entry.get("csv")]
     if not headers:
         return []
-    common = set.intersection(*headers)
-    return available(common)
+    common = set.intersection(*map(set, headers))
+    return [c for c in headers[0] if c in common]
+
+
+def folder_figures(folder, metrics: dict) -> list:
+    """The plant figures the CSVs of one run folder can give (every CSV must have the
+    columns), in FIGURES' order."""
+    return available(folder_columns(folder, metrics))

@@ -169,7 +169,7 @@ def make_figures(folder: Path, names=None, labels=None) -> dict:
     from uuvtrack import plant_figures  # it builds on this module's helpers
 
     run = load_run(folder, labels)
-    plant = plant_figures.available(plant_figures.run_columns(run))
+    plant = _column_figures(plant_figures.run_columns(run))
     with rc_context(RC):
         return {name: _builder(name)(run) for name in _figure_names(plant, run.dofs)
                 if names is None or name in names}
@@ -219,17 +219,34 @@ def _builder(name: str):
     """The function that draws figure ``name`` (a paper, view or plant figure)."""
     if name in BUILDERS:
         return BUILDERS[name]
-    from uuvtrack import plant_figures
-    return plant_figures.BUILDERS[name]
+    return _column_module(name).BUILDERS[name]
+
+
+def _column_modules() -> tuple:
+    """The modules of the figures a run gets when its CSVs have their columns: the real
+    plant's (thrusters, current, waves, sensors), then a torpedo AUV's (path, depth, fins)."""
+    from uuvtrack import path_figures, plant_figures
+    return plant_figures, path_figures
+
+
+def _column_figures(columns) -> list:
+    """The names of the column-driven figures that CSVs with ``columns`` give, in order."""
+    return [name for module in _column_modules() for name in module.available(columns)]
+
+
+def _column_module(name: str):
+    """The module that draws the column-driven figure ``name``."""
+    return next(module for module in _column_modules() if name in module.BUILDERS)
 
 
 def _plant_figures_of(folder: Path) -> list:
-    """The real plant's figures the CSVs of ``folder`` have columns for."""
+    """The real plant's and a torpedo AUV's figures the CSVs of ``folder`` have columns for."""
     from uuvtrack import plant_figures
     try:
-        return plant_figures.folder_figures(folder, output_folder.load_metrics(folder))
+        columns = plant_figures.folder_columns(folder, output_folder.load_metrics(folder))
     except (OSError, ValueError):  # no (readable) run folder there: the paper's figures only
         return []
+    return _column_figures(columns)
 
 
 def catalog(folder: Path, scenario: dict, formats=DEFAULT_FORMATS) -> dict:
@@ -237,13 +254,12 @@ def catalog(folder: Path, scenario: dict, formats=DEFAULT_FORMATS) -> dict:
     paper's caption where the paper prints one (``caption_by`` "paper"), else null
     (``caption_by`` "uuvtrack": the title and description are ours); the real plant's
     figures after the paper's, when the CSVs have their columns."""
-    from uuvtrack import plant_figures
-
     condition = paper_figures.condition_of(folder, scenario)
     entries = []
     specs = list(paper_figures.FIGURES)
     specs += [spec for spec in VIEW_FIGURES if spec.name in figure_names(folder)]
-    specs += [plant_figures.spec(name) for name in _plant_figures_of(folder)]
+    specs += [next(spec for spec in _column_module(name).FIGURES if spec.name == name)
+              for name in _plant_figures_of(folder)]
     for spec in specs:
         number = spec.paper_figure(condition) if spec in paper_figures.FIGURES else None
         # The paper prints a caption under some of its figures only: those are quoted, and

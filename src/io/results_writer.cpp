@@ -88,7 +88,51 @@ ordered_json gains_json(const ControllerConfig& c, DofSet dofs) {
   return g;
 }
 
+/// A torpedo AUV's path (its waypoints, guidance and circle of acceptance, for the path
+/// figures) or setpoint.
+ordered_json auv_reference_json(const AuvReferenceSpec& r) {
+  if (const std::optional<PathReference>& p = r.path) {
+    ordered_json waypoints = ordered_json::array();
+    for (const Vec3& w : p->waypoints) waypoints.push_back(to_json(w));
+    const LosParams& g = p->guidance;
+    const char* law = g.law == LosLaw::kLos ? "los" : g.law == LosLaw::kIlos ? "ilos" : "alos";
+    return ordered_json{
+        {"kind", "path"},
+        {"waypoints", waypoints},
+        {"speed_m_s", p->speed},
+        {"guidance", {{"kind", law},
+                      {"lookahead_m", g.lookahead},
+                      {"gain", g.law == LosLaw::kLos ? ordered_json(nullptr) : ordered_json(g.gain)}}},
+        {"acceptance_radius_m", g.acceptance_radius},
+        {"switching", g.switching == WaypointSwitching::kAlongTrack ? "along_track" : "circle"},
+        {"settling_distance_m", p->settling_distance},
+        {"leg_settling_distance_m", p->leg_settling_distance}};
+  }
+  if (!r.setpoint) return ordered_json{{"kind", "none"}};
+  const DepthHeadingSetpoint& sp = *r.setpoint;
+  return ordered_json{{"kind", "setpoint"},
+                      {"depth_m", sp.depth},
+                      {"heading_rad", sp.heading},
+                      {"rpm", sp.speed ? ordered_json(nullptr) : ordered_json(sp.rpm)},
+                      {"speed_m_s", sp.speed ? ordered_json(*sp.speed) : ordered_json(nullptr)}};
+}
+
+/// A torpedo AUV's actuators in the CSV's order: the column of each state, its limit and unit
+/// (for the fins' and rpm figure).
+ordered_json auv_actuators_json(const VehicleParameters& v) {
+  const std::vector<std::string> columns = auv_actuator_columns(v);
+  ordered_json a = ordered_json::array();
+  for (size_t i = 0; i < v.fins.size(); ++i)
+    a.push_back({{"name", v.fins[i].name}, {"column", columns[i]},
+                 {"max", v.fins[i].max_deflection}, {"unit", "rad"}});
+  if (v.propeller)
+    a.push_back({{"name", "propeller"}, {"column", "n"}, {"max", v.propeller->max_rpm},
+                 {"unit", "rpm"}});
+  return a;
+}
+
 ordered_json reference_json(const Scenario& s) {
+  if (s.reference.auv) return auv_reference_json(*s.reference.auv);
   if (s.reference.trajectory)
     return ordered_json{{"kind", "trajectory"},
                         {"description", s.reference.trajectory->describe()}};
@@ -215,14 +259,15 @@ ordered_json scenario_json(const Scenario& s) {
         {"defaults_by", type ? ordered_json(type->defaults_by) : ordered_json(nullptr)}};
   }
   const SimulationOptions& o = s.simulation;
+  ordered_json vehicle{{"name", s.vehicle.name},
+                       {"file", s.vehicle_file},
+                       {"source", s.vehicle.source},
+                       {"parameters", vehicle_json(s.vehicle)}};
+  if (s.vehicle.hull) vehicle["actuators"] = auv_actuators_json(s.vehicle);  // only then
   return ordered_json{{"name", s.name},
                       {"description", s.description},
                       {"file", s.file},
-                      {"vehicle",
-                       {{"name", s.vehicle.name},
-                        {"file", s.vehicle_file},
-                        {"source", s.vehicle.source},
-                        {"parameters", vehicle_json(s.vehicle)}}},
+                      {"vehicle", vehicle},
                       {"horizon_s", o.horizon_s},
                       {"plant_step_s", o.plant_step_s},
                       {"control_period_s", o.control_period_s},
