@@ -18,19 +18,21 @@ DepthHeadingAutopilot::DepthHeadingAutopilot(const DepthHeadingAutopilotParams& 
 }
 
 Vec3 DepthHeadingAutopilot::update(const Vec6& eta, const Vec6& nu, double z_ref,
-                                   double psi_ref, double n_ref, double h) {
+                                   double psi_ref, double n_ref, double h, double theta_ref) {
   const double z = eta[kZ], theta = eta[kTheta], psi = eta[kPsi];
   const double w = nu[2], q = nu[4], r = nu[5];
 
   // Depth: filtered command, outer PI loop to a pitch angle, inner PID-type pitch loop.
   const double decay = std::exp(-h * p_.wn_d_z);
   s_.z_d = decay * s_.z_d + (1 - decay) * z_ref;
-  const double theta_d = p_.Kp_z * ((z - s_.z_d) + s_.z_int / p_.T_z);
+  const bool pitch_given = std::isfinite(theta_ref);
+  const double theta_d =
+      pitch_given ? theta_ref : p_.Kp_z * ((z - s_.z_d) + s_.z_int / p_.T_z);
   s_.theta_d = theta_d;
   const double e_theta = gnc::ssa(theta - theta_d);
   const double delta_s =
       p_.Kp_theta * e_theta + p_.Kd_theta * q + p_.Ki_theta * s_.theta_int + p_.K_w * w;
-  s_.z_int += h * (z - s_.z_d);
+  if (!pitch_given) s_.z_int += h * (z - s_.z_d);
   s_.theta_int += h * e_theta;
 
   // Heading: integral SMC on the Nomoto model, errors against the reference model's states.
@@ -86,7 +88,7 @@ class DepthHeadingController final : public AuvAutopilot {
     c.psi_d = pilot_.state().psi_d;  // the reference the heading law uses in this period
     c.r_d = pilot_.state().r_d;
     const double n_ref = std::isnan(ref.speed) ? ref.rpm : pilot_.speed_rpm(ref.speed, nu[0], h);
-    const Vec3 u = pilot_.update(eta, nu, ref.depth, ref.heading, n_ref, h);
+    const Vec3 u = pilot_.update(eta, nu, ref.depth, ref.heading, n_ref, h, ref.pitch);
     c.rudder = u[0];
     c.stern_plane = u[1];
     c.rpm = u[2];

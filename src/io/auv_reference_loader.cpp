@@ -49,9 +49,27 @@ Vec3 waypoint(const Where& w, const YAML::Node& node) {
   return p;
 }
 
+/// alos3d's vertical half (vertical_alos.h): Delta_v (default: the lookahead), gamma_v, M.
+VerticalAlosParams vertical_guidance(const Where& w, const YAML::Node& node, double lookahead) {
+  VerticalAlosParams v;
+  v.lookahead = lookahead;
+  if (node["vertical_lookahead"])
+    v.lookahead = checked_number(w.child("vertical_lookahead"), node["vertical_lookahead"],
+                                 kPositive, "a vertical lookahead distance Delta_v, m (> 0)");
+  if (!node["vertical_gain"])
+    fail_missing(w, node, "vertical_gain", "ALOS 3-D gamma_v, rad/(m s) (>= 0)");
+  v.gain = checked_number(w.child("vertical_gain"), node["vertical_gain"], kNonNegative,
+                          "ALOS 3-D gamma_v, rad/(m s) (>= 0)");
+  if (node["max_estimate"])
+    v.max_estimate = checked_number(w.child("max_estimate"), node["max_estimate"], kPositive,
+                                    "the crab angles' bound M, rad (> 0)");
+  return v;
+}
+
 LosParams guidance(const Where& w, const YAML::Node& node) {
   require_map(w, node);
-  check_keys(w, node, {"kind", "lookahead", "gain"});
+  check_keys(w, node, {"kind", "lookahead", "gain", "vertical_lookahead", "vertical_gain",
+                       "max_estimate"});
   LosParams p;
   if (!node["kind"]) fail_missing(w, node, "kind", "los, ilos or alos");
   const std::string kind = text_value(w.child("kind"), node["kind"]);
@@ -59,11 +77,13 @@ LosParams guidance(const Where& w, const YAML::Node& node) {
     p.law = LosLaw::kLos;
   else if (kind == "ilos")
     p.law = LosLaw::kIlos;
-  else if (kind == "alos")
+  else if (kind == "alos" || kind == "alos3d")
     p.law = LosLaw::kAlos;
   else
-    fail(w.child("kind"), node["kind"],
-         "los, ilos or alos (alos3d, MSS ALOS3D, is not built: see docs/auv.md)");
+    fail(w.child("kind"), node["kind"], "los, ilos, alos or alos3d");
+  if (kind != "alos3d")
+    for (const char* key : {"vertical_lookahead", "vertical_gain", "max_estimate"})
+      if (node[key]) fail(w.child(key), node[key], "only with kind: alos3d (3-D ALOS)");
   if (node["lookahead"])
     p.lookahead = checked_number(w.child("lookahead"), node["lookahead"], kPositive,
                                  "a lookahead distance Delta, m (> 0)");
@@ -98,6 +118,11 @@ PathReference path(const Where& w, const YAML::Node& node) {
   if (!node["guidance"])
     fail_missing(w, node, "guidance", "a map {kind: los | ilos | alos, lookahead, gain}");
   p.guidance = guidance(w.child("guidance"), node["guidance"]);
+  const YAML::Node g = node["guidance"];
+  if (text_value(w.child("guidance").child("kind"), g["kind"]) == "alos3d") {
+    p.vertical = vertical_guidance(w.child("guidance"), g, p.guidance.lookahead);
+    p.guidance.max_estimate = p.vertical->max_estimate;  // MSS bounds both estimates by M
+  }
   if (node["acceptance_radius"])
     p.guidance.acceptance_radius =
         checked_number(w.child("acceptance_radius"), node["acceptance_radius"], kPositive,

@@ -95,14 +95,23 @@ ordered_json auv_reference_json(const AuvReferenceSpec& r) {
     ordered_json waypoints = ordered_json::array();
     for (const Vec3& w : p->waypoints) waypoints.push_back(to_json(w));
     const LosParams& g = p->guidance;
-    const char* law = g.law == LosLaw::kLos ? "los" : g.law == LosLaw::kIlos ? "ilos" : "alos";
+    const char* law = p->vertical              ? "alos3d"
+                      : g.law == LosLaw::kLos  ? "los"
+                      : g.law == LosLaw::kIlos ? "ilos"
+                                               : "alos";
+    ordered_json guidance{{"kind", law},
+                          {"lookahead_m", g.lookahead},
+                          {"gain", g.law == LosLaw::kLos ? ordered_json(nullptr) : ordered_json(g.gain)}};
+    if (const std::optional<VerticalAlosParams>& v = p->vertical) {
+      guidance["vertical_lookahead_m"] = v->lookahead;
+      guidance["vertical_gain"] = v->gain;
+      guidance["max_estimate_rad"] = v->max_estimate;
+    }
     return ordered_json{
         {"kind", "path"},
         {"waypoints", waypoints},
         {"speed_m_s", p->speed},
-        {"guidance", {{"kind", law},
-                      {"lookahead_m", g.lookahead},
-                      {"gain", g.law == LosLaw::kLos ? ordered_json(nullptr) : ordered_json(g.gain)}}},
+        {"guidance", guidance},
         {"acceptance_radius_m", g.acceptance_radius},
         {"switching", g.switching == WaypointSwitching::kAlongTrack ? "along_track" : "circle"},
         {"settling_distance_m", p->settling_distance},

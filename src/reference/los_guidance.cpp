@@ -34,6 +34,7 @@ LosGuidance::LosGuidance(std::vector<Vec3> waypoints, const LosParams& params)
   require(std::isfinite(params_.gain) && params_.gain >= 0.0, "gain", params_.gain, ">= 0");
   require(positive(params_.acceptance_radius), "acceptance_radius", params_.acceptance_radius,
           "> 0 (m)");
+  require(params_.max_estimate > 0.0, "max_estimate", params_.max_estimate, "> 0 (rad)");
   for (size_t i = 0; i < waypoints_.size(); ++i)
     if (!waypoints_[i].allFinite())
       throw std::invalid_argument(
@@ -105,7 +106,8 @@ LosOutput LosGuidance::update(double x, double y, double h) {
     case LosLaw::kAlos:
       psi_ref = e.path_angle - integral_ - std::atan(e.cross / Delta);
       out.crab_angle = integral_;
-      integral_ += h * params_.gain * Delta * e.cross / std::hypot(Delta, e.cross);
+      if (!alos_update_stops(integral_, e.cross, params_.max_estimate))
+        integral_ += h * params_.gain * Delta * e.cross / std::hypot(Delta, e.cross);
       break;
   }
   out.psi_ref = gnc::ssa(psi_ref);

@@ -58,8 +58,15 @@ AuvForceCommand AuvForceControl::update(double t, const Vec6& eta, const Vec6& n
   const Vec6 eta_dot = gnc::eulerang(eta[kPhi], eta[kTheta], eta[kPsi]) * nu;
   const double kp = spec_.depth_gain, tz = spec_.depth_integral_time;
   out.theta_d = kp * ((eta[kZ] - z_d_) + z_int_ / tz);
-  const double theta_d_dot = kp * ((eta_dot[kZ] - z_d_dot) + (eta[kZ] - z_d_) / tz);
-  z_int_ += h * (eta[kZ] - z_d_);
+  double theta_d_dot = kp * ((eta_dot[kZ] - z_d_dot) + (eta[kZ] - z_d_) / tz);
+  if (std::isfinite(ref.pitch)) {
+    // 3-D guidance's pitch (alos3d) instead, its rate taken as 0: it changes slowly along a
+    // leg (with alpha_hat and z_e) and steps at a switch. The depth integral is held.
+    out.theta_d = ref.pitch;
+    theta_d_dot = 0;
+  } else {
+    z_int_ += h * (eta[kZ] - z_d_);
+  }
   // Yaw: the filtered heading.
   out.psi_d = heading_.psi_d();
   out.r_d = heading_.r_d();

@@ -18,6 +18,7 @@
 ///        theta_d = Kp_z ((z - z_d) + z_int / T_z),
 ///        theta_d_dot = Kp_z ((z_dot - z_d_dot) + (z - z_d) / T_z),  theta_d_ddot = 0
 ///    (the depth-heading autopilot's outer loop, depth_heading_autopilot.h, with its rate);
+///    with alos3d the guidance's theta_ref instead, theta_d_dot = 0 (the depth integral held);
 ///  - yaw: the guidance's (or setpoint's) heading through HeadingReferenceFilter: psi_d, r_d and
 ///    a_d = omega^2 ssa(psi_ref - psi_d) - 2 omega r_d.
 /// The force on S goes to the fins and the propeller by FinPropellerAllocation at the measured

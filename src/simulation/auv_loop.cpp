@@ -102,6 +102,7 @@ void AuvLoop::control(Period& p) {
   if (path_) {
     p.path = path_->update(p.eta_m.head<3>(), p.eta_m[kPsi], period_);
     p.reference.depth = p.path->depth;
+    p.reference.pitch = p.path->pitch.theta_ref;  // NaN unless alos3d
     p.reference.heading = p.path->psi_d;
     p.reference.speed = path_->path().speed;
     p.eta_d.head<3>() = p.path->closest;

@@ -162,5 +162,54 @@ TEST(AuvLoop, SurveyAlosBeatsLosUnderTheCurrent) {
   EXPECT_LT(alos.vertical_track_RMS, 0.1);  // m: the depth held on the legs
 }
 
+// alos3d (reference/vertical_alos.h) in the closed loop: on legs that descend 40 m over 600 m
+// and climb back, the autopilot's pitch loop follows 3-D ALOS's theta_ref and holds the legs
+// (vertical-track RMS 0.056 m after the first leg); the depth loop chasing z_path (alos) lags
+// the ramp by about 5 m (4.6 m RMS).
+PathMetrics sloped_survey(const std::string& guidance) {
+  std::string text =
+      "name: sloped\nvehicle: vehicles/remus100.yaml\n"
+      "simulation: {horizon: 1000, plant_step: 0.02, control_period: 0.02}\n"
+      "initial: {eta: [0, 0, 20, 0, 0, 0], nu: [1.5, 0, 0, 0, 0, 0]}\n"
+      "environment: {current: {speed: 0.3, direction: pi/4}}\n"
+      "reference: {path: {waypoints: [[0, 0, 20], [600, 0, 60], [600, 100, 60], [0, 100, 20]],"
+      " speed: 1.5, acceptance_radius: 30, settling_distance: 500, leg_settling_distance: 100,"
+      " guidance: " + guidance + "}}\n"
+      "controllers: {ismc-pid: {type: depth-heading, heading: {wn_d: 0.3, r_max: 0.15}}}\n";
+  const Scenario s = load_scenario_text(text, "sloped.yaml", kSource);
+  const RunResult r = simulate(s, s.controllers[0]);
+  EXPECT_EQ(r.status, RunStatus::Ok);
+  EXPECT_TRUE(r.auv && r.auv->path);
+  return *r.auv->path;
+}
+
+TEST(AuvLoop, Alos3dHoldsSlopedLegsWhereTheDepthLoopLags) {
+  const PathMetrics alos3d =
+      sloped_survey("{kind: alos3d, lookahead: 20, gain: 0.001, vertical_gain: 0.001}");
+  const PathMetrics alos = sloped_survey("{kind: alos, lookahead: 20, gain: 0.001}");
+  EXPECT_TRUE(alos3d.completed);
+  EXPECT_LT(alos3d.vertical_track_RMS, 0.2);
+  EXPECT_GT(alos.vertical_track_RMS, 2.0);
+  EXPECT_LT(alos3d.cross_track_RMS, 1.0);
+}
+
+TEST(AuvLoop, Alos3dKeysAreCheckedByName) {
+  const auto with = [](const std::string& guidance) {
+    return load_error(remus_scenario(
+        "{path: {waypoints: [[0, 0, 20], [500, 0, 40]], speed: 1.5, guidance: " + guidance + "}}",
+        "{ap: {type: depth-heading}}"));
+  };
+  EXPECT_EQ(with("{kind: alos3d, gain: 0.001, vertical_gain: 0.001}"), "loaded");
+  std::string m = with("{kind: alos, gain: 0.001, vertical_gain: 0.001}");
+  EXPECT_NE(m.find("vertical_gain"), std::string::npos) << m;
+  EXPECT_NE(m.find("only with kind: alos3d"), std::string::npos) << m;
+  m = with("{kind: alos3d, gain: 0.001}");
+  EXPECT_NE(m.find("vertical_gain"), std::string::npos) << m;
+  m = with("{kind: alos3d, gain: 0.001, vertical_gain: 0.001, max_estimate: -1}");
+  EXPECT_NE(m.find("max_estimate"), std::string::npos) << m;
+  m = with("{kind: alos4d, gain: 0.001}");
+  EXPECT_NE(m.find("los, ilos, alos or alos3d"), std::string::npos) << m;
+}
+
 }  // namespace
 }  // namespace uuvtrack

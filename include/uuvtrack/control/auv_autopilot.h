@@ -18,6 +18,8 @@ struct AutopilotReference {
   /// u_d, m/s, or NaN: then the propeller holds `rpm`.
   double speed = std::nan("");
   double rpm = 0;  ///< n_ref, rpm, when speed is NaN
+  /// theta_ref, rad, from 3-D guidance (alos3d), or NaN: the depth loop's, from `depth`.
+  double pitch = std::nan("");
 };
 
 /// Its output: the commands, and the inner references it computed (for logs).

@@ -69,9 +69,10 @@ class DepthHeadingAutopilot {
 
   /// One control period h (s): the commands [delta_r, delta_s, n] (rad, rad, rpm) at the
   /// measured eta, nu for depth z_ref (m), heading psi_ref (rad) and rpm n_ref; advances the
-  /// states.
+  /// states. A finite theta_ref (rad, 3-D guidance's pitch) replaces the depth loop's pitch
+  /// reference; the depth filter still steps, the depth integral is held.
   Vec3 update(const Vec6& eta, const Vec6& nu, double z_ref, double psi_ref, double n_ref,
-              double h);
+              double h, double theta_ref = std::nan(""));
 
   /// Starts the depth filter z_d at depth z (m) and the heading reference model at psi (rad, at
   /// rest): a vehicle that starts submerged is not first called to the surface (PVS starts both

@@ -9,6 +9,7 @@
 
 #include "uuvtrack/core/types.h"
 #include "uuvtrack/reference/los_guidance.h"
+#include "uuvtrack/reference/vertical_alos.h"
 
 namespace uuvtrack {
 
@@ -23,6 +24,9 @@ struct PathReference {
   std::vector<Vec3> waypoints;  ///< NED, m: at least two; z is the depth along the legs
   double speed = 1.5;           ///< surge speed held, m/s
   LosParams guidance;           ///< kind, lookahead, gain, acceptance radius
+  /// alos3d: the pitch by 3-D ALOS (vertical_alos.h; guidance is then ALOS with its
+  /// max_estimate); unset: the depth z_path goes to the depth loop.
+  std::optional<VerticalAlosParams> vertical;
   /// The cross-track metrics count from this distance along the path (m, >= 0).
   double settling_distance = 0;
   /// And on each leg, from this distance after its start on (m, >= 0): the turn onto a leg is

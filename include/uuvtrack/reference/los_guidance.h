@@ -27,9 +27,14 @@
 /// (as MSS). Unlike MSS, the errors and law of a step in which a switch happens are those of
 /// the new leg (MSS switches after computing them, one sample later).
 ///
+/// With `max_estimate` M finite (alos3d, MSS ALOS3D), beta_hat's update is zero while
+/// |beta_hat| > M and gamma y_e has beta_hat's sign: the estimate stays near [-M, M].
+///
 /// The switch makes psi_ref jump: filter it (HeadingReferenceFilter) before a heading
 /// controller. Only x and y of the waypoints enter; their z is left to a depth loop.
 
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "uuvtrack/core/types.h"
@@ -45,7 +50,16 @@ struct LosParams {
   double gain = 0;               ///< ILOS kappa (m/s), ALOS gamma (rad/(m s)); >= 0; LOS: unused
   double acceptance_radius = 5;  ///< R, m (> 0, below every leg's horizontal length)
   WaypointSwitching switching = WaypointSwitching::kAcceptanceCircle;
+  /// ALOS: M (rad, > 0), MSS ALOS3D's projection: beta_hat's update stops while |beta_hat| > M
+  /// and y_e would push it further out. Infinite (the default): no projection, ALOSpsi.
+  double max_estimate = std::numeric_limits<double>::infinity();
 };
+
+/// MSS ALOS3D's projection: true (the estimate's update is zero) when |estimate| > M and the
+/// error pushes it further out (estimate and error of one sign; the gain is positive).
+inline bool alos_update_stops(double estimate, double error, double max_estimate) {
+  return std::abs(estimate) > max_estimate && estimate * error > 0;
+}
 
 struct LosOutput {
   double psi_ref = 0;      ///< desired heading, rad, in [-pi, pi)

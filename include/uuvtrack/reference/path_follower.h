@@ -9,9 +9,13 @@
 ///        z_path = z_k + clamp(x_e / L_k, 0, 1) (z_{k+1} - z_k)     (L_k the leg's horizontal length),
 ///    handed to the autopilot's depth loop (the outer loop theta_d from the depth error,
 ///    depth_heading_autopilot.h); the vertical-track error is z - z_path (m, > 0: below).
+///    With alos3d (path.vertical set), the pitch instead: theta_ref by 3-D ALOS on the leg
+///    (vertical_alos.h), for the autopilot's pitch loop (its depth loop unused).
 ///  - Surge: the path's speed u_d.
 /// Along the path: s = (sum of the completed legs' lengths) + x_e, m.
 
+#include <cmath>
+#include <optional>
 #include <vector>
 
 #include "uuvtrack/reference/auv_reference.h"
@@ -26,6 +30,8 @@ struct PathFollowerOutput {
   double vertical_track = 0;   ///< z - z_path, m
   double along_path = 0;       ///< s, m
   Vec3 closest = Vec3::Zero(); ///< the point of the active leg (or its extension) nearest the vehicle, NED m
+  /// alos3d: theta_ref (rad), z_e, pi_v and alpha_hat (vertical_alos.h); NaN theta_ref without.
+  VerticalAlosOutput pitch{std::nan(""), 0, 0, 0};
 };
 
 class PathFollower {
@@ -43,6 +49,7 @@ class PathFollower {
  private:
   PathReference path_;
   LosGuidance los_;
+  std::optional<VerticalAlos> vertical_;
   std::vector<double> leg_start_;  // s at each waypoint, m
   bool first_ = true;
   double psi_d_ = 0;
