@@ -28,7 +28,7 @@ pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 
 # Unity build: the library's sources compiled in groups of 8 (CMake's UNITY_BUILD), so that the
 # templates they share (Eigen, yaml-cpp, fmt) are parsed and instantiated once per group, not once
-# per file: a fresh build takes much less CPU time (README, "Building"), an edit recompiles its
+# per file: a fresh build takes much less CPU time (README, "Quick start"), an edit recompiles its
 # group. On by default for a build from scratch (scripts/setup.sh, CI); off under a compiler
 # launcher such as ccache, which caches file by file.
 if(CMAKE_CXX_COMPILER_LAUNCHER)

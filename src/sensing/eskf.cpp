@@ -17,8 +17,6 @@ namespace {
 
 using Kind = AidingMeasurement::Kind;
 
-/// Half a microsecond: times on the same control instant compare equal within this.
-constexpr double kTimeSlack = 5e-7;
 
 int dimension_of(Kind kind) {
   return kind == Kind::Dvl || kind == Kind::Usbl ? 3 : 1;

@@ -11,9 +11,6 @@ namespace uuvtrack {
 
 namespace {
 
-/// Half a microsecond: control instants k * T computed in floating point reach a sample time
-/// within this.
-constexpr double kTimeSlack = 5e-7;
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument(what);

@@ -16,13 +16,13 @@
 namespace uuvtrack {
 namespace {
 
-constexpr double kU = 1.5;  // speed through the water, m/s
+constexpr double kSpeed = 1.5;  // speed through the water, m/s
 
 // A 5 km leg (bearing 36.87 deg) descending 500 m: pi_v = atan2(-500, 5000) = -5.71 deg.
 PathReference sloped_path(double vertical_gain) {
   PathReference p;
   p.waypoints = {Vec3(0, 0, 20), Vec3(4000, 3000, 520)};
-  p.speed = kU;
+  p.speed = kSpeed;
   p.guidance.law = LosLaw::kAlos;
   p.guidance.lookahead = 20;
   p.guidance.gain = 0.005;
@@ -50,7 +50,7 @@ Result run(double vertical_gain) {
   for (int k = 0; k < 30000; ++k) {
     out = follower.update(p, pi_h, h);
     const double psi = out.psi_d, theta = out.pitch.theta_ref;
-    p += h * (kU * Vec3(std::cos(theta) * std::cos(psi), std::cos(theta) * std::sin(psi),
+    p += h * (kSpeed * Vec3(std::cos(theta) * std::cos(psi), std::cos(theta) * std::sin(psi),
                         -std::sin(theta)) +
               current);
   }

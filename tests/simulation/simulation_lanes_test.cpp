@@ -394,7 +394,7 @@ TEST(NtsmcBatch, BothBuildsGiveEachControllerItsOwnBits) {
         }
         plant_step(*sims[l], p[l]);
       }
-      EXPECT_TRUE(same_bits(twins[2]->s(), Vec6::Zero()));  // the lane left out never moved
+      EXPECT_TRUE(same_bits(twins[2]->s(), Vec6(Vec6::Zero())));  // the lane left out never moved
     }
     EXPECT_GT(sims[0]->controller().disturbance_estimate()->norm(), 0.0);
   }

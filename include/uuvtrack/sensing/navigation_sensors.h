@@ -30,6 +30,10 @@
 
 namespace uuvtrack {
 
+/// Half a microsecond, s: control instants k * T computed in floating point reach a sample time
+/// within this, and times on the same control instant compare equal within it.
+inline constexpr double kTimeSlack = 5e-7;
+
 /// A constant plus a random walk, per axis.
 struct BiasParams {
   Vec3 constant = Vec3::Zero();  ///< b0, the measurement's units
