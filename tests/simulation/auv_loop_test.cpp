@@ -196,7 +196,7 @@ TEST(AuvLoop, Alos3dHoldsSlopedLegsWhereTheDepthLoopLags) {
 
 TEST(AuvLoop, Alos3dKeysAreCheckedByName) {
   const auto with = [](const std::string& guidance) {
-    return load_error(remus_scenario(
+    return auv_load_error(remus_scenario(
         "{path: {waypoints: [[0, 0, 20], [500, 0, 40]], speed: 1.5, guidance: " + guidance + "}}",
         "{ap: {type: depth-heading}}"));
   };
