@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "uuvtrack/core/random_streams.h"
+#include "uuvtrack/core/types.h"
 
 namespace uuvtrack {
 

@@ -15,6 +15,7 @@
 #include "io/auv_vehicle_loader.h"
 #include "io/plant_yaml.h"
 #include "uuvtrack/core/input_error.h"
+#include "uuvtrack/core/types.h"
 
 namespace uuvtrack {
 

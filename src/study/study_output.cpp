@@ -14,6 +14,7 @@
 #include "uuvtrack/core/parallel.h"
 #include "uuvtrack/core/version.h"
 #include "uuvtrack/io/scenario_loader.h"
+#include "uuvtrack/core/types.h"
 
 namespace uuvtrack {
 

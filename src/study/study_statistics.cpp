@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "uuvtrack/core/random_streams.h"
+#include "uuvtrack/core/types.h"
 
 namespace uuvtrack {
 
