@@ -122,3 +122,27 @@ def test_screenshot(run_folders, paper_root, tmp_path, capsys):
         with capsys.disabled():
             print(f"\nscreenshot of {path}: {target}")
 
+
+
+def test_the_helix_report_shows_its_true_start_in_the_browser(tmp_path):
+    """A geometric reference's report, as Chromium shows it: the start is the helix's own
+    (eta_d(0) = [2, 0, 5, 0, 0, pi/2]), not the Eq. 11 reference's tau_d, and its images decode."""
+    cli = os.environ.get("UUVTRACK_CLI", str(REPO / "build" / "uuvtrack"))
+    if not os.access(cli, os.X_OK):
+        pytest.skip(f"no CLI at {cli} (set UUVTRACK_CLI)")
+    out = tmp_path / "helix"
+    done = subprocess.run([cli, "run", str(REPO / "scenarios" / "bluerov2" / "helix.yaml"),
+                           "--out", str(out), "--controller", "fdo-ntsmc",
+                           "--set", "simulation.horizon=2", "--set", "simulation.settling_time=1"],
+                          capture_output=True, text=True, timeout=300, check=False,
+                          env=dict(os.environ, UUVTRACK_PYTHON="/usr/bin/python3"))
+    assert done.returncode == 0, done.stderr
+    page = out / report.REPORT_FILE
+    result, console = probe(page, tmp_path)
+    assert result["images"] and not result["errors"] and not console, (result, console)
+    shown = chromium(tmp_path / "profile", "--virtual-time-budget=5000", "--dump-dom",
+                     page.as_uri()).stdout
+    text = html.unescape(re.sub(r"<[^>]+>", " ", shown))
+    assert "the reference's start" in text
+    assert "1.571" in text  # pi/2, the helix's start heading
+    assert "τ_d(t)" not in text  # tau_d belongs to the Eq. 11 reference only
