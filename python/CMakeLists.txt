@@ -30,6 +30,8 @@ file(GLOB uuvtrack_binding_sources LIST_DIRECTORIES false CONFIGURE_DEPENDS
 pybind11_add_module(_uuvtrack NO_EXTRAS ${uuvtrack_binding_sources})
 target_link_libraries(_uuvtrack PRIVATE uuvtrack::uuvtrack)
 target_compile_options(_uuvtrack PRIVATE ${UUVTRACK_WARNINGS})
+# A unity build from scratch (UUVTRACK_UNITY_BUILD): pybind11 is instantiated once per group of files.
+set_target_properties(_uuvtrack PROPERTIES UNITY_BUILD ${UUVTRACK_UNITY_BUILD})
 set_target_properties(_uuvtrack PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${UUVTRACK_PYTHON_PACKAGE_DIR})
 
 # The pure-Python modules, copied beside the extension whenever they change. (A file deleted
