@@ -26,7 +26,8 @@ pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 # NLopt (Debian libnlopt-cxx-dev): the tuner's optimisers (src/study/tuner.cpp).
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 
-# Unity build: the library's sources compiled in groups of 8 (CMake's UNITY_BUILD), so that the
+# Unity build: the sources of the library, the tests (tests/CMakeLists.txt) and the Python
+# extension (python/CMakeLists.txt) compiled in groups of 8 (CMake's UNITY_BUILD), so that the
 # templates they share (Eigen, yaml-cpp, fmt) are parsed and instantiated once per group, not once
 # per file: a fresh build takes much less CPU time (README, "Quick start"), an edit recompiles its
 # group. On by default for a build from scratch (scripts/setup.sh, CI); off under a compiler
@@ -36,7 +37,7 @@ if(CMAKE_CXX_COMPILER_LAUNCHER)
 else()
   set(uuvtrack_unity_default ON)
 endif()
-option(UUVTRACK_UNITY_BUILD "Compile the library's sources in groups (a faster build from scratch)"
+option(UUVTRACK_UNITY_BUILD "Compile the library's, tests' and bindings' sources in groups (a faster build from scratch)"
        ${uuvtrack_unity_default})
 set(UUVTRACK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Werror)
 if(UUVTRACK_SANITIZE)
